@@ -1,0 +1,48 @@
+// skjump: the single executable; every sub-command is a thin wrapper over library calls.
+// Exit codes (SPEC 11): 0 success, 2 bad usage or bad input, 1 internal error.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.h"
+#include "core/data_path.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"skjump " + skjump::SoftwareVersion() +
+               ": ski-jumping take-off and early-flight analysis from video and force-plate data.\n"
+               "Run 'skjump <command> --help' for the options of a command."};
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", skjump::SoftwareVersion());
+  auto* help = app.add_subcommand("help", "Show the list of commands");
+  help->callback([&app] { std::cout << app.help(); });
+
+  skjump::apps::AddSegmentsCommand(app);
+
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      std::cout << app.help();
+      return 0;
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const skjump::InputError& e) {
+    std::cerr << "skjump: error: " << e.what() << "\n";
+    return 2;
+  } catch (const skjump::UsageError& e) {
+    std::cerr << "skjump: error: " << e.what() << "\nRun with --help for the options.\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "skjump: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

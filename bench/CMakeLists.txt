@@ -1,0 +1,1 @@
+# Benchmarks: each one measures its baseline in the same run.

@@ -1,0 +1,79 @@
+#include "core/athlete.h"
+
+#include "core/error.h"
+
+namespace skjump {
+
+double Athlete::EquipmentMass() const {
+  double mass = 0;
+  for (const auto& item : equipment) mass += item.mass;
+  return mass;
+}
+
+std::vector<EquipmentItem> ParseEquipment(const Json& json, const std::string& file) {
+  const Json& items = json.is_array() ? json : json.value("items", Json());
+  if (!items.is_array()) throw InputError(file, "field 'items'", "is missing or not a list", "see data/equipment/thesis_table6.json");
+  std::vector<EquipmentItem> equipment;
+  for (size_t i = 0; i < items.size(); ++i) {
+    const Json& entry = items[i];
+    const std::string where = file + " (item " + std::to_string(i + 1) + ")";
+    EquipmentItem item;
+    item.name = entry.value("name", "item " + std::to_string(i + 1));
+    item.segment = RequireString(entry, "segment", where);
+    item.mass = RequireNumber(entry, "mass", where);
+    if (item.mass < 0 || item.mass > 30) throw InputError(where, "field 'mass'", "must be between 0 and 30 kg");
+    if (entry.contains("length_per_height")) item.length_per_height = RequireNumber(entry, "length_per_height", where);
+    if (entry.contains("com_from_proximal")) item.com_from_proximal = RequireNumber(entry, "com_from_proximal", where);
+    item.proximal_end = entry.value("proximal_end", "");
+    equipment.push_back(item);
+  }
+  return equipment;
+}
+
+std::vector<EquipmentItem> LoadEquipment(const std::filesystem::path& path) {
+  return ParseEquipment(ReadJsonFile(path), path.string());
+}
+
+Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, const std::string& file) {
+  if (!json.is_object()) throw InputError(file, "athlete", "must be an object with name, height, body_mass");
+  Athlete athlete;
+  athlete.name = json.value("name", "unnamed");
+  athlete.height = RequireNumber(json, "height", file);
+  athlete.body_mass = RequireNumber(json, "body_mass", file);
+  if (athlete.height < 1.0 || athlete.height > 2.5)
+    throw InputError(file, "field 'height'", "must be in metres between 1.0 and 2.5", "e.g. 1.75");
+  if (athlete.body_mass < 20 || athlete.body_mass > 200)
+    throw InputError(file, "field 'body_mass'", "must be in kg between 20 and 200", "e.g. 61.6");
+  if (json.contains("equipment")) {
+    const Json& equipment = json.at("equipment");
+    if (equipment.is_string()) {
+      const std::filesystem::path path = base_dir / equipment.get<std::string>();
+      athlete.equipment = LoadEquipment(path);
+    } else {
+      athlete.equipment = ParseEquipment(equipment, file);
+    }
+  }
+  athlete.total_mass = OptionalNumber(json, "total_mass", athlete.body_mass + athlete.EquipmentMass(), file);
+  if (athlete.total_mass < athlete.body_mass)
+    throw InputError(file, "field 'total_mass'", "is less than body_mass", "total_mass is the mass with all equipment");
+  return athlete;
+}
+
+Athlete LoadAthlete(const std::filesystem::path& path) {
+  return ParseAthlete(ReadJsonFile(path), path.parent_path(), path.string());
+}
+
+Json AthleteToJson(const Athlete& athlete) {
+  Json items = Json::array();
+  for (const auto& item : athlete.equipment) {
+    Json entry = {{"name", item.name}, {"segment", item.segment}, {"mass", item.mass}};
+    if (item.length_per_height) entry["length_per_height"] = *item.length_per_height;
+    if (item.com_from_proximal) entry["com_from_proximal"] = *item.com_from_proximal;
+    if (!item.proximal_end.empty()) entry["proximal_end"] = item.proximal_end;
+    items.push_back(entry);
+  }
+  return {{"name", athlete.name}, {"height", athlete.height}, {"body_mass", athlete.body_mass},
+          {"total_mass", athlete.total_mass}, {"equipment", items}};
+}
+
+}  // namespace skjump

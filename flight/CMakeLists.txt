@@ -1,0 +1,1 @@
+skjump_module(NAME flight DEPS skjump_core)

@@ -1,0 +1,1 @@
+skjump_module(NAME kinematics DEPS skjump_core skjump_calib)

@@ -1,0 +1,1 @@
+skjump_module(NAME sync DEPS skjump_core skjump_kinematics)
