@@ -33,6 +33,8 @@ endif()
 
 # Where the executable finds data/ (hills, Winter table, aero tables); SKJUMP_DATA overrides it.
 set(SKJUMP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The report's plotting libraries (scripts/install-deps.sh installs them there); SKJUMP_JS overrides it.
+set(SKJUMP_JS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/third_party/node_modules")
 include(cmake/SkjumpModule.cmake)
 
 add_subdirectory(core)
@@ -42,6 +44,8 @@ add_subdirectory(flight)
 add_subdirectory(sync)
 add_subdirectory(vision)
 add_subdirectory(synth)
+add_subdirectory(study)
+add_subdirectory(analysis)
 add_subdirectory(apps)
 if(SKJUMP_BUILD_TESTS)
   add_subdirectory(tests)

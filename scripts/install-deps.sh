@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every build, test and run-time dependency of skjump from Debian's archive.
+# Installs every build, test and run-time dependency of skjump: Debian packages, and the
+# report's plotting libraries from the npm registry (into third_party/node_modules).
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""
@@ -12,3 +13,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   ffmpeg python3 python3-numpy python3-scipy \
   xvfb xdotool x11-utils chromium >/dev/null
+# The plotting libraries that HTML reports inline (versions pinned in third_party/package-lock.json).
+if ! command -v npm >/dev/null; then
+  $SUDO apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+fi
+(cd "$(dirname "$0")/../third_party" && npm ci --no-audit --no-fund --silent)

@@ -1,0 +1,39 @@
+#pragma once
+// The per-trial HTML report (report.html): one self-contained page (plotting libraries and the
+// overlay video inlined) that a coach opens offline. Plots are Vega-Lite specifications rendered
+// by the vega libraries installed from npm (third_party/node_modules); this file only arranges
+// data and text, all of it HTML-escaped.
+#include <filesystem>
+#include <string>
+
+#include "core/json_file.h"
+
+namespace skjump {
+
+// What the report shows. `results` is results.json; `series` holds the per-frame and
+// per-sample data of the plots:
+//   "frames":      [{"t", "distance" (ankle X), "hip", "knee", "epsilon", "theta", "alpha", "gamma",
+//                    "tau", "kappa", "Vx", "Vy", "beta", "DCGy"}, ...]
+//   "force_curve": [{"t", "F" (N/kg), "v" (m/s), "DCG" (m)}, ...]   (optional)
+//   "photocells":  [{"name", "t"}, ...]                             (optional)
+//   "sticks":      [{"distance", "segment", "x", "y", "x2", "y2"}, ...] (early-flight stick figures)
+struct TrialReportInput {
+  Json results;
+  Json series;
+  std::string overlay_video_base64;  // empty: no video element
+};
+
+// The page as text. Throws InputError when the plotting libraries are missing (run
+// scripts/install-deps.sh).
+std::string RenderTrialReport(const TrialReportInput& input);
+
+// Escapes text for HTML element content and attribute values.
+std::string EscapeHtml(const std::string& text);
+
+// The folder of the inlined JavaScript libraries ($SKJUMP_JS or the build's default).
+std::filesystem::path JavaScriptLibraryDirectory();
+
+// Base64 of a file's bytes (for inlining the overlay video).
+std::string Base64OfFile(const std::filesystem::path& path);
+
+}  // namespace skjump
