@@ -88,8 +88,8 @@ Json LineChart(const std::string& title, const std::string& x, const std::string
                const std::string& y_title, const std::string& data_name) {
   return {{"$schema", "https://vega.github.io/schema/vega-lite/v6.json"},
           {"title", title},
-          {"width", 420},
-          {"height", 220},
+          {"width", 360},
+          {"height", 200},
           {"data", {{"name", data_name}}},
           {"transform", {{{"fold", fields}, {"as", {"quantity", "value"}}}, {{"filter", "isValid(datum.value)"}}}},
           {"mark", {{"type", "line"}, {"point", false}}},
@@ -113,7 +113,7 @@ Json ForceChart(const Json& photocells) {
     layers.push_back({{"data", {{"values", photocells}}},
                       {"mark", {{"type", "rule"}, {"strokeDash", {4, 3}}, {"color", "#888"}}},
                       {"encoding", {{"x", {{"field", "t"}, {"type", "quantitative"}}}, {"tooltip", {{"field", "name"}}}}}});
-  return {{"$schema", force["$schema"]}, {"title", force["title"]}, {"width", 420}, {"height", 220},
+  return {{"$schema", force["$schema"]}, {"title", force["title"]}, {"width", 360}, {"height", 200},
           {"data", {{"name", "force"}}}, {"layer", layers}};
 }
 
@@ -190,9 +190,10 @@ std::string RenderTrialReport(const TrialReportInput& input) {
   add_chart("plot-joint-angles", LineChart("Hip and knee angles (Fig. 15d)", "t", "t (s)", {"hip", "knee"}, "angle (deg)", "frames"));
   add_chart("plot-posture", LineChart("Posture vs distance (Figs. 18-19)", "distance", "ankle X (m)",
                                       {"epsilon", "theta", "alpha", "gamma", "tau", "kappa"}, "angle (deg)", "frames"));
-  add_chart("plot-velocity", LineChart("CoG velocity vs distance (Figs. 22-23)", "distance", "ankle X (m)", {"Vx", "Vy"}, "m/s", "frames"));
-  add_chart("plot-beta", LineChart("Flight-path angle and CoG drop (Figs. 23-24)", "distance", "ankle X (m)", {"beta", "DCGy"},
-                                   "beta (deg) / DCGy (m)", "frames"));
+  add_chart("plot-vx", LineChart("Horizontal CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vx"}, "Vx (m/s)", "frames"));
+  add_chart("plot-vy", LineChart("Vertical CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vy"}, "Vy (m/s)", "frames"));
+  add_chart("plot-beta", LineChart("Flight-path angle (Fig. 23)", "distance", "ankle X (m)", {"beta"}, "beta (deg)", "frames"));
+  add_chart("plot-dcgy", LineChart("CoG drop since take-off (Fig. 24)", "distance", "ankle X (m)", {"DCGy"}, "DCGy (m)", "frames"));
   const bool has_force = input.series.contains("force_curve") && !input.series.at("force_curve").empty();
   if (has_force) {
     add_chart("plot-force", ForceChart(input.series.value("photocells", Json::array())));
@@ -269,9 +270,8 @@ std::string RenderTrialReport(const TrialReportInput& input) {
           "if (player) { video = 'loading'; player.addEventListener('loadeddata', () => { video = 'loaded ' + player.videoWidth + 'x' + player.videoHeight; showStatus(); });\n"
           "              player.addEventListener('error', () => { video = 'error'; showStatus(); }); }\n"
           "for (const chart of skjumpCharts) {\n"
-          "  vegaEmbed('#' + chart.id, chart.spec, {actions: false, renderer: 'svg'})\n"
-          "    .then(result => { for (const name of ['frames', 'force', 'sticks']) { try { result.view.data(name, skjumpData[name]); } catch (e) {} }\n"
-          "                      return result.view.runAsync(); })\n"
+          "  const spec = Object.assign({datasets: skjumpData}, chart.spec);\n"
+          "  vegaEmbed('#' + chart.id, spec, {actions: false, renderer: 'svg'})\n"
           "    .then(() => { rendered += 1; showStatus(); })\n"
           "    .catch(error => { failed.push(chart.id + ': ' + error); showStatus(); });\n"
           "}\nshowStatus();\n</script>\n</body></html>\n";

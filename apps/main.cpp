@@ -18,6 +18,21 @@ int main(int argc, char** argv) {
   help->callback([&app] { std::cout << app.help(); });
 
   skjump::apps::AddSegmentsCommand(app);
+  skjump::apps::AddSynthCommand(app);
+  skjump::apps::AddAeroCommand(app);
+  skjump::apps::AddAeroFitCommand(app);
+  skjump::apps::AddSimulateCommand(app);
+  skjump::apps::AddCalibrateCommand(app);
+  skjump::apps::AddForceCommand(app);
+  skjump::apps::AddKinematicsCommand(app);
+  skjump::apps::AddTrackCommand(app);
+  skjump::apps::AddDigitizeCommand(app);
+  skjump::apps::AddImportLandmarksCommand(app);
+  skjump::apps::AddStudyCommand(app);
+  skjump::apps::AddDbCommand(app);
+  skjump::apps::AddAnalyzeCommand(app);
+  skjump::apps::AddDemoCommand(app);
+  skjump::apps::AddOverlayCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -15,6 +15,9 @@ namespace skjump {
 struct CameraModel {
   double fx = 0, fy = 0, cx = 0, cy = 0;  // px
   double k1 = 0, k2 = 0;                  // radial distortion of normalised coordinates
+  // Further terms of OpenCV's model (calibrateCamera's k3 and tangential p1, p2), zero unless
+  // intrinsics from a real calibration carry them.
+  double k3 = 0, p1 = 0, p2 = 0;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // world -> camera rotation
   Eigen::Vector3d t = Eigen::Vector3d::Zero();      // world -> camera translation
   int width = 0, height = 0;

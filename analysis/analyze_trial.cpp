@@ -1,0 +1,258 @@
+#include "analysis/analyze_trial.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "core/data_path.h"
+#include "core/error.h"
+#include "core/inrun_profile.h"
+#include "kinematics/kinematics_output.h"
+#include "kinematics/world_landmarks.h"
+#include "study/sha256.h"
+#include "sync/force_report.h"
+#include "vision/landmark_file.h"
+#include "vision/landmark_import.h"
+#include "vision/seed_points.h"
+#include "vision/video_reader.h"
+
+namespace fs = std::filesystem;
+
+namespace skjump {
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(std::vector<StageTime>& times, std::string stage) : times_(times), stage_(std::move(stage)) {}
+  ~StageTimer() {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    times_.push_back({stage_, elapsed.count()});
+  }
+
+ private:
+  std::vector<StageTime>& times_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+bool IsDeepLabCutCsv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  return first.rfind("scorer", 0) == 0;
+}
+
+// A landmark file made for this video: every frame in the clip, every point inside the image.
+void CheckLandmarksFitVideo(const LandmarkSeries& pixels, int frames, const PlaneCalibration& calibration, const std::string& source) {
+  if (pixels.rows() == 0) throw InputError(source, "", "holds no frames", "digitise or track the landmarks first");
+  if (pixels.frames.front() < 0 || pixels.frames.back() >= frames)
+    throw InputError(source, "frame " + std::to_string(pixels.frames.back()),
+                     "is beyond the video's " + std::to_string(frames) + " frames: the landmarks are for another video",
+                     "use the landmark file of this trial's video");
+  CheckLandmarksInsideImage(pixels, calibration, source);
+}
+
+LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames, TrialAnalysis& analysis,
+                              const AnalyzeOptions& options, const AnalyzeProgress& progress) {
+  const std::string trial_file = trial.path.string();
+  if (trial.landmarks) {
+    const fs::path& path = *trial.landmarks;
+    LandmarkSeries pixels;
+    if (IsDeepLabCutCsv(path)) {
+      std::map<std::string, std::string> names;
+      if (trial.raw.contains("landmark_names")) names = trial.raw.at("landmark_names").get<std::map<std::string, std::string>>();
+      pixels = ReadDeepLabCutCsv(path.string(), names).series;
+      analysis.landmark_source = "DeepLabCut";
+    } else {
+      pixels = ReadLandmarkCsv(path.string(), LandmarkUnit::kPixels);
+      analysis.landmark_source = "landmarks file";
+    }
+    CheckLandmarksFitVideo(pixels, frames, analysis.calibration.calibration, path.string());
+    return pixels;
+  }
+  if (!trial.seeds)
+    throw InputError(trial_file, "field 'landmarks'", "the trial names neither a landmark file nor seed points",
+                     "add \"landmarks\": \"landmarks.csv\" (digitised) or \"seeds\": \"seeds.csv\" (one frame, to track from)");
+  const SeedPoints seeds = ReadSeedPoints(*trial.seeds, -1, analysis.video_width, analysis.video_height, frames);
+  int reported = -1;
+  const auto on_progress = [&](int done, int total) {
+    const int percent = total ? 100 * done / total : 100;
+    if (progress && percent / 20 != reported) {
+      reported = percent / 20;
+      progress("track", std::to_string(percent) + " % (" + std::to_string(done) + "/" + std::to_string(total) + " frames)");
+    }
+  };
+  const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
+  analysis.tracking = TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, options.tracker, on_progress);
+  analysis.landmark_source = "tracked from seeds";
+  return analysis.tracking->series;
+}
+
+Json InputEntry(const std::optional<fs::path>& path) {
+  if (!path) return nullptr;
+  return {{"path", path->string()}, {"sha256", study::Sha256OfFile(*path)}};
+}
+
+Json Sample(const EventSample& sample) {
+  Json json = {{"t", sample.t}, {"frame", sample.frame}};
+  for (const auto& [name, value] : sample.values) json[name] = std::isfinite(value) ? Json(value) : Json(nullptr);
+  return json;
+}
+
+Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+}  // namespace
+
+TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress) {
+  TrialAnalysis analysis;
+  analysis.trial = trial;
+  const std::string trial_file = trial.path.string();
+  if (!trial.video) throw InputError(trial_file, "field 'video'", "is missing", "name the trial's video file");
+
+  {
+    StageTimer timer(analysis.times, "calibration");
+    if (progress) progress("calibrate", "calibrating the athlete's plane");
+    if (trial.calibration.file) {
+      analysis.calibration.calibration = PlaneCalibration::Load(*trial.calibration.file);
+    } else {
+      analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
+    }
+  }
+
+  VideoReader video(*trial.video, trial.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  {
+    StageTimer timer(analysis.times, "decode");
+    if (progress) progress("video", "decoding " + trial.video->filename().string());
+    analysis.video_frames = video.CountFrames();
+    analysis.video_width = video.info().width;
+    analysis.video_height = video.info().height;
+    analysis.calibration.calibration.CheckImageSize(analysis.video_width, analysis.video_height, trial.video->string());
+    if (video.truncated())
+      throw InputError(trial.video->string(), "", "is truncated (" + std::to_string(analysis.video_frames) + " readable frames)",
+                       "copy the recording again from the camera");
+  }
+  {
+    StageTimer timer(analysis.times, "landmarks");
+    analysis.pixels = TrialLandmarks(trial, video, analysis.video_frames, analysis, options, progress);
+  }
+
+  double trigger_time = 0;
+  if (trial.force) {
+    StageTimer timer(analysis.times, "force");
+    if (progress) progress("force", "force plate and photocells");
+    analysis.recording = ReadAnalogRecording(trial.force->file.string(), ImportSettingsOf(trial));
+    const InrunProfile hill = InrunProfile::Load(trial.hill);
+    ForceOptions force_options = options.force;
+    analysis.force = AnalyzeForce(*analysis.recording, trial.athlete, hill, force_options);
+    trigger_time = analysis.force->PhotocellTimeOf(PhotocellName(hill.trigger_photocell()));
+    if (!std::isfinite(trigger_time))
+      throw InputError(trial.force->file.string(), "column '" + PhotocellName(hill.trigger_photocell()) + "'",
+                       "the camera's trigger photocell is not in the recording", "map the trigger photocell's column in trial.json");
+    analysis.frame0_time = trigger_time + trial.trigger_latency;
+  }
+
+  {
+    StageTimer timer(analysis.times, "kinematics");
+    if (progress) progress("kinematics", "filtering, centre of gravity, angles, events");
+    const LandmarkSeries world = WorldLandmarks(analysis.pixels, analysis.calibration.calibration);
+    KinematicsOptions kinematics = options.kinematics;
+    kinematics.source = trial.landmarks ? trial.landmarks->string() : trial.video->string();
+    if (analysis.force) {
+      kinematics.t0 = analysis.frame0_time;
+      kinematics.photocell_time = 0.0;  // the trial clock's origin is the 0 m photocell
+      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+    } else {
+      // Without a force recording, t = 0 is the video's take-off instant (SPEC 2).
+      kinematics.t0 = 0;
+      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+      if (analysis.kinematics.takeoff) {
+        kinematics.t0 = -analysis.kinematics.takeoff->frame / trial.fps;
+        analysis.frame0_time = kinematics.t0;
+        analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+      }
+    }
+  }
+  if (analysis.force && analysis.kinematics.takeoff)
+    analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
+  return analysis;
+}
+
+Json ResultsDocument(const TrialAnalysis& analysis) {
+  const Trial& trial = analysis.trial;
+  const KinematicsResult& k = analysis.kinematics;
+  Json athlete = {{"name", trial.athlete.name}, {"height", trial.athlete.height},
+                  {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass}};
+  Json trial_json = {{"id", trial.raw.value("id", fs::absolute(trial.path).lexically_normal().string())},
+                     {"file", trial.path.string()},
+                     {"athlete", athlete}};
+  for (const char* field : {"session", "round", "distance", "speed"})
+    if (trial.raw.contains(field)) trial_json[field] = trial.raw.at(field);
+
+  Json inputs = {{"trial", InputEntry(trial.path)}, {"video", InputEntry(trial.video)},
+                 {"calibration", InputEntry(trial.calibration.file ? trial.calibration.file : trial.calibration.image)},
+                 {"landmarks", InputEntry(trial.landmarks ? trial.landmarks : trial.seeds)},
+                 {"force", trial.force ? InputEntry(trial.force->file) : Json(nullptr)}};
+
+  Json results = {{"software_version", SoftwareVersion()}, {"trial", trial_json}, {"inputs", inputs},
+                  {"landmark_source", analysis.landmark_source}, {"frames", analysis.video_frames},
+                  {"fps", trial.fps}, {"frame0_time", analysis.frame0_time}};
+  if (k.takeoff) {
+    results["takeoff_posture"] = Sample(*k.takeoff);
+  } else {
+    results["takeoff_posture"] = nullptr;
+    results["takeoff_posture_error"] = k.takeoff_problem;
+  }
+  if (k.photocell_0m)
+    results["photocell_0m"] = {{"t", k.photocell_0m->t}, {"frame", k.photocell_0m->frame},
+                               {"knee_0m", k.photocell_0m->knee_0m}, {"hip_0m", k.photocell_0m->hip_0m}};
+  else
+    results["photocell_0m"] = nullptr;
+  Json by_distance = Json::array();
+  for (const DistanceSample& row : k.by_distance) {
+    if (!row.sample) continue;
+    Json sample = Sample(*row.sample);
+    sample["distance"] = row.distance;
+    by_distance.push_back(sample);
+  }
+  results["by_distance"] = by_distance;
+  results["delta_kappa"] = NumberOrNull(k.delta_kappa);
+  results["delta_tau"] = NumberOrNull(k.delta_tau);
+
+  if (analysis.force) {
+    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, ForceOptions{});
+    // The force curve on the normalised take-off time, for the study's overlays (Fig. 9).
+    Json pct = Json::array(), rel = Json::array();
+    const ForceCurve& curve = analysis.force->curve;
+    for (size_t i = 0; i < curve.t.size(); i += 4)
+      if (std::isfinite(curve.takeoff_pct[i]) && curve.takeoff_pct[i] >= 0 && curve.takeoff_pct[i] <= 100) {
+        pct.push_back(curve.takeoff_pct[i]);
+        rel.push_back(curve.F_rel[i]);
+      }
+    force["curve"] = {{"normalised_time_pct", pct}, {"relative_force", rel}};
+    results["force"] = force;
+  } else {
+    results["force"] = nullptr;
+  }
+  if (analysis.sync)
+    results["sync"] = {{"offset_ms", analysis.sync->disagreement_ms}, {"offset_frames", analysis.sync->disagreement_frames},
+                       {"flagged", analysis.sync->flagged}, {"latency_estimate", analysis.sync->latency_estimate},
+                       {"trigger_time", analysis.sync->clock.trigger_time}, {"latency", analysis.sync->clock.latency}};
+  else
+    results["sync"] = nullptr;
+
+  const CalibrationReport& report = analysis.calibration.report;
+  results["calibration"] = {{"points", report.control_points}, {"rms_px", report.rms_px}, {"max_px", report.max_px},
+                            {"rms_mm", report.rms_mm}, {"max_mm", report.max_mm}, {"report", report.ToJson()}};
+  if (analysis.tracking) {
+    Json points = Json::array();
+    for (const auto& p : analysis.tracking->points)
+      points.push_back({{"name", p.name}, {"frames_tracked", p.frames_tracked}, {"frames_flagged", p.frames_flagged},
+                        {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}, {"seed_problem", p.seed_problem}});
+    results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
+  }
+  Json times = Json::object();
+  for (const auto& stage : analysis.times) times[stage.stage] = stage.seconds;
+  results["stage_seconds"] = times;
+  return results;
+}
+
+}  // namespace skjump

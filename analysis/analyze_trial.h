@@ -1,0 +1,74 @@
+#pragma once
+// The whole pipeline of one trial (`skjump analyze`): calibration, landmarks (from the trial's
+// landmark file, a DeepLabCut export, or tracked from seed points), kinematics, force metrics
+// and the video/force sync check when a force recording is given. Pure orchestration of the
+// modules below; AnalyzeTrial reads the trial's inputs and returns values, WriteTrialOutputs
+// writes the result folder.
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/calibrate.h"
+#include "core/json_file.h"
+#include "core/trial.h"
+#include "kinematics/kinematics.h"
+#include "sync/analog_recording.h"
+#include "sync/force_analysis.h"
+#include "sync/video_sync.h"
+#include "vision/landmark_tracker.h"
+
+namespace skjump {
+
+struct AnalyzeOptions {
+  CalibrateOptions calibrate;
+  KinematicsOptions kinematics;
+  ForceOptions force;
+  TrackerOptions tracker;
+  bool overlay = true;        // write overlay.mp4
+  bool report = true;         // write report.html
+  int overlay_slow_motion = 1;  // overlay's container rate = fps / this
+  std::optional<cv::Size> overlay_crop;  // crop around the athlete (px of the input video)
+};
+
+// One line of progress, e.g. "tracking 40 %".
+using AnalyzeProgress = std::function<void(const std::string& stage, const std::string& message)>;
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0;
+};
+
+struct TrialAnalysis {
+  Trial trial;
+  CalibrationResult calibration;
+  std::string landmark_source;  // "landmarks file", "DeepLabCut", "tracked from seeds"
+  LandmarkSeries pixels;        // the landmarks in the video's pixels
+  std::optional<TrackResult> tracking;
+  int video_frames = 0;
+  int video_width = 0, video_height = 0;
+  KinematicsResult kinematics;
+  std::optional<AnalogRecording> recording;
+  std::optional<ForceAnalysis> force;
+  std::optional<SyncCheck> sync;
+  double frame0_time = 0;       // s, trial time of video frame 0
+  std::vector<StageTime> times;
+};
+
+// Runs every stage. Throws InputError naming the file for bad inputs (a missing file, a
+// landmark file for another video, a calibration for another image size, ...).
+TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress = {});
+
+// results.json (SPEC names as keys; schema in data/schemas/results.schema.json).
+Json ResultsDocument(const TrialAnalysis& analysis);
+
+// Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):
+// results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
+// landmarks.csv, calib.json, force.json and force_curve.csv (with a force file), overlay.mp4,
+// report.html. Stage times are appended to `analysis.times`.
+void WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
+                       const AnalyzeProgress& progress = {});
+
+}  // namespace skjump

@@ -1,0 +1,106 @@
+// WriteTrialOutputs: every file of SPEC section 11 for one analysed trial.
+#include <cmath>
+
+#include "analysis/analyze_trial.h"
+#include "analysis/overlay_video.h"
+#include "analysis/report_html.h"
+#include "core/output_files.h"
+#include "kinematics/kinematics_output.h"
+#include "sync/force_report.h"
+#include "vision/landmark_file.h"
+
+namespace fs = std::filesystem;
+
+namespace skjump {
+namespace {
+
+Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+// Per-frame and per-sample series of the report's plots.
+Json ReportSeries(const TrialAnalysis& analysis) {
+  const KinematicsTable& table = analysis.kinematics.frames;
+  Json frames = Json::array();
+  const char* fields[] = {"hip", "knee", "epsilon", "theta", "alpha", "gamma", "tau", "kappa", "Vx", "Vy", "beta"};
+  double cgy_takeoff = NAN;
+  if (analysis.kinematics.takeoff && analysis.kinematics.takeoff->values.count("CGy"))
+    cgy_takeoff = analysis.kinematics.takeoff->values.at("CGy");
+  for (size_t i = 0; i < table.rows(); ++i) {
+    Json row = {{"t", table.t[i]}};
+    if (table.Has("ankle_x")) row["distance"] = NumberOrNull(table.Column("ankle_x")[i]);
+    for (const char* field : fields)
+      if (table.Has(field)) row[field] = NumberOrNull(table.Column(field)[i]);
+    if (table.Has("CGy")) row["DCGy"] = NumberOrNull(table.Column("CGy")[i] - cgy_takeoff);
+    frames.push_back(row);
+  }
+  Json series = {{"frames", frames}};
+  if (analysis.force) {
+    const ForceCurve& curve = analysis.force->curve;
+    Json force = Json::array();
+    for (size_t i = 0; i < curve.t.size(); i += 4)
+      force.push_back({{"t", curve.t[i]}, {"F", NumberOrNull(curve.Fa_filtered[i] / analysis.force->mass)},
+                       {"v", NumberOrNull(curve.v[i])}, {"DCG", NumberOrNull(curve.DCG[i])}});
+    series["force_curve"] = force;
+    Json cells = Json::array();
+    for (const auto& cell : analysis.force->photocells) cells.push_back({{"name", cell.name}, {"t", cell.t}});
+    series["photocells"] = cells;
+  }
+  // Stick figures at every metre of the early flight (Fig. 21).
+  Json sticks = Json::array();
+  const std::pair<const char*, const char*> segments[] = {{"ski_tail", "ski_tip"}, {"ankle", "toe"}, {"ankle", "knee"},
+                                                          {"knee", "hip"}, {"hip", "shoulder"}};
+  const char* names[] = {"skis", "foot", "shank", "thigh", "trunk"};
+  for (const DistanceSample& row : analysis.kinematics.by_distance) {
+    if (!row.sample) continue;
+    const auto& v = row.sample->values;
+    for (size_t s = 0; s < 5; ++s) {
+      const std::string a = segments[s].first, b = segments[s].second;
+      if (!v.count(a + "_x") || !v.count(b + "_x")) continue;
+      sticks.push_back({{"distance", row.distance}, {"segment", names[s]}, {"x", v.at(a + "_x")}, {"y", v.at(a + "_y")},
+                        {"x2", v.at(b + "_x")}, {"y2", v.at(b + "_y")}});
+    }
+  }
+  series["sticks"] = sticks;
+  return series;
+}
+
+}  // namespace
+
+void WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const fs::path& dir, const AnalyzeProgress& progress) {
+  const KinematicsResult& k = analysis.kinematics;
+  auto write = [&dir](const std::string& name, const std::string& text) { WriteFileAtomically(dir / name, text, true); };
+  write("kinematics.csv", KinematicsCsvText(k));
+  write("by_distance.csv", ByDistanceCsvText(k));
+  write("kinematics.json", DumpJson(KinematicsJson(k)));
+  if (k.takeoff) write("takeoff_posture.csv", TakeoffPostureHeader() + "\n" + TakeoffPostureCsvRow(k, analysis.trial.athlete.name));
+  write("landmarks.csv", LandmarkFileText(analysis.pixels, &analysis.calibration.calibration));
+  write("calib.json", DumpJson(analysis.calibration.ToJson()));
+  if (analysis.force) {
+    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, options.force);
+    if (analysis.sync) force["sync"] = SyncCheckToJson(*analysis.sync, false);
+    write("force.json", DumpJson(force));
+    write("force_curve.csv", ForceCurveCsv(*analysis.force));
+  }
+  std::string overlay_base64;
+  if (options.overlay) {
+    const auto start = std::chrono::steady_clock::now();
+    if (progress) progress("overlay", "drawing and encoding overlay.mp4");
+    OverlayVideoOptions overlay;
+    overlay.slow_motion = options.overlay_slow_motion;
+    overlay.crop = options.overlay_crop;
+    overlay.title = analysis.trial.athlete.name;
+    WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
+                      analysis.force, overlay, dir / "overlay.mp4");
+    analysis.times.push_back({"overlay", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    if (options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
+  }
+  const Json results = ResultsDocument(analysis);
+  if (options.report) {
+    const auto start = std::chrono::steady_clock::now();
+    if (progress) progress("report", "writing report.html");
+    write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64}));
+    analysis.times.push_back({"report", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  }
+  write("results.json", DumpJson(ResultsDocument(analysis)));
+}
+
+}  // namespace skjump

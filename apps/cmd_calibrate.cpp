@@ -1,0 +1,136 @@
+// skjump calibrate: the image <-> athlete-plane calibration from the 2 m frame's AprilTags (still
+// image or clip), clicked corners and extra control points (SPEC section 4); writes calib.json.
+#include <cstdio>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "apps/commands.h"
+#include "calib/calibrate.h"
+#include "calib/debug_image.h"
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/output_files.h"
+#include "core/trial.h"
+
+namespace skjump::apps {
+namespace {
+
+Eigen::Vector2d ParsePair(const std::string& text, char separator, const std::string& option) {
+  const size_t at = text.find(separator);
+  try {
+    if (at == std::string::npos) throw std::invalid_argument("no separator");
+    size_t used1 = 0, used2 = 0;
+    const double a = std::stod(text.substr(0, at), &used1);
+    const double b = std::stod(text.substr(at + 1), &used2);
+    if (used1 != at || used2 != text.size() - at - 1) throw std::invalid_argument("trailing text");
+    return {a, b};
+  } catch (const std::exception&) {
+    throw UsageError(option + " must be given as A" + std::string(1, separator) + "B (numbers), not '" + text + "'");
+  }
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Calibrate the athlete's plane from the 2 m frame (AprilTags in an image or clip) and/or control points; writes calib.json");
+  cmd->footer(
+      "Inputs: IMAGE or CLIP of the frame (tag36h11 ids 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left; a tag's centre\n"
+      "marks a frame corner), or --trial TRIAL.json (takes image, points, origin_px, rotation_deg, tag_size, frame_size,\n"
+      "plane_offset, intrinsics from its 'calibration'), or --points FILE --image-size WxH.\n"
+      "Points file: CSV u,v,x,y[,label][,system]: pixels and metres; system 'world' (default: the take-off frame, origin at\n"
+      "the edge, X forward, Y up; no --origin needed) or 'frame' (the frame's own axes: tag 0's centre at (0,0), x along the\n"
+      "bottom edge, y up; placed in the world by --origin and --rotation). Extra points (photocell posts, the edge) extend the\n"
+      "calibration across the field of view.");
+  struct Options {
+    std::string input, trial, points, image_size, origin, intrinsics, out, debug_image, distortion;
+    std::vector<std::string> views;
+    double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
+    bool json = false, force = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("input", o->input, "Still image or clip of the calibration frame");
+  cmd->add_option("--trial", o->trial, "trial.json: take everything from its 'calibration'");
+  cmd->add_option("--points", o->points, "Control points CSV u,v,x,y[,label][,system] (clicked corners, posts, the edge)");
+  cmd->add_option("--image-size", o->image_size, "WxH in pixels, for --points without an image");
+  cmd->add_option("--origin", o->origin, "U,V: pixel of the take-off edge (the world origin)");
+  auto* rotation = cmd->add_option("--rotation", o->rotation, "Frame tilt in degrees, counter-clockwise (0: bottom edge horizontal)");
+  auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
+  auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
+  cmd->add_option("--distortion", o->distortion, "Radial lens distortion to fit: none, k1 or k1k2 (default none)");
+  cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics (OpenCV calibrateCamera FileStorage YAML/JSON): camera model path");
+  cmd->add_option("--intrinsics-views", o->views, "Images of the frame in several tilted poses: estimate the intrinsics from them");
+  auto* plane_offset = cmd->add_option("--plane-offset", o->plane_offset,
+                                       "m, the athlete's plane this much nearer the camera than the frame (mapped exactly with intrinsics)");
+  auto* camera_distance = cmd->add_option("--camera-distance", o->camera_distance,
+                                          "m, camera-to-plane distance assumed for the scale-error estimate when not measurable (default 10)");
+  cmd->add_option("--out", o->out, "Output calib.json (default: calib.json, beside the trial with --trial)");
+  cmd->add_option("--debug-image", o->debug_image, "PNG with tags, control points, residual vectors and world axes drawn");
+  cmd->add_flag("--json", o->json, "Print calib.json (mapping and report) as JSON");
+  cmd->add_flag("--force", o->force, "Replace existing outputs");
+  cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance] {
+    CalibrateOptions options;
+    if (!o->origin.empty()) options.origin_px = ParsePair(o->origin, ',', "--origin");
+    if (rotation->count()) options.rotation_deg = o->rotation;
+    if (tag_size->count()) options.tag_size = o->tag_size;
+    if (frame_size->count()) options.frame_size = o->frame_size;
+    if (plane_offset->count()) options.plane_offset = o->plane_offset;
+    if (camera_distance->count()) options.camera_distance = o->camera_distance;
+    if (!o->distortion.empty()) options.distortion = ParseDistortionModel(o->distortion);
+    if (!o->intrinsics.empty()) options.intrinsics = o->intrinsics;
+    for (const auto& v : o->views) options.intrinsics_views.emplace_back(v);
+    if (options.intrinsics && !options.intrinsics_views.empty())
+      throw UsageError("give either --intrinsics or --intrinsics-views, not both");
+
+    std::filesystem::path out = o->out;
+    std::optional<Trial> trial;
+    if (!o->trial.empty()) {
+      trial = LoadTrial(o->trial);
+      if (out.empty()) out = trial->dir / "calib.json";
+    }
+    if (out.empty()) out = "calib.json";
+    // Refuse before working: nothing is written on error, nothing replaced without --force.
+    CheckWritable(out, o->force);
+    if (!o->debug_image.empty()) CheckWritable(o->debug_image, o->force);
+
+    CalibrationResult result;
+    if (trial) {
+      if (!o->input.empty() || !o->points.empty())
+        throw UsageError("with --trial the image and points come from trial.json; edit it instead of giving IMAGE or --points");
+      result = CalibrateFromTrial(*trial, options);
+    } else {
+      CalibrationSources sources;
+      if (!o->input.empty()) sources.image = o->input;
+      if (!o->points.empty()) sources.points = o->points;
+      if (!o->image_size.empty()) {
+        const Eigen::Vector2d size = ParsePair(o->image_size, 'x', "--image-size");
+        if (!(size.x() >= 1 && size.y() >= 1 && size.x() == std::floor(size.x()) && size.y() == std::floor(size.y())))
+          throw UsageError("--image-size must be positive whole pixels WxH, e.g. 640x480");
+        sources.image_size = Eigen::Vector2i(static_cast<int>(size.x()), static_cast<int>(size.y()));
+      }
+      if (!sources.image && !sources.points) throw UsageError("give IMAGE (or CLIP), --trial TRIAL.json, or --points FILE --image-size WxH");
+      result = Calibrate(sources, options);
+    }
+    const Json json = result.ToJson();
+    std::string png;
+    if (!o->debug_image.empty()) {
+      std::vector<uchar> buffer;
+      cv::imencode(".png", DrawCalibrationDebugImage(result.image, result), buffer);
+      png.assign(buffer.begin(), buffer.end());
+    }
+    WriteFileAtomically(out, DumpJson(json), o->force);
+    if (!png.empty()) WriteFileAtomically(o->debug_image, png, o->force);
+    if (o->json) {
+      Json printed = json;
+      printed["out"] = out.string();
+      std::cout << DumpJson(printed);
+    } else {
+      std::cout << result.report.ToText() << "wrote " << out.string() << "\n";
+      if (!o->debug_image.empty()) std::cout << "wrote " << o->debug_image << "\n";
+    }
+  });
+}
+
+}  // namespace skjump::apps

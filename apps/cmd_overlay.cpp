@@ -1,0 +1,58 @@
+// skjump overlay: the annotated video of a trial alone (the analysis it needs is rerun).
+#include <cstdio>
+#include <iostream>
+
+#include "analysis/analyze_trial.h"
+#include "analysis/overlay_video.h"
+#include "apps/commands.h"
+#include "core/error.h"
+#include "core/output_files.h"
+
+namespace fs = std::filesystem;
+
+namespace skjump::apps {
+
+void AddOverlayCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("overlay", "Write the annotated video of a trial (stick figure, angles, CoG, force inset)");
+  struct Options {
+    std::string trial, out, crop;
+    int slow_motion = 1;
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("trial", o->trial, "trial.json")->required();
+  cmd->add_option("--out", o->out, "Output video (H.264 .mp4)")->required();
+  cmd->add_option("--slow-motion", o->slow_motion, "Played K times slower (every frame kept)")->capture_default_str();
+  cmd->add_option("--crop", o->crop, "Crop to WxH pixels around the athlete");
+  cmd->add_flag("--force", o->force, "Replace an existing output");
+  cmd->callback([o] {
+    if (o->slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
+    OverlayVideoOptions overlay;
+    overlay.slow_motion = o->slow_motion;
+    if (!o->crop.empty()) {
+      int w = 0, h = 0;
+      if (std::sscanf(o->crop.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) throw UsageError("--crop must be WxH, e.g. 320x240");
+      overlay.crop = cv::Size(w, h);
+    }
+    CheckWritable(o->out, o->force);
+    const Trial trial = LoadTrial(o->trial);
+    const TrialAnalysis analysis = AnalyzeTrial(trial, AnalyzeOptions{}, [](const std::string& stage, const std::string& message) {
+      std::cerr << "overlay: " << stage << ": " << message << "\n";
+    });
+    overlay.title = trial.athlete.name;
+    // Encode next to the output, then move it into place: no half-written video on failure.
+    const fs::path temporary = o->out + ".partial.mp4";
+    try {
+      const int frames = WriteOverlayVideo(*trial.video, trial.fps, analysis.pixels, analysis.kinematics,
+                                           analysis.calibration.calibration, analysis.force, overlay, temporary);
+      fs::rename(temporary, o->out);
+      std::printf("wrote %s (%d frames)\n", o->out.c_str(), frames);
+    } catch (...) {
+      std::error_code ec;
+      fs::remove(temporary, ec);
+      throw;
+    }
+  });
+}
+
+}  // namespace skjump::apps

@@ -1,0 +1,97 @@
+// skjump synth: a synthetic trial with known truth (the virtual hill, synth/README.md).
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "apps/commands.h"
+#include "core/error.h"
+#include "core/json_file.h"
+#include "synth/posture_presets.h"
+#include "synth/synthetic_trial.h"
+
+namespace skjump::apps {
+namespace {
+
+bool OnOff(const std::string& value, const std::string& option) {
+  if (value == "on") return true;
+  if (value == "off") return false;
+  throw UsageError(option + " must be on or off, not '" + value + "'");
+}
+
+}  // namespace
+
+void AddSynthCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("synth", "Generate a synthetic trial with known truth (video, calibration image, "
+                                          "force plate, truth files)");
+  struct Options {
+    std::string out;
+    bool force = false, json = false;
+    SynthOptions synth;
+    std::string blur = "on", barrier = "on", markers = "on";
+    double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
+  };
+  auto o = std::make_shared<Options>();
+  SynthOptions& s = o->synth;
+  cmd->add_option("--out", o->out, "Output folder (must not exist unless --force)")->required();
+  cmd->add_flag("--force", o->force, "Replace an existing output folder");
+  cmd->add_option("--seed", s.seed, "Random seed (noise, vibration, recorder start); same seed, same trial")
+      ->capture_default_str();
+  cmd->add_option("--posture", s.posture, "Take-off and flight posture: hip_large, hip_small or mh")
+      ->capture_default_str();
+  cmd->add_option("--fps", s.fps, "Video frame rate")->capture_default_str();
+  cmd->add_option("--width", s.width, "Image width in pixels")->capture_default_str();
+  cmd->add_option("--height", s.height, "Image height in pixels")->capture_default_str();
+  cmd->add_option("--k1", s.k1, "Radial lens distortion k1 (normalised coordinates)")->capture_default_str();
+  cmd->add_option("--noise", s.noise, "Video sensor noise sigma in grey levels")->capture_default_str();
+  cmd->add_option("--blur", o->blur, "Motion blur over a 1/1000 s exposure: on|off")->capture_default_str();
+  cmd->add_option("--barrier", o->barrier, "The 20 cm side barrier that hides the feet on the in-run: on|off")
+      ->capture_default_str();
+  cmd->add_option("--markers", o->markers, "High-contrast joint markers at the seven landmarks: on|off")
+      ->capture_default_str();
+  cmd->add_option("--plane-offset", s.plane_offset,
+                  "Metres the athlete's landmarks are nearer the camera than the calibration frame")
+      ->capture_default_str();
+  cmd->add_option("--force-rate", s.force_rate, "Force and photocell sampling rate in Hz (e.g. 1000, 2000)")
+      ->capture_default_str();
+  cmd->add_option("--force-noise", s.force_noise, "Load-cell noise sigma in N")->capture_default_str();
+  cmd->add_option("--trigger-latency", s.trigger_latency, "Video frame 0 = trigger photocell time + this (s)")
+      ->capture_default_str();
+  cmd->add_option("--trigger-photocell", o->trigger_photocell, "Photocell (m before the edge) that triggers the camera "
+                                                               "(default: the hill's, 12 m)");
+  cmd->add_option("--athlete-height", s.athlete_height, "Athlete height in m")->capture_default_str();
+  cmd->add_option("--body-mass", s.body_mass, "Body mass in kg without equipment")->capture_default_str();
+  cmd->add_option("--equipment", s.equipment, "Equipment file (default data/equipment/thesis_table6.json)");
+  cmd->add_option("--speed", o->speed, "CoG speed along the track at the edge, m/s (default from --posture)");
+  cmd->add_option("--vmax", o->vmax, "Maximum CoG velocity normal to the in-run, m/s (default from --posture)");
+  cmd->add_option("--f2-f1", o->f2_f1, "Force style Fmax2/Fmax1, 1.0-1.6 (default from --posture)");
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->callback([o, cmd] {
+    SynthOptions options = o->synth;
+    options.blur = OnOff(o->blur, "--blur");
+    options.barrier = OnOff(o->barrier, "--barrier");
+    options.markers = OnOff(o->markers, "--markers");
+    if (cmd->count("--speed")) options.speed = o->speed;
+    if (cmd->count("--vmax")) options.vmax = o->vmax;
+    if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;
+    if (cmd->count("--trigger-photocell")) options.trigger_photocell = o->trigger_photocell;
+    const SynthReport report = WriteSyntheticTrial(options, o->out, o->force, [](const std::string& message) {
+      std::cerr << "synth: " << message << "\n";
+    });
+    if (o->json) {
+      std::cout << DumpJson({{"out", report.out.string()},
+                             {"trial", (report.out / "trial.json").string()},
+                             {"frames", report.frames},
+                             {"codec", report.codec},
+                             {"seconds", report.seconds},
+                             {"render_seconds", report.render_seconds}});
+      return;
+    }
+    std::printf("synthetic trial in %s (%d frames, %s) in %.1f s (video %.1f s)\n", report.out.string().c_str(),
+                report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
+    std::printf("  trial.json, video.mp4, calib.png, force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
+                "truth/camera.json\n");
+  });
+}
+
+}  // namespace skjump::apps

@@ -1,0 +1,176 @@
+// skjump track: the seven landmarks through a clip, from seed points on one frame (SPEC 3, 11).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "apps/commands.h"
+#include "calib/plane_calibration.h"
+#include "core/error.h"
+#include "core/json_file.h"
+#include "core/landmarks.h"
+#include "core/output_files.h"
+#include "vision/landmark_file.h"
+#include "vision/landmark_tracker.h"
+#include "vision/marker_detector.h"
+#include "vision/video_reader.h"
+
+namespace skjump::apps {
+namespace {
+
+struct TrackOptions {
+  std::string video, seeds, out, calib, direction = "both", markers = "auto";
+  double fps = 0;
+  int seed_frame = -1, first = 0, last = -1;
+  bool auto_seed = false, allow_truncated = false, json = false, force = false, quiet = false;
+  double length_tolerance = 0.12;
+};
+
+Json VideoJson(VideoReader& reader) {
+  Json issues = Json::array();
+  for (const auto& issue : reader.issues()) issues.push_back({{"frame", issue.frame}, {"kind", issue.kind}, {"detail", issue.detail}});
+  const auto& info = reader.info();
+  return {{"file", info.path.string()}, {"width", info.width}, {"height", info.height}, {"fps", info.fps},
+          {"container_fps", info.container_fps}, {"container_frames", info.container_frames},
+          {"frames", reader.FramesKnown()}, {"codec", info.codec}, {"truncated", reader.truncated()}, {"issues", issues}};
+}
+
+void Run(const TrackOptions& o) {
+  if (o.seeds.empty() && !o.auto_seed) throw UsageError("give the seed points with --seeds FILE, or use --auto-seed");
+  if (o.length_tolerance <= 0 || o.length_tolerance > 1) throw UsageError("--length-tolerance must be in (0, 1]");
+  CheckWritable(o.out, o.force);  // fail before the long work, and write nothing on error
+  std::optional<PlaneCalibration> calibration;
+  if (!o.calib.empty()) calibration = PlaneCalibration::Load(o.calib);
+
+  VideoReader reader(o.video, o.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  if (!o.quiet) std::cerr << "track: decoding " << o.video << " ...\n";
+  const int frames = reader.CountFrames();
+  if (reader.truncated() && !o.allow_truncated)
+    throw InputError(o.video, "", "the video is truncated: " + std::to_string(frames) + " readable frames, its container states " +
+                                      std::to_string(reader.info().container_frames),
+                     "pass --allow-truncated to track the readable frames");
+  for (const auto& issue : reader.issues())
+    if (!o.quiet) std::cerr << "track: warning: " << o.video << ": " << issue.detail << "\n";
+  if (calibration) calibration->CheckImageSize(reader.info().width, reader.info().height, o.video);
+
+  std::vector<std::string> names;
+  std::vector<Eigen::Vector2d> seeds;
+  int seed_frame = o.seed_frame;
+  if (o.auto_seed) {
+    if (seed_frame < 0) seed_frame = 0;
+    if (seed_frame >= frames)
+      throw UsageError("--seed-frame " + std::to_string(seed_frame) + " is beyond the video's " + std::to_string(frames) + " frames");
+    const double scale = reader.info().width / 640.0;
+    const auto blobs = FindMarkers(reader.Frame(seed_frame), 1.0 * scale, 12 * scale, 50, 40);
+    const auto assigned = AssignMarkers(blobs);
+    if (!assigned)
+      throw InputError(o.video, "frame " + std::to_string(seed_frame),
+                       "could not find the seven joint markers (" + std::to_string(blobs.size()) + " marker-like blobs)",
+                       "choose a frame where all markers are visible with --seed-frame, or give --seeds");
+    names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
+    seeds = *assigned;
+  } else {
+    const LandmarkSeries seed_file = ReadLandmarkCsv(o.seeds, LandmarkUnit::kPixels);
+    int row = -1;
+    for (size_t r = 0; r < seed_file.rows(); ++r) {
+      if (seed_frame >= 0 && seed_file.frames[r] != seed_frame) continue;
+      bool any = false;
+      for (size_t i = 0; i < seed_file.names.size(); ++i) any = any || seed_file.points[i][r].allFinite();
+      if (any) {
+        row = static_cast<int>(r);
+        break;
+      }
+    }
+    if (row < 0)
+      throw InputError(o.seeds, seed_frame >= 0 ? "frame " + std::to_string(seed_frame) : "", "no seed point in the file",
+                       "give at least one landmark's u,v on the seed frame");
+    seed_frame = seed_file.frames[row];
+    if (seed_frame < 0 || seed_frame >= frames)
+      throw InputError(o.seeds, "frame " + std::to_string(seed_frame),
+                       "the seed frame is not in the video (" + std::to_string(frames) + " frames)");
+    names = seed_file.names;
+    for (size_t i = 0; i < names.size(); ++i) {
+      const Eigen::Vector2d p = seed_file.points[i][row];
+      if (p.allFinite() && (p.x() < -0.5 || p.y() < -0.5 || p.x() > reader.info().width - 0.5 || p.y() > reader.info().height - 0.5))
+        throw InputError(o.seeds, "frame " + std::to_string(seed_frame) + ", landmark '" + names[i] + "'",
+                         "seed (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") is outside the " +
+                             std::to_string(reader.info().width) + "x" + std::to_string(reader.info().height) + " image",
+                         "seeds are pixels (u right, v down) of the video's frames");
+      seeds.push_back(p);
+    }
+  }
+  TrackerOptions tracker;
+  tracker.direction = o.direction == "forward" ? TrackDirection::kForward
+                      : o.direction == "backward" ? TrackDirection::kBackward : TrackDirection::kBoth;
+  tracker.markers = o.markers == "on" ? MarkerMode::kOn : o.markers == "off" ? MarkerMode::kOff : MarkerMode::kAuto;
+  tracker.first_frame = o.first;
+  tracker.last_frame = o.last;
+  tracker.length_tolerance = o.length_tolerance;
+  if (o.first < 0 || o.first >= frames) throw UsageError("--first must be a frame of the video (0.." + std::to_string(frames - 1) + ")");
+  const int last = o.last < 0 ? frames - 1 : std::min(o.last, frames - 1);
+  if (seed_frame < o.first || seed_frame > last)
+    throw UsageError("the seed frame " + std::to_string(seed_frame) + " is outside --first/--last");
+  int reported = -1;
+  const auto progress = [&](int done, int total) {
+    const int percent = total ? 100 * done / total : 100;
+    if (!o.quiet && percent / 10 != reported) {
+      reported = percent / 10;
+      std::cerr << "track: " << percent << " % (" << done << "/" << total << " frames)\n";
+    }
+  };
+  const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+  const TrackResult result = TrackLandmarks(source, frames, seed_frame, names, seeds, tracker, progress);
+  WriteFileAtomically(o.out, LandmarkFileText(result.series, calibration ? &*calibration : nullptr), o.force);
+
+  for (const auto& warning : result.warnings)
+    if (!o.quiet) std::cerr << "track: warning: " << warning << "\n";
+  if (o.json) {
+    Json points = Json::array();
+    for (const auto& p : result.points)
+      points.push_back({{"name", p.name}, {"seed", {p.seed.x(), p.seed.y()}}, {"used", {p.used.x(), p.used.y()}},
+                        {"on_marker", p.on_marker}, {"seed_quality", p.seed_quality}, {"seed_problem", p.seed_problem},
+                        {"frames_tracked", p.frames_tracked}, {"frames_flagged", p.frames_flagged},
+                        {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}});
+    Json out = {{"video", VideoJson(reader)}, {"seed_frame", seed_frame}, {"marked", result.marked},
+                {"rows", result.series.rows()}, {"flag_threshold", kFlaggedQuality}, {"points", points},
+                {"warnings", result.warnings}, {"out", o.out}, {"units", calibration ? "px+m" : "px"}};
+    std::cout << DumpJson(out);
+    return;
+  }
+  std::printf("tracked %zu frames of %s (seed frame %d, %s markers)\n", result.series.rows(), o.video.c_str(), seed_frame,
+              result.marked ? "with" : "without");
+  std::printf("%-9s %8s %8s %8s %8s  %s\n", "landmark", "tracked", "flagged", "lost", "mean_q", "seed");
+  for (const auto& p : result.points)
+    std::printf("%-9s %8d %8d %8d %8.3f  %s\n", p.name.c_str(), p.frames_tracked, p.frames_flagged, p.frames_lost,
+                p.mean_quality, p.seed_problem.empty() ? "ok" : p.seed_problem.c_str());
+  std::printf("written %s\n", o.out.c_str());
+}
+
+}  // namespace
+
+void AddTrackCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("track", "Track the seven landmarks through a video from seed points on one frame");
+  auto o = std::make_shared<TrackOptions>();
+  cmd->add_option("video", o->video, "Video file (e.g. video.mp4)")->required();
+  cmd->add_option("--seeds", o->seeds, "Landmark file (frame,<name>_u,<name>_v) with the seed points on one frame");
+  cmd->add_option("--out", o->out, "Output landmark file (frame,<name>_u,_v,_q[,_x,_y])")->required();
+  cmd->add_option("--direction", o->direction, "Track forward, backward or both ways from the seed frame")
+      ->check(CLI::IsMember({"forward", "backward", "both"}))->capture_default_str();
+  cmd->add_option("--fps", o->fps, "Frame rate of the camera, overriding the container's")->check(CLI::PositiveNumber);
+  cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
+  cmd->add_option("--seed-frame", o->seed_frame, "Use the seeds of this frame (default: the first row with seeds)");
+  cmd->add_flag("--auto-seed", o->auto_seed, "Find the seven joint markers on the seed frame (default 0) automatically");
+  cmd->add_option("--markers", o->markers, "Joint markers in the video: auto (detect), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
+  cmd->add_option("--first", o->first, "First frame to track")->capture_default_str();
+  cmd->add_option("--last", o->last, "Last frame to track (-1 = the video's last)")->capture_default_str();
+  cmd->add_option("--length-tolerance", o->length_tolerance,
+                  "Relative change of a segment's pixel length still accepted as plausible")->capture_default_str();
+  cmd->add_flag("--allow-truncated", o->allow_truncated, "Track the readable frames of a truncated video (with a warning)");
+  cmd->add_flag("--json", o->json, "Print the summary as JSON");
+  cmd->add_flag("--force", o->force, "Replace an existing output file");
+  cmd->add_flag("--quiet", o->quiet, "No progress or warnings on stderr");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace skjump::apps

@@ -1,0 +1,213 @@
+// Vision throughput and accuracy, baselines in the same run:
+//  - Decode/<w>:        decoding the clip alone (VideoReader, every frame);
+//  - DecodeTrack/<w>:   the same decoding plus tracking the seven landmarks (what skjump track does);
+//  - Track/<w>, Csrt/<w>, Kcf/<w>: tracking only, on the same frames already decoded, by our
+//    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed).
+// Counters: ms_per_frame, and rms_px / max_px of the tracked points against the scene's truth.
+// The clip: vision/test_scene.h (moving articulated figure with joint markers, noise 2 grey
+// levels), encoded as MPEG-4/H.264 by OpenCV, 240 fps, 5 px/frame at 640 px width.
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/tracking.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/landmarks.h"
+#include "vision/landmark_tracker.h"
+#include "vision/test_scene.h"
+#include "vision/video_reader.h"
+
+namespace fs = std::filesystem;
+using namespace skjump;
+
+namespace {
+
+constexpr int kFrames = 120;
+
+testing::SceneOptions SceneFor(int width) {
+  testing::SceneOptions o;
+  o.width = width;
+  o.height = width == 640 ? 480 : 1024;
+  o.supersample = width == 640 ? 4 : 2;
+  return o;
+}
+
+// The clip of a size, written once per process into a temporary folder.
+const fs::path& ClipPath(int width) {
+  static std::map<int, fs::path> paths;
+  auto it = paths.find(width);
+  if (it != paths.end()) return it->second;
+  const fs::path dir = fs::temp_directory_path() / ("skjump_bench_vision_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path path = dir / ("clip_" + std::to_string(width) + ".mp4");
+  const auto o = SceneFor(width);
+  cv::VideoWriter writer;
+  for (const char* codec : {"avc1", "mp4v"}) {
+    if (writer.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]), 240,
+                    cv::Size(o.width, o.height)))
+      break;
+  }
+  if (!writer.isOpened()) throw std::runtime_error("no video encoder");
+  for (int n = 0; n < kFrames; ++n) writer.write(testing::SceneFrame(o, n));
+  writer.release();
+  return paths[width] = path;
+}
+
+const std::vector<cv::Mat>& DecodedFrames(int width) {
+  static std::map<int, std::vector<cv::Mat>> frames;
+  auto& f = frames[width];
+  if (f.empty()) {
+    cv::VideoCapture capture(ClipPath(width).string(), cv::CAP_FFMPEG);
+    cv::Mat frame;
+    while (capture.read(frame)) f.push_back(frame.clone());
+  }
+  return f;
+}
+
+std::vector<std::string> Names() { return {kLandmarkNames.begin(), kLandmarkNames.end()}; }
+
+std::vector<Eigen::Vector2d> Seeds(int width) {
+  const auto pose = testing::ScenePose(SceneFor(width), 0);
+  return {pose.begin(), pose.end()};
+}
+
+void ErrorCounters(benchmark::State& state, int width, const std::vector<std::vector<Eigen::Vector2d>>& tracks) {
+  double sum = 0, max = 0;
+  int n = 0, missing = 0;
+  for (size_t f = 0; f < tracks.size(); ++f) {
+    const auto truth = testing::ScenePose(SceneFor(width), static_cast<int>(f));
+    for (int i = 0; i < 7; ++i) {
+      if (!tracks[f][i].allFinite()) {
+        ++missing;
+        continue;
+      }
+      const double d = (tracks[f][i] - truth[i]).norm();
+      sum += d * d;
+      max = std::max(max, d);
+      ++n;
+    }
+  }
+  state.counters["rms_px"] = n ? std::sqrt(sum / n) : NAN;
+  state.counters["max_px"] = max;
+  state.counters["missing"] = missing;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> Tracks(const TrackResult& result) {
+  std::vector<std::vector<Eigen::Vector2d>> tracks(result.series.rows(), std::vector<Eigen::Vector2d>(7));
+  for (size_t r = 0; r < result.series.rows(); ++r)
+    for (int i = 0; i < 7; ++i)
+      tracks[r][i] = result.series.quality[i][r] >= kFlaggedQuality ? result.series.points[i][r]
+                                                                       : Eigen::Vector2d(NAN, NAN);
+  return tracks;
+}
+
+void PerFrame(benchmark::State& state, int frames) {
+  state.SetItemsProcessed(state.iterations() * frames);
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(double(frames) / 1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void Decode(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const fs::path& path = ClipPath(width);
+  int frames = 0;
+  for (auto _ : state) {
+    VideoReader reader(path, 0, VideoReader::Pixels::kColor, size_t(4) << 30);
+    frames = reader.CountFrames();
+    benchmark::DoNotOptimize(frames);
+  }
+  PerFrame(state, frames);
+}
+
+void DecodeTrack(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const fs::path& path = ClipPath(width);
+  TrackResult result;
+  int frames = 0;
+  for (auto _ : state) {
+    VideoReader reader(path, 0, VideoReader::Pixels::kColor, size_t(4) << 30);
+    frames = reader.CountFrames();
+    const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+    TrackerOptions options;
+    options.direction = TrackDirection::kForward;
+    result = TrackLandmarks(source, frames, 0, Names(), Seeds(width), options);
+  }
+  PerFrame(state, frames);
+  ErrorCounters(state, width, Tracks(result));
+}
+
+void Track(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const auto& frames = DecodedFrames(width);
+  TrackResult result;
+  for (auto _ : state) {
+    const FrameSource source = [&frames](int n) -> const cv::Mat& { return frames[n]; };
+    TrackerOptions options;
+    options.direction = TrackDirection::kForward;
+    result = TrackLandmarks(source, static_cast<int>(frames.size()), 0, Names(), Seeds(width), options);
+  }
+  PerFrame(state, static_cast<int>(frames.size()));
+  ErrorCounters(state, width, Tracks(result));
+}
+
+template <typename MakeTracker>
+void PeerTracker(benchmark::State& state, MakeTracker make) {
+  const int width = static_cast<int>(state.range(0));
+  const auto& frames = DecodedFrames(width);
+  const auto seeds = Seeds(width);
+  const int box = static_cast<int>(std::lround(24 * width / 640.0)) | 1;
+  std::vector<std::vector<Eigen::Vector2d>> tracks;
+  for (auto _ : state) {
+    tracks.assign(frames.size(), std::vector<Eigen::Vector2d>(7, Eigen::Vector2d(NAN, NAN)));
+    std::vector<cv::Ptr<cv::Tracker>> trackers;
+    std::vector<Eigen::Vector2d> offset;
+    for (int i = 0; i < 7; ++i) {
+      const cv::Rect rect(static_cast<int>(std::lround(seeds[i].x())) - box / 2,
+                          static_cast<int>(std::lround(seeds[i].y())) - box / 2, box, box);
+      auto tracker = make();
+      tracker->init(frames[0], rect);
+      trackers.push_back(tracker);
+      offset.push_back(seeds[i] - Eigen::Vector2d(rect.x + (rect.width - 1) / 2.0, rect.y + (rect.height - 1) / 2.0));
+      tracks[0][i] = seeds[i];
+    }
+    for (size_t f = 1; f < frames.size(); ++f)
+      for (int i = 0; i < 7; ++i) {
+        cv::Rect rect;
+        if (trackers[i]->update(frames[f], rect))
+          tracks[f][i] = Eigen::Vector2d(rect.x + (rect.width - 1) / 2.0, rect.y + (rect.height - 1) / 2.0) + offset[i];
+      }
+  }
+  PerFrame(state, static_cast<int>(frames.size()));
+  ErrorCounters(state, width, tracks);
+}
+
+void Csrt(benchmark::State& state) {
+  PeerTracker(state, [] { return cv::TrackerCSRT::create(); });
+}
+void Kcf(benchmark::State& state) {
+  PeerTracker(state, [] { return cv::TrackerKCF::create(); });
+}
+
+}  // namespace
+
+BENCHMARK(Decode)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(DecodeTrack)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::error_code ec;
+  fs::remove_all(fs::temp_directory_path() / ("skjump_bench_vision_" + std::to_string(::getpid())), ec);
+  return 0;
+}

@@ -1,0 +1,104 @@
+#pragma once
+// Calibration of the athlete's plane (SPEC section 4), as `skjump calibrate` and the analyze
+// pipeline run it:
+//   1. control points: the frame's AprilTag corners found in a still image or a clip (frames
+//      averaged), and/or a points file (clicked corners, photocell posts, the edge);
+//   2. the world frame: frame-system points are placed by the take-off edge's pixel (origin) and
+//      the frame's tilt (rotation, 0 = bottom edge horizontal); world-system points place it
+//      themselves;
+//   3. a normalised-DLT homography refined with Ceres together with optional radial distortion;
+//   4. optionally the camera's pose from known (or estimated) intrinsics, so the athlete's
+//      plane at plane_offset nearer the camera is mapped exactly;
+//   5. the report (calibration_report.h).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "calib/calibration_report.h"
+#include "calib/control_points.h"
+#include "calib/plane_calibration.h"
+#include "calib/plane_fit.h"
+#include "calib/tag_detection.h"
+#include "core/json_file.h"
+#include "core/trial.h"
+
+namespace skjump {
+
+// Options; the optional ones override what a trial says (CalibrateFromTrial), else defaults.
+struct CalibrateOptions {
+  std::optional<Eigen::Vector2d> origin_px;  // pixel of the take-off edge (world origin)
+  std::optional<double> rotation_deg;        // frame tilt, counter-clockwise; default 0
+  std::optional<double> tag_size;            // m, black-border edge of a tag; default 0.5
+  std::optional<double> frame_size;          // m, tag centre to tag centre; default 2.0
+  std::optional<double> plane_offset;        // m, athlete's plane nearer the camera; default 0
+  std::optional<std::filesystem::path> intrinsics;      // OpenCV calibrateCamera output
+  std::vector<std::filesystem::path> intrinsics_views;  // images of the frame in several poses
+  std::optional<DistortionModel> distortion;  // default none (a trial may say "distortion")
+  CentreMode centre = CentreMode::kAuto;
+  // Perpendicular camera distance (m) assumed for the scale-error estimate when neither
+  // intrinsics nor an oblique view measure it; default 10 m (the study's set-up, SPEC 1).
+  std::optional<double> camera_distance;
+  double scale_error_offset = 0.5;  // m, "0.5 m in front of the plane" of the study
+  double robust_px = 1.0;
+  int max_clip_frames = 120;        // frames of a clip examined (evenly spaced)
+  TagDetectorOptions detector;
+};
+
+// The inputs of one calibration.
+struct CalibrationSources {
+  std::optional<std::filesystem::path> image;   // still image or clip of the frame
+  std::optional<std::filesystem::path> points;  // points file (control_points.h)
+  std::optional<Eigen::Vector2i> image_size;    // needed without an image
+  // The trial video's size and name, when known: an image of another size is refused.
+  std::optional<Eigen::Vector2i> video_size;
+  std::string video_name;
+};
+
+struct CalibrationResult {
+  PlaneCalibration calibration;
+  CalibrationReport report;
+  std::vector<TagDetection> tags;       // frame tags used (averaged over the clip)
+  std::vector<ControlPoint> points;     // every control point, positions in the world frame
+  std::optional<Eigen::Vector2d> origin_px;
+  cv::Mat image;                        // the (first used) calibration frame, empty without image
+  // calib.json: PlaneCalibration::ToJson() plus "report".
+  Json ToJson() const;
+};
+
+// The frames of a still image or a clip, as 8-bit grey images with their frame numbers
+// (at most `max_frames`, evenly spaced). Throws InputError when the file is neither.
+std::vector<std::pair<int, cv::Mat>> ReadCalibrationFrames(const std::filesystem::path& path, int max_frames);
+
+// The core: control points (frame and/or world system) of an image of `width` x `height` ->
+// calibration and report. `source` names the input in error messages. `intrinsics` (pose left
+// at identity) enables the camera path; `intrinsics_source` says where they came from.
+CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& points, int width, int height,
+                                             const CalibrateOptions& options, const std::string& source,
+                                             const std::optional<CameraModel>& intrinsics = std::nullopt,
+                                             const std::string& intrinsics_source = "");
+
+// Tags (and extra points) -> calibration. With distortion fitted, lens distortion bends the tags'
+// edges, so the corners (intersections of lines fitted to straight edges) are recomputed with
+// the edge points straightened by the fitted distortion, and the fit repeated until the corners
+// settle. Returns the tags with their final corners in `result.tags`.
+CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& tags, const std::vector<ControlPoint>& extra_points,
+                                    int width, int height, const CalibrateOptions& options, const std::string& source,
+                                    const std::optional<CameraModel>& intrinsics = std::nullopt,
+                                    const std::string& intrinsics_source = "");
+
+// Files in, calibration out: detects the tags, reads the points file, loads intrinsics.
+CalibrationResult Calibrate(const CalibrationSources& sources, const CalibrateOptions& options);
+
+// Everything from the trial (calibration.image, .points, .origin_px, .rotation_deg, .tag_size,
+// .frame_size, .plane_offset, .intrinsics, and "distortion" if present), `options` overriding.
+// The calibration image must have the trial video's size.
+CalibrationResult CalibrateFromTrial(const Trial& trial, const CalibrateOptions& options);
+
+// Frame size of a video file (for the size check), std::nullopt if it cannot be opened.
+std::optional<Eigen::Vector2i> VideoFrameSize(const std::filesystem::path& path);
+
+}  // namespace skjump

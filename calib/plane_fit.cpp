@@ -1,0 +1,273 @@
+#include "calib/plane_fit.h"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <ceres/ceres.h>
+
+#include "core/error.h"
+
+namespace skjump {
+namespace {
+
+// Similarity that moves the points' centroid to 0 and their mean distance to sqrt(2).
+Eigen::Matrix3d Normaliser(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  double distance = 0;
+  for (const auto& p : points) distance += (p - mean).norm();
+  distance /= static_cast<double>(points.size());
+  const double s = distance > 0 ? std::sqrt(2.0) / distance : 1.0;
+  Eigen::Matrix3d t;
+  t << s, 0, -s * mean.x(), 0, s, -s * mean.y(), 0, 0, 1;
+  return t;
+}
+
+Eigen::Vector2d Apply(const Eigen::Matrix3d& h, const Eigen::Vector2d& p) {
+  const Eigen::Vector3d q = h * Eigen::Vector3d(p.x(), p.y(), 1.0);
+  return q.head<2>() / q.z();
+}
+
+// Smallest singular value ratio of the centred points: 0 for collinear points.
+double Spread(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  const double big = solver.eigenvalues()(1);
+  return big > 0 ? std::sqrt(std::max(0.0, solver.eigenvalues()(0)) / big) : 0;
+}
+
+// Pixel residual of one control point; parameters in normalised coordinates so that Ceres works
+// on numbers of order one.
+struct PointResidual {
+  Eigen::Vector2d plane_n;     // normalised plane point
+  Eigen::Vector2d observed;    // px
+  Eigen::Matrix3d pixel_denormaliser;
+  double scale;
+
+  template <typename T>
+  bool operator()(const T* h, const T* k, const T* c, T* residual) const {
+    const T x = T(plane_n.x()), y = T(plane_n.y());
+    const T qx = h[0] * x + h[1] * y + h[2];
+    const T qy = h[3] * x + h[4] * y + h[5];
+    const T qz = h[6] * x + h[7] * y + T(1.0);
+    const T nx = qx / qz, ny = qy / qz;
+    const Eigen::Matrix3d& d = pixel_denormaliser;
+    const T px = d(0, 0) * nx + d(0, 1) * ny + d(0, 2);
+    const T py = d(1, 0) * nx + d(1, 1) * ny + d(1, 2);
+    const T dx = px - c[0], dy = py - c[1];
+    const T r2 = (dx * dx + dy * dy) / (scale * scale);
+    const T f = T(1.0) + k[0] * r2 + k[1] * r2 * r2;
+    residual[0] = c[0] + dx * f - T(observed.x());
+    residual[1] = c[1] + dy * f - T(observed.y());
+    return true;
+  }
+};
+
+struct FitState {
+  Eigen::Matrix3d tw, tp_inv;  // plane normaliser, pixel denormaliser
+  double h[8];
+  double k[2];
+  double c[2];
+  double scale;
+};
+
+Eigen::Matrix3d HomographyFromState(const FitState& s) {
+  Eigen::Matrix3d hn;
+  hn << s.h[0], s.h[1], s.h[2], s.h[3], s.h[4], s.h[5], s.h[6], s.h[7], 1.0;
+  Eigen::Matrix3d h = s.tp_inv * hn * s.tw;
+  return h / h(2, 2);
+}
+
+}  // namespace
+
+const char* DistortionModelName(DistortionModel model) {
+  switch (model) {
+    case DistortionModel::kNone: return "none";
+    case DistortionModel::kK1: return "k1";
+    case DistortionModel::kK1K2: return "k1k2";
+  }
+  return "none";
+}
+
+DistortionModel ParseDistortionModel(const std::string& text) {
+  if (text == "none") return DistortionModel::kNone;
+  if (text == "k1") return DistortionModel::kK1;
+  if (text == "k1k2") return DistortionModel::kK1K2;
+  throw UsageError("--distortion must be none, k1 or k1k2, not '" + text + "'");
+}
+
+Eigen::Matrix3d NormalisedDlt(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                              const std::string& source) {
+  const size_t n = plane.size();
+  if (n < 4)
+    throw InputError(source, "", "has " + std::to_string(n) + " control point" + (n == 1 ? "" : "s") +
+                                     ", a plane calibration needs at least 4",
+                     "give the four frame corners (or more points) with known coordinates");
+  if (Spread(plane) < 1e-3)
+    throw InputError(source, "", "the control points' plane coordinates are collinear",
+                     "use points spread over the plane, e.g. the four frame corners");
+  if (Spread(pixels) < 1e-3)
+    throw InputError(source, "", "the control points' pixels are collinear", "check the clicked positions");
+  const Eigen::Matrix3d tw = Normaliser(plane), tp = Normaliser(pixels);
+  Eigen::MatrixXd a(2 * n, 9);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d w = Apply(tw, plane[i]), p = Apply(tp, pixels[i]);
+    a.row(2 * i) << -w.x(), -w.y(), -1, 0, 0, 0, p.x() * w.x(), p.x() * w.y(), p.x();
+    a.row(2 * i + 1) << 0, 0, 0, -w.x(), -w.y(), -1, p.y() * w.x(), p.y() * w.y(), p.y();
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  // With exactly 4 points the null space is one-dimensional unless three of them are collinear.
+  if (sv.size() >= 8 && sv(7) < 1e-9 * sv(0))
+    throw InputError(source, "", "the control points are degenerate (three or more of four on one line)",
+                     "add points off that line");
+  const Eigen::VectorXd v = svd.matrixV().col(8);
+  Eigen::Matrix3d hn;
+  hn << v(0), v(1), v(2), v(3), v(4), v(5), v(6), v(7), v(8);
+  Eigen::Matrix3d h = tp.inverse() * hn * tw;
+  if (std::abs(h(2, 2)) < 1e-12)
+    throw InputError(source, "", "the control points map the plane's origin to infinity", "check the points");
+  return h / h(2, 2);
+}
+
+PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                         const PlaneFitOptions& options, const std::string& source) {
+  const Eigen::Matrix3d h0 = NormalisedDlt(plane, pixels, source);
+  const size_t n = plane.size();
+  const int n_distortion = options.distortion == DistortionModel::kNone ? 0 : options.distortion == DistortionModel::kK1 ? 1 : 2;
+  // Is the distortion centre identifiable? Only with many points over most of the image.
+  double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
+  for (const auto& p : pixels) {
+    umin = std::min(umin, p.x()), umax = std::max(umax, p.x());
+    vmin = std::min(vmin, p.y()), vmax = std::max(vmax, p.y());
+  }
+  const bool spread = options.width > 0 && (umax - umin) >= 0.6 * options.width && (vmax - vmin) >= 0.6 * options.height;
+  const bool free_centre = n_distortion > 0 && (options.centre == CentreMode::kFree ||
+                                                (options.centre == CentreMode::kAuto && n >= 30 && spread));
+  const int n_params = 8 + n_distortion + (free_centre ? 2 : 0);
+  if (static_cast<int>(2 * n) < n_params + 2)
+    throw InputError(source, "", "has " + std::to_string(n) + " control points, too few to fit distortion '" +
+                                     DistortionModelName(options.distortion) + "' as well",
+                     "use --distortion none or add control points");
+
+  FitState s;
+  s.tw = Normaliser(plane);
+  const Eigen::Matrix3d tp = Normaliser(pixels);
+  s.tp_inv = tp.inverse();
+  Eigen::Matrix3d hn = tp * h0 * s.tw.inverse();
+  hn /= hn(2, 2);
+  for (int i = 0; i < 8; ++i) s.h[i] = hn(i / 3, i % 3);
+  s.k[0] = s.k[1] = 0;
+  s.c[0] = options.width > 0 ? (options.width - 1) / 2.0 : 0;
+  s.c[1] = options.height > 0 ? (options.height - 1) / 2.0 : 0;
+  s.scale = options.width > 0 ? options.width : 1;
+
+  ceres::Problem problem;
+  for (size_t i = 0; i < n; ++i) {
+    auto* functor = new PointResidual{Apply(s.tw, plane[i]), pixels[i], s.tp_inv, s.scale};
+    auto* cost = new ceres::AutoDiffCostFunction<PointResidual, 2, 8, 2, 2>(functor);
+    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.robust_px), s.h, s.k, s.c);
+  }
+  if (n_distortion == 0) problem.SetParameterBlockConstant(s.k);
+  if (n_distortion == 1) problem.SetManifold(s.k, new ceres::SubsetManifold(2, {1}));
+  if (!free_centre) problem.SetParameterBlockConstant(s.c);
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = 200;
+  solver_options.function_tolerance = 1e-14;
+  solver_options.parameter_tolerance = 1e-14;
+  solver_options.gradient_tolerance = 1e-16;
+  solver_options.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+
+  PlaneFit fit;
+  fit.world_to_pixel = HomographyFromState(s);
+  fit.distortion.k1 = s.k[0];
+  fit.distortion.k2 = s.k[1];
+  fit.distortion.centre = {s.c[0], s.c[1]};
+  fit.distortion.scale = s.scale;
+  fit.centre_fitted = free_centre;
+  fit.iterations = static_cast<int>(summary.iterations.size());
+  fit.converged = summary.termination_type == ceres::CONVERGENCE;
+
+  // Residual variance from the plain squared residuals (the robust loss only guards the fit).
+  double sum2 = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d p = fit.distortion.Distort(Apply(fit.world_to_pixel, plane[i]));
+    sum2 += (p - pixels[i]).squaredNorm();
+  }
+  const int dof = static_cast<int>(2 * n) - n_params;
+  fit.sigma_px = dof > 0 ? std::sqrt(sum2 / dof) : 0;
+
+  // Parameter covariance (in the layout h0..h7, k1, k2, cx, cy of the fitted ones).
+  fit.fitted.clear();
+  for (int i = 0; i < 8; ++i) fit.fitted.push_back(i);
+  for (int i = 0; i < n_distortion; ++i) fit.fitted.push_back(8 + i);
+  if (free_centre) fit.fitted.push_back(10), fit.fitted.push_back(11);
+  if (dof > 0) {
+    ceres::Covariance::Options covariance_options;
+    covariance_options.algorithm_type = ceres::DENSE_SVD;
+    covariance_options.null_space_rank = -1;
+    ceres::Covariance covariance(covariance_options);
+    std::vector<const double*> blocks = {s.h};
+    if (n_distortion > 0) blocks.push_back(s.k);
+    if (free_centre) blocks.push_back(s.c);
+    if (covariance.Compute(blocks, &problem)) {
+      // GetCovarianceMatrixInTangentSpace gives the fitted (tangent) parameters only.
+      const int size = static_cast<int>(fit.fitted.size());
+      std::vector<double> values(size * size);
+      if (covariance.GetCovarianceMatrixInTangentSpace(blocks, values.data())) {
+        fit.covariance = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), size, size);
+        fit.covariance *= fit.sigma_px * fit.sigma_px;
+      }
+    }
+  }
+  // Keep what the perturbation helper needs to rebuild the normalised parameters.
+  fit.normalised_plane = s.tw;
+  fit.pixel_denormaliser = s.tp_inv;
+  for (int i = 0; i < 8; ++i) fit.normalised_h[i] = s.h[i];
+  return fit;
+}
+
+Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delta, const Eigen::Vector2d& pixel) {
+  double p[12];
+  for (int i = 0; i < 8; ++i) p[i] = fit.normalised_h[i];
+  p[8] = fit.distortion.k1;
+  p[9] = fit.distortion.k2;
+  p[10] = fit.distortion.centre.x();
+  p[11] = fit.distortion.centre.y();
+  for (size_t i = 0; i < fit.fitted.size() && i < static_cast<size_t>(delta.size()); ++i) p[fit.fitted[i]] += delta(i);
+  Eigen::Matrix3d hn;
+  hn << p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], 1.0;
+  const Eigen::Matrix3d h = fit.pixel_denormaliser * hn * fit.normalised_plane;
+  PixelDistortion distortion{p[8], p[9], {p[10], p[11]}, fit.distortion.scale};
+  return Apply(h.inverse(), distortion.Undistort(pixel));
+}
+
+double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel) {
+  const int m = static_cast<int>(fit.covariance.rows());
+  if (m == 0 || m != static_cast<int>(fit.fitted.size())) return NAN;
+  Eigen::MatrixXd jacobian(2, m);
+  for (int i = 0; i < m; ++i) {
+    const double step = std::max(1e-7, 1e-3 * std::sqrt(std::max(fit.covariance(i, i), 0.0)));
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(m);
+    delta(i) = step;
+    const Eigen::Vector2d plus = PlaneFitToWorld(fit, delta, pixel);
+    delta(i) = -step;
+    const Eigen::Vector2d minus = PlaneFitToWorld(fit, delta, pixel);
+    jacobian.col(i) = (plus - minus) / (2 * step);
+  }
+  const Eigen::Matrix2d world_covariance = jacobian * fit.covariance * jacobian.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(world_covariance);
+  return std::sqrt(std::max(0.0, solver.eigenvalues()(1)));
+}
+
+}  // namespace skjump

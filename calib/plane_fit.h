@@ -1,0 +1,65 @@
+#pragma once
+// Fitting the image <-> plane mapping to control points: a normalised DLT homography (Hartley),
+// then a Ceres refinement of the homography together with optional radial distortion
+// (PixelDistortion of plane_calibration.h) under a robust (Huber) loss on the pixel residuals.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/plane_calibration.h"
+
+namespace skjump {
+
+enum class DistortionModel { kNone, kK1, kK1K2 };
+const char* DistortionModelName(DistortionModel model);
+// "none", "k1", "k1k2"; throws UsageError otherwise.
+DistortionModel ParseDistortionModel(const std::string& text);
+
+enum class CentreMode { kAuto, kFixed, kFree };
+
+struct PlaneFitOptions {
+  DistortionModel distortion = DistortionModel::kNone;
+  // Distortion centre: fixed at the image centre unless kFree, or kAuto and there are at least
+  // 30 points covering 60 % of the image in both directions (else it is not identifiable).
+  CentreMode centre = CentreMode::kAuto;
+  double robust_px = 1.0;  // Huber scale: residuals beyond it count linearly (a misclicked point)
+  int width = 0, height = 0;  // image size (px)
+};
+
+struct PlaneFit {
+  Eigen::Matrix3d world_to_pixel = Eigen::Matrix3d::Identity();  // plane (m) -> undistorted px
+  PixelDistortion distortion;
+  bool centre_fitted = false;
+  int iterations = 0;
+  bool converged = false;
+  // 1-sigma uncertainty model for the report: covariance of the parameters [h (8), k1, k2, cx, cy]
+  // (only the fitted ones, in that order) scaled by the residual variance; empty if not available.
+  Eigen::MatrixXd covariance;
+  std::vector<int> fitted;  // parameter indices (0..11) that `covariance` rows refer to
+  double sigma_px = 0;      // residual standard deviation (px), from the fit's degrees of freedom
+  // The normalised parameterisation the covariance refers to.
+  Eigen::Matrix3d normalised_plane = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d pixel_denormaliser = Eigen::Matrix3d::Identity();
+  double normalised_h[8] = {1, 0, 0, 0, 1, 0, 0, 0};
+};
+
+// The homography (3x3, H(2,2) = 1 where possible) mapping plane points to pixels by the
+// normalised DLT. Throws InputError(source, ...) for fewer than 4 points or a degenerate
+// (collinear) configuration.
+Eigen::Matrix3d NormalisedDlt(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                              const std::string& source);
+
+// The full fit. `plane` in metres, `pixels` observed (distorted) pixels.
+PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                         const PlaneFitOptions& options, const std::string& source);
+
+// World point of a pixel under a fit's parameters perturbed by `delta` (same layout as
+// PlaneFit::fitted), used to propagate the covariance to world errors.
+Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delta, const Eigen::Vector2d& pixel);
+
+// 1-sigma world position uncertainty (m, major semi-axis) of a pixel's world point from the
+// fit's covariance; NaN when there is no covariance.
+double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel);
+
+}  // namespace skjump

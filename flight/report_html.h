@@ -1,0 +1,39 @@
+// report_html.h — self-contained HTML pages with inline SVG (no scripts, no external files):
+// the simulated flight with stick pictures every 0.1 s (the study's Fig. 47) and the residual
+// plots of an aero fit. All text is HTML-escaped. Writers only build strings; apps/ writes them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flight/aero_fit.h"
+#include "flight/flight_simulator.h"
+#include "flight/hill_profile.h"
+#include "flight/posture_series.h"
+#include "flight/wind_tunnel_table.h"
+
+namespace skjump::flight {
+
+std::string HtmlEscape(const std::string& text);
+
+struct SimulationReport {
+  std::string title;
+  std::vector<std::pair<std::string, std::string>> summary;  ///< label, value (plain text)
+  /// Rows of a comparison table (first row is the header), e.g. simulated vs the study.
+  std::vector<std::vector<std::string>> comparison;
+  std::vector<std::string> notes;
+  const Trajectory* trajectory = nullptr;
+  const HillProfile* hill = nullptr;
+  std::optional<PostureSeries> posture;  ///< for the stick pictures (without it: CoG marks only)
+  double stick_interval = 0.1;           ///< s
+  double stick_until = 1.0;              ///< s (the study drew the first second)
+};
+
+std::string SimulationReportHtml(const SimulationReport& report);
+
+/// Residuals against fitted values and measured against fitted, per output.
+std::string FitResidualsHtml(const std::string& title, const WindTunnelTable& table, const AeroFitResult& fit);
+
+}  // namespace skjump::flight

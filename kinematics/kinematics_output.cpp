@@ -1,0 +1,155 @@
+#include "kinematics/kinematics_output.h"
+
+#include <cmath>
+
+#include "core/csv.h"
+
+namespace skjump {
+namespace {
+
+const std::vector<std::string> kSampleQuantities = {"CGx",  "CGy",   "Vx",    "Vy",        "V",      "beta",  "gamma",
+                                                    "alpha", "tau",  "kappa", "theta",     "epsilon", "sigma", "knee",
+                                                    "hip",  "thigh", "shank", "foot",      "kappa_dot", "tau_dot"};
+
+Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json SampleJson(const EventSample& s, const std::vector<std::string>& extra = {}) {
+  Json out = {{"t", Number(s.t)}, {"frame", Number(s.frame)}};
+  for (const std::string& q : kSampleQuantities)
+    if (const auto it = s.values.find(q); it != s.values.end()) out[q] = Number(it->second);
+  for (const std::string& q : extra)
+    if (const auto it = s.values.find(q); it != s.values.end()) out[q] = Number(it->second);
+  return out;
+}
+
+}  // namespace
+
+std::string KinematicsCsvText(const KinematicsResult& result) {
+  const KinematicsTable& table = result.frames;
+  std::vector<std::string> header = {"frame", "t"};
+  header.insert(header.end(), table.columns.begin(), table.columns.end());
+  CsvWriter writer(header);
+  std::vector<const std::vector<double>*> columns;
+  for (const std::string& c : table.columns) columns.push_back(&table.Column(c));
+  std::vector<double> row(header.size());
+  for (size_t i = 0; i < table.rows(); ++i) {
+    row[0] = table.frames[i];
+    row[1] = table.t[i];
+    for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[i];
+    writer.AddRow(row);
+  }
+  return writer.ToString();
+}
+
+std::string ByDistanceCsvText(const KinematicsResult& result) {
+  std::vector<std::string> header = {"distance", "frame", "t"};
+  std::vector<std::string> quantities;
+  for (const std::string& q : kSampleQuantities)
+    if (result.frames.Has(q)) quantities.push_back(q);
+  quantities.insert(quantities.end(), {"dVx", "dVy", "DCGy"});
+  header.insert(header.end(), quantities.begin(), quantities.end());
+  CsvWriter writer(header);
+  for (const DistanceSample& d : result.by_distance) {
+    std::vector<double> row(header.size(), std::nan(""));
+    row[0] = d.distance;
+    if (d.sample) {
+      row[1] = d.sample->frame;
+      row[2] = d.sample->t;
+      for (size_t q = 0; q < quantities.size(); ++q) {
+        const auto it = d.sample->values.find(quantities[q]);
+        if (it != d.sample->values.end()) row[q + 3] = it->second;
+      }
+    }
+    writer.AddRow(row);
+  }
+  return writer.ToString();
+}
+
+std::string TakeoffPostureHeader() {
+  std::string line = "trial";
+  for (const std::string& c : TakeoffPostureColumns()) line += "," + c;
+  return line;
+}
+
+std::string TakeoffPostureCsvRow(const KinematicsResult& result, const std::string& label) {
+  std::string name = label;
+  for (char& ch : name)
+    if (ch == ',' || ch == '"' || ch == '\n' || ch == '\r') ch = '_';
+  std::string line = name;
+  for (const double v : TakeoffPostureRow(result)) line += "," + (std::isfinite(v) ? FormatNumber(v) : std::string());
+  return line + "\n";
+}
+
+Json KinematicsJson(const KinematicsResult& r) {
+  Json out;
+  out["landmarks"] = r.landmarks;
+  out["fps"] = r.fps;
+  out["frame_step"] = r.frame_step;
+  out["sample_rate"] = r.sample_rate;
+  out["frames"] = {{"first", r.frames.frames.empty() ? 0 : r.frames.frames.front()},
+                   {"last", r.frames.frames.empty() ? 0 : r.frames.frames.back()},
+                   {"count", r.frames.rows()}};
+  out["t0"] = r.options.t0;
+  const char* mode = r.options.cutoff_mode == CutoffMode::kAuto ? "auto"
+                     : r.options.cutoff_mode == CutoffMode::kNone ? "none"
+                                                                   : "fixed";
+  Json filter = {{"type", "butterworth"}, {"mode", mode}, {"order", r.options.order}, {"passes", 2},
+                 {"dual_pass_correction", r.options.dual_pass_correction}, {"edge", EdgeHandlingName(r.options.edge)},
+                 {"max_gap", r.options.max_gap}};
+  if (r.options.cutoff_mode == CutoffMode::kFixed) filter["cutoff"] = r.options.cutoff_hz;
+  Json coords = Json::object();
+  for (const CoordinateFilter& c : r.filter) {
+    if (r.options.cutoff_mode == CutoffMode::kNone) break;
+    Json entry = {{"cutoff", Number(c.cutoff_hz)}, {"per_pass", Number(c.per_pass_hz)}};
+    if (c.residual) {
+      entry["noise_rms"] = c.residual->noise_rms;
+      entry["residual_reached_noise"] = c.residual->reached;
+    }
+    coords[c.coordinate] = entry;
+  }
+  if (r.options.cutoff_mode != CutoffMode::kNone) filter["coordinates"] = coords;
+  out["filter"] = filter;
+  out["gaps"] = Json::array();
+  for (const LandmarkGap& g : r.gaps)
+    out["gaps"].push_back({{"landmark", g.landmark}, {"first_frame", g.first_frame}, {"last_frame", g.last_frame},
+                           {"frames", g.frames}, {"filled", g.filled}});
+  out["dropped"] = Json::array();
+  for (const DroppedRun& d : r.dropped)
+    out["dropped"].push_back({{"landmark", d.landmark}, {"first_frame", d.first_frame}, {"last_frame", d.last_frame},
+                              {"reason", d.reason}});
+  out["omitted"] = r.omitted;
+  Json one_sided = Json::array();
+  for (size_t i = 0; i < r.frames.rows(); ++i)
+    if (r.frames.one_sided[i]) one_sided.push_back(r.frames.frames[i]);
+  out["one_sided_derivative_frames"] = one_sided;
+  out["ski_trial"] = r.ski_trial;
+  if (!r.ski_trial) return out;
+  out["takeoff"] = r.takeoff ? SampleJson(*r.takeoff) : Json(nullptr);
+  if (!r.takeoff_problem.empty()) out["takeoff_problem"] = r.takeoff_problem;
+  if (r.options.photocell_time) {
+    if (r.photocell_0m) {
+      const PhotocellSample& p = *r.photocell_0m;
+      out["photocell_0m"] = {{"t", p.t},
+                             {"frame", p.frame},
+                             {"knee_0m", p.knee_0m},
+                             {"hip_0m", p.hip_0m},
+                             {"minus_takeoff_ms", Number(p.minus_takeoff * 1000)},
+                             {"minus_takeoff_frames", Number(p.minus_takeoff * r.fps)}};
+    } else {
+      out["photocell_0m"] = nullptr;
+      out["photocell_problem"] = r.photocell_problem;
+    }
+  }
+  out["by_distance"] = Json::array();
+  for (const DistanceSample& d : r.by_distance) {
+    Json row = d.sample ? SampleJson(*d.sample, {"dVx", "dVy", "DCGy"}) : Json::object();
+    row["distance"] = d.distance;
+    if (!d.sample) row["problem"] = d.problem;
+    out["by_distance"].push_back(row);
+  }
+  out["delta_kappa"] = Number(r.delta_kappa);
+  out["delta_tau"] = Number(r.delta_tau);
+  return out;
+}
+
+}  // namespace skjump

@@ -1,0 +1,20 @@
+#pragma once
+// The study report as one self-contained HTML page: no scripts, no external files; figures are
+// inline SVG; every text from the database is escaped.
+#include <string>
+
+#include "study/study_report.h"
+
+namespace skjump::study {
+
+// Escapes &, <, >, " and ' for HTML text and attribute values.
+std::string EscapeHtml(const std::string& text);
+
+// One SVG figure (axes with ticks, scatter points or lines, +-error bars, a legend).
+std::string FigureSvg(const Figure& figure);
+
+// The page: title, the summary, every figure and every table except the long per-trial and
+// per-sample ones (those are in the CSV files, which the page names).
+std::string StudyHtml(const StudyReport& report, const std::string& title, const std::string& subtitle);
+
+}  // namespace skjump::study

@@ -1,0 +1,29 @@
+#pragma once
+// force.json and force_curve.csv (SPEC sections 8 and 11): the metrics under the SPEC's names
+// at the top level (F_mean_6_0, Fz_peak, I_6_0, Fmax1, Fmax2, F2_F1, Vmax, DCG_min, T1, DCG_0m,
+// Ts_s, Ts_t), with the photocell instants, in-run speeds, filters, rate check, warnings and,
+// when checked, the video sync.
+//
+// force_curve.csv, one row per sample: t (trial base), t_recorder, s, speed, Fa, Fa_filtered,
+// F (net), F_rel ((Fa_filtered - m g)/m), centrifugal (v^2/r), v, DCG, takeoff_pct.
+#include <optional>
+#include <string>
+
+#include "core/json_file.h"
+#include "core/trial.h"
+#include "sync/analog_recording.h"
+#include "sync/force_analysis.h"
+#include "sync/video_sync.h"
+
+namespace skjump {
+
+Json ForceAnalysisToJson(const ForceAnalysis& analysis, const AnalogRecording& recording, const ForceOptions& options);
+Json SyncCheckToJson(const SyncCheck& check, bool latency_estimated);
+
+std::string ForceCurveCsv(const ForceAnalysis& analysis);
+
+// The import settings of a trial's force object: columns, factors, units ("units" is read from
+// the raw trial.json, {"Fa": "V", ...}), sample_rate.
+AnalogImport ImportSettingsOf(const Trial& trial);
+
+}  // namespace skjump

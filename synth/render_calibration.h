@@ -1,0 +1,55 @@
+#pragma once
+// calib.png of a synthetic trial: the trial's camera viewing the 2 m x 2 m calibration frame that
+// stands in the calibration plane Z = 0 over the in-run near the edge, with a tag36h11 AprilTag
+// centred on each corner (SPEC section 4: id 0 bottom-left, 1 bottom-right, 2 top-right,
+// 3 top-left as seen by the camera), the frame's bars (their centre lines meet at the corners) and
+// the scene with the take-off edge (world origin) visible.
+#include <array>
+#include <filesystem>
+#include <limits>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "calib/camera_model.h"
+#include "core/inrun_profile.h"
+#include "synth/render_video.h"
+
+namespace skjump {
+
+struct CalibrationTargetOptions {
+  double frame_size = 2.0;     // m, side of the square (tag centre to tag centre)
+  double tag_size = 0.5;       // m, edge of a tag's black border (apriltag's "tag size")
+  double bottom_left_x = -3.0; // m, world X of corner 0 (bottom-left)
+  // m, world Y of corner 0; NaN = automatic: the lowest height at which the bottom tags' white
+  // plates clear the in-run surface (and the barrier's image when drawn) by `clearance`.
+  double bottom_left_y = std::numeric_limits<double>::quiet_NaN();
+  double clearance = 0.10;     // m
+  bool tags = true;            // false: a high-contrast disc on each corner instead (clicked corners)
+};
+
+// Where the frame stands and where it images.
+struct CalibrationTargetLayout {
+  std::array<Eigen::Vector2d, 4> corners_world;  // m, in Z = 0, in tag-id order (bl, br, tr, tl)
+  std::array<Eigen::Vector2d, 4> corners_px;     // their pixels (CameraModel::Project)
+  Eigen::Vector2d origin_px = Eigen::Vector2d::Zero();  // pixel of the take-off edge, world (0, 0, 0)
+  double frame_size = 2.0, tag_size = 0.5;       // m
+};
+
+// The frame's placement for this camera and hill (no drawing).
+CalibrationTargetLayout CalibrationTargetPlacement(const CameraModel& camera, const InrunProfile& hill,
+                                                   const CalibrationTargetOptions& target,
+                                                   const RenderOptions& render);
+
+// The calibration image (CV_8UC3, BGR) with the render options' noise (seeded) and barrier;
+// motion blur, markers and plane_offset do not apply. `layout` receives the placement if given.
+cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hill,
+                               const CalibrationTargetOptions& target, const RenderOptions& render,
+                               CalibrationTargetLayout* layout = nullptr);
+
+// Renders and writes `out` (e.g. DIR/calib.png, atomically via a temporary sibling).
+CalibrationTargetLayout RenderCalibrationImage(const CameraModel& camera, const InrunProfile& hill,
+                                               const CalibrationTargetOptions& target,
+                                               const RenderOptions& render, const std::filesystem::path& out);
+
+}  // namespace skjump

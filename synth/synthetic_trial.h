@@ -1,0 +1,84 @@
+#pragma once
+// A whole synthetic trial (`skjump synth`): the motion, the force recording, the camera, the
+// truth files and the rendered video and calibration image, written as one results folder
+// (OutputDirectory: nothing is left behind on error, an existing folder is replaced only with
+// force). Deterministic for a seed.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "calib/camera_model.h"
+#include "core/athlete.h"
+#include "core/inrun_profile.h"
+#include "core/json_file.h"
+#include "synth/force_recording.h"
+#include "synth/motion_model.h"
+#include "synth/truth_files.h"
+
+namespace skjump {
+
+struct SynthOptions {
+  uint64_t seed = 1;
+  std::string posture = "hip_large";
+  // Video and camera (the renderer's RenderOptions).
+  double fps = 240;
+  int width = 640, height = 480;
+  double k1 = 0;             // radial distortion
+  double noise = 2.0;        // grey levels, sensor noise
+  bool blur = true;          // motion blur over a 1/1000 s exposure
+  bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
+  bool markers = true;       // joint markers at the seven landmarks
+  double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
+  // Force plate and photocells.
+  double force_rate = 2000;       // Hz
+  double force_noise = 4.0;       // N, load-cell noise sigma
+  bool vibration = true;
+  double trigger_latency = 0;     // s, video frame 0 = trigger photocell + latency
+  std::optional<double> trigger_photocell;  // m; default: the hill's camera trigger (12 m)
+  // Athlete.
+  double athlete_height = 1.75, body_mass = 61.6;
+  std::string equipment;  // equipment file; default data/equipment/thesis_table6.json
+  // Take-off (defaults from the posture preset).
+  std::optional<double> speed, vmax, f2_f1;
+  std::string hill = "hakuba_k90_takeoff";
+};
+
+// Throws UsageError naming the option for anything out of range (before any work is done).
+void ValidateSynthOptions(const SynthOptions& options);
+
+// The trial without the rendered files.
+struct SyntheticTrialData {
+  SynthOptions options;
+  Athlete athlete;
+  std::unique_ptr<InrunProfile> hill;
+  std::unique_ptr<BodyGeometry> body;
+  std::unique_ptr<SynthMotion> motion;
+  CameraModel camera;
+  ForceRecording force;
+  VideoTiming video;
+  double trigger_photocell = 12;
+  Json generator;  // the options and the generator's derived choices (crouch knee, ...)
+};
+SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options);
+
+struct SynthReport {
+  std::filesystem::path out;
+  int frames = 0;
+  std::string codec;
+  double seconds = 0;        // whole generation
+  double render_seconds = 0; // of which video rendering and encoding
+};
+
+// Progress messages (one line each) for stderr.
+using SynthProgress = std::function<void(const std::string& message)>;
+
+// Generates and writes the trial folder `out` (refuses an existing non-empty folder unless
+// `force`). InputError/UsageError for bad options or an unwritable folder, before anything is
+// written.
+SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesystem::path& out, bool force,
+                                const SynthProgress& progress = {});
+
+}  // namespace skjump

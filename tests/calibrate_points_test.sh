@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# skjump calibrate with points files (no tags): world-coordinate points across the field, frame
+# corners with --origin, and the bad-input cases (exit 2, clear message, no calib.json).
+# Truth: tests/data/calib/synthetic_points.py (numpy), the synthetic trial's camera.
+set -u
+SKJUMP="$1"
+SRC="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
+DATA="$SRC/tests/data/calib"
+PY=/usr/bin/python3
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. World points over the field (frame corners, posts at s = 6 and 3 m, edge, a landing marker).
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/world.json" --json > "$TMP/world.out" \
+  || fail "world points: exit $?"
+read -r _ rms _ max < <($PY "$DATA/synthetic_points.py" check "$TMP/world.json")
+echo "world points: field error rms $rms mm, max $max mm"
+$PY -c "import sys; sys.exit(0 if $max <= 10 else 1)" || fail "world points: field error $max mm > 10 mm"
+$PY - "$TMP/world.json" <<'PYEOF' || fail "world points: report"
+import json, sys
+c = json.load(open(sys.argv[1]))
+r = c["report"]
+assert c["image_size"] == [640, 480], c["image_size"]
+assert r["control_points"] == 10, r["control_points"]
+assert len(r["residuals"]) == 10
+assert r["reprojection_rms_px"] < 0.2, r["reprojection_rms_px"]
+assert r["world_frame"]["placed_by"] == "world points"
+# camera faces the plane: distance is assumed (10 m) and the scale error is 0.5 / 9.5 of 2 m
+s = r["scale_error"]
+assert s["camera_distance_source"].startswith("assumed"), s
+assert abs(s["horizontal_mm"] - 2000 * 0.5 / 9.5) < 2, s
+print("report ok: rms %.3f px, scale error %.1f mm (%.2f %%)" % (r["reprojection_rms_px"], s["horizontal_mm"], s["horizontal_pct"]))
+PYEOF
+
+# 2. Four clicked frame corners in the frame's own axes, placed by --origin.
+ORIGIN=$($PY -c "import json; o = json.load(open('$DATA/truth.json'))['origin_px']; print('%.4f,%.4f' % tuple(o))")
+"$SKJUMP" calibrate --points "$DATA/points_frame.csv" --image-size 640x480 --origin "$ORIGIN" --out "$TMP/frame.json" \
+  --debug-image "$TMP/frame.png" > "$TMP/frame.out" || fail "frame points: exit $?"
+grep -q "scale error" "$TMP/frame.out" || fail "frame points: no report printed"
+[ -s "$TMP/frame.png" ] || fail "frame points: no debug image"
+read -r _ rms _ max < <($PY "$DATA/synthetic_points.py" check "$TMP/frame.json")
+echo "frame corners + origin: field error rms $rms mm, max $max mm"
+$PY -c "import sys; sys.exit(0 if $max <= 5 else 1)" || fail "frame points: field error $max mm"
+# The field reaches far beyond the four corners: the report warns.
+grep -q "extends far beyond the control points" "$TMP/frame.out" || fail "frame points: no field-of-view warning"
+
+# 3. Refusals: existing output without --force.
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/world.json" 2> "$TMP/err" && fail "overwrote"
+grep -q "already exists" "$TMP/err" || fail "overwrite message: $(cat "$TMP/err")"
+
+# 4. Bad input: exit 2, a message naming the problem, and no calib.json.
+expect_error() {  # name, expected message part, args...
+  local name="$1" message="$2"
+  shift 2
+  rm -f "$TMP/bad.json"
+  "$SKJUMP" calibrate "$@" --out "$TMP/bad.json" > /dev/null 2> "$TMP/err"
+  local code=$?
+  [ "$code" -eq 2 ] || fail "$name: exit $code, expected 2 ($(cat "$TMP/err"))"
+  grep -qi -- "$message" "$TMP/err" || fail "$name: message lacks '$message': $(cat "$TMP/err")"
+  [ ! -e "$TMP/bad.json" ] || fail "$name: wrote calib.json"
+  echo "$name: $(head -c 300 "$TMP/err" | head -1)"
+}
+expect_error "fewer than 4 points" "at least 4" --points "$DATA/points_few.csv" --image-size 640x480
+expect_error "collinear points" "collinear" --points "$DATA/points_collinear.csv" --image-size 640x480
+expect_error "malformed points file" "line 4" --points "$DATA/points_bad.csv" --image-size 640x480
+printf 'u,v,x\n1,2,3\n' > "$TMP/nocol.csv"
+expect_error "missing column" "y" --points "$TMP/nocol.csv" --image-size 640x480
+expect_error "frame points without origin" "origin" --points "$DATA/points_frame.csv" --image-size 640x480
+expect_error "point outside the image" "outside" --points "$DATA/points_world.csv" --image-size 320x240
+expect_error "no image size" "image-size" --points "$DATA/points_world.csv"
+expect_error "bad distortion option" "distortion" --points "$DATA/points_world.csv" --image-size 640x480 --distortion k3
+# An image without tags (a grey PGM): the message lists the tags found and suggests the points file.
+$PY -c "
+import numpy as np
+img = np.full((480, 640), 128, np.uint8)
+open('$TMP/blank.pgm', 'wb').write(b'P5 640 480 255\n' + img.tobytes())"
+expect_error "no tags" "tags found: none" "$TMP/blank.pgm"
+grep -q -- "--points" "$TMP/err" || fail "no tags: message does not suggest the points file"
+echo "calibrate_points_test: all passed"

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# kill -9 during a write: the database stays consistent (integrity_check ok) and the previous
+# results are intact; readers work while the writer holds its transaction (WAL).
+set -euo pipefail
+SKJUMP=$1
+DATA="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}/tests/data/study"
+PY=/usr/bin/python3
+TMP=$(mktemp -d)
+WRITER=""
+cleanup() { [ -n "$WRITER" ] && kill -9 "$WRITER" 2> /dev/null || true; rm -rf "$TMP"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+$PY "$DATA/make_season.py" "$TMP/first" --athletes 4 --trials 2
+$PY "$DATA/make_season.py" "$TMP/second" --athletes 12 --trials 3 --seed 99   # same ids for the first 4 athletes
+DB="$TMP/s.db"
+"$SKJUMP" db add "$TMP"/first/*/results.json --db "$DB" > /dev/null
+"$SKJUMP" db export --db "$DB" --table takeoff_posture --out "$TMP/before_posture.csv"
+"$SKJUMP" db export --db "$DB" --table study_trials --out "$TMP/before_trials.csv"
+
+# a slow batch (test hook: 300 ms per document inside the transaction), killed mid-write
+SKJUMP_TEST_STORE_DELAY_MS=300 "$SKJUMP" db add "$TMP"/second/*/results.json --db "$DB" > /dev/null 2> "$TMP/writer.err" &
+WRITER=$!
+for _ in $(seq 1 200); do
+  grep -q "stored 8/36" "$TMP/writer.err" 2> /dev/null && break
+  sleep 0.05
+done
+grep -q "stored 8/36" "$TMP/writer.err" || fail "the writer did not start"
+# readers while the writer holds the write lock: they see the committed state
+"$SKJUMP" db info --db "$DB" --json > "$TMP/during.json" || fail "a reader failed during the write"
+"$SKJUMP" study --db "$DB" --out "$TMP/study_during" > /dev/null || fail "study failed during the write"
+$PY -c "import json,sys; r=json.load(open('$TMP/during.json'))['rows']; sys.exit(0 if r['trials']==8 else 1)" \
+  || fail "a reader saw uncommitted rows"
+kill -9 "$WRITER"
+wait "$WRITER" 2> /dev/null || true
+WRITER=""
+grep -q "stored 36/36" "$TMP/writer.err" && fail "the writer finished before it was killed"
+
+"$SKJUMP" db info --db "$DB" --json > "$TMP/after.json"
+$PY - "$TMP/after.json" <<'PYEOF'
+import json, sys
+info = json.load(open(sys.argv[1]))
+assert info["integrity_check"] == "ok", info
+assert info["rows"]["trials"] == 8 and info["rows"]["by_distance"] == 48, info["rows"]
+PYEOF
+"$SKJUMP" db export --db "$DB" --table takeoff_posture --out "$TMP/after_posture.csv"
+"$SKJUMP" db export --db "$DB" --table study_trials --out "$TMP/after_trials.csv"
+cmp "$TMP/before_posture.csv" "$TMP/after_posture.csv" || fail "previous take-off results changed"
+cmp "$TMP/before_trials.csv" "$TMP/after_trials.csv" || fail "previous trials changed"
+# and the database still takes writes
+"$SKJUMP" db add "$TMP"/second/*/results.json --db "$DB" > /dev/null 2>&1
+"$SKJUMP" db info --db "$DB" --json > "$TMP/final.json"
+$PY -c "import json,sys; i=json.load(open('$TMP/final.json')); sys.exit(0 if i['rows']['trials']==36 and i['integrity_check']=='ok' else 1)" \
+  || fail "the database does not take writes after the crash"
+echo "study crash test passed"

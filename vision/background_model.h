@@ -1,0 +1,22 @@
+#pragma once
+// The empty scene behind the athlete, for a fixed camera: the per-pixel median of frames spread
+// over the clip (the athlete covers any one pixel in only a few of them). A landmark whose
+// neighbourhood looks like the empty scene is not on the athlete: it is hidden (e.g. behind the
+// in-run's side barrier, which is part of the scene) or its seed is off the body.
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace skjump {
+
+// Per-pixel median (grey, CV_8UC1) of the given frames (grey or BGR, same size, at least 3).
+cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
+
+// Mean absolute grey difference between `image` and `background` over the disc of `radius` px
+// around `point` (sub-pixel sampled). A point on the athlete differs by tens of grey levels;
+// one showing the empty scene differs by about the sensor noise.
+double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background, const Eigen::Vector2d& point,
+                                double radius);
+
+}  // namespace skjump

@@ -1,0 +1,160 @@
+#include "vision/landmark_tracker.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/landmarks.h"
+#include "vision/test_scene.h"
+
+namespace skjump {
+namespace {
+
+struct Clip {
+  testing::SceneOptions options;
+  std::vector<cv::Mat> frames;
+  FrameSource Source() const {
+    return [this](int n) -> const cv::Mat& { return frames.at(n); };
+  }
+};
+
+Clip MakeClip(const testing::SceneOptions& options, int count) {
+  Clip clip{options, {}};
+  for (int n = 0; n < count; ++n) clip.frames.push_back(testing::SceneFrame(options, n));
+  return clip;
+}
+
+std::vector<std::string> Names() { return {kLandmarkNames.begin(), kLandmarkNames.end()}; }
+
+std::vector<Eigen::Vector2d> Seeds(const testing::SceneOptions& options, int frame) {
+  const auto pose = testing::ScenePose(options, frame);
+  return {pose.begin(), pose.end()};
+}
+
+struct Errors {
+  double rms = 0, max = 0;
+  int flagged_visible = 0, count = 0;
+};
+
+Errors Compare(const TrackResult& result, const Clip& clip, const std::vector<int>& landmarks) {
+  Errors e;
+  double sum = 0;
+  for (size_t r = 0; r < result.series.rows(); ++r) {
+    const auto truth = testing::ScenePose(clip.options, result.series.frames[r]);
+    for (int i : landmarks) {
+      const Eigen::Vector2d p = result.series.points[i][r];
+      if (!p.allFinite() || result.series.quality[i][r] < kFlaggedQuality) {
+        ++e.flagged_visible;
+        continue;
+      }
+      const double d = (p - truth[i]).norm();
+      sum += d * d;
+      e.max = std::max(e.max, d);
+      ++e.count;
+    }
+  }
+  e.rms = e.count ? std::sqrt(sum / e.count) : 1e9;
+  std::printf("    rms %.3f px, max %.3f px over %d points, %d flagged or missing\n", e.rms, e.max, e.count,
+              e.flagged_visible);
+  return e;
+}
+
+TEST(LandmarkTracker, MarkersForwardAndBackwardSubPixel) {
+  testing::SceneOptions options;
+  const Clip clip = MakeClip(options, 60);
+  const int seed_frame = 25;
+  const TrackResult result = TrackLandmarks(clip.Source(), 60, seed_frame, Names(), Seeds(options, seed_frame), TrackerOptions{});
+  EXPECT_TRUE(result.marked);
+  const Errors e = Compare(result, clip, {0, 1, 2, 3, 4, 5, 6});
+  EXPECT_EQ(e.flagged_visible, 0);
+  EXPECT_LT(e.rms, 0.2);
+  EXPECT_LT(e.max, 0.6);
+  EXPECT_EQ(result.series.rows(), 60u);
+}
+
+TEST(LandmarkTracker, LargeViewFasterMotion) {
+  testing::SceneOptions options;
+  options.width = 1280;
+  options.height = 1024;
+  options.supersample = 2;
+  const Clip clip = MakeClip(options, 30);
+  const TrackResult result = TrackLandmarks(clip.Source(), 30, 0, Names(), Seeds(options, 0), TrackerOptions{});
+  const Errors e = Compare(result, clip, {0, 1, 2, 3, 4, 5, 6});
+  EXPECT_EQ(e.flagged_visible, 0);
+  EXPECT_LT(e.rms, 0.3);
+}
+
+TEST(LandmarkTracker, WithoutMarkersLimbsOnly) {
+  testing::SceneOptions options;
+  options.markers = false;
+  const Clip clip = MakeClip(options, 50);
+  const TrackResult result = TrackLandmarks(clip.Source(), 50, 0, Names(), Seeds(options, 0), TrackerOptions{});
+  EXPECT_FALSE(result.marked);
+  const Errors e = Compare(result, clip, {0, 1, 2, 5, 6});
+  EXPECT_LT(e.rms, 2.0);
+}
+
+TEST(LandmarkTracker, SeedFifteenPixelsOffIsLowQuality) {
+  testing::SceneOptions options;
+  const Clip clip = MakeClip(options, 30);
+  auto seeds = Seeds(options, 0);
+  seeds[2] += Eigen::Vector2d(12, -9);  // knee, 15 px off
+  const TrackResult result = TrackLandmarks(clip.Source(), 30, 0, Names(), seeds, TrackerOptions{});
+  ASSERT_EQ(result.points.size(), 7u);
+  EXPECT_FALSE(result.points[2].seed_problem.empty());
+  for (size_t r = 0; r < result.series.rows(); ++r) EXPECT_LT(result.series.quality[2][r], kFlaggedQuality);
+  // The others are unaffected.
+  const Errors e = Compare(result, clip, {0, 4, 5, 6});
+  EXPECT_EQ(e.flagged_visible, 0);
+}
+
+TEST(LandmarkTracker, SeedOffBodyWithoutMarkersIsLowQuality) {
+  testing::SceneOptions options;
+  options.markers = false;
+  const Clip clip = MakeClip(options, 30);
+  auto seeds = Seeds(options, 0);
+  seeds[0] += Eigen::Vector2d(15, 0);  // shoulder, 15 px off the body into the background
+  const TrackResult result = TrackLandmarks(clip.Source(), 30, 0, Names(), seeds, TrackerOptions{});
+  EXPECT_FALSE(result.points[0].seed_problem.empty());
+  int flagged = 0;
+  for (size_t r = 0; r < result.series.rows(); ++r)
+    if (!(result.series.quality[0][r] >= kFlaggedQuality)) ++flagged;
+  EXPECT_EQ(flagged, 30);
+}
+
+TEST(LandmarkTracker, PointBehindBarrierIsFlaggedWhileHidden) {
+  testing::SceneOptions options;
+  options.barrier = true;
+  const auto start = testing::ScenePose(options, 0);
+  options.barrier_top = start[3].y() - 12;     // hides the ankle marker at first
+  options.barrier_end_u = start[3].x() + 40;   // ... until it passes the barrier's end
+  const Clip clip = MakeClip(options, 40);
+  const int seed_frame = 30;  // seeded where everything is visible, tracked backward
+  TrackerOptions tracker;
+  tracker.direction = TrackDirection::kBackward;
+  const TrackResult result = TrackLandmarks(clip.Source(), 40, seed_frame, Names(), Seeds(options, seed_frame), tracker);
+  int hidden = 0, hidden_flagged = 0, visible = 0, visible_ok = 0;
+  for (int f = 0; f <= seed_frame; ++f) {
+    const Eigen::Vector2d truth = testing::ScenePose(options, f)[3];
+    const bool is_hidden = truth.x() + 1.7 * 2.7 < options.barrier_end_u;  // fully behind it
+    const bool is_visible = truth.x() - 1.7 * 2.7 > options.barrier_end_u + 1;
+    const double q = result.series.quality[3][f];
+    const bool flagged = !(q >= kFlaggedQuality) || !result.series.points[3][f].allFinite();
+    if (is_hidden) {
+      ++hidden;
+      hidden_flagged += flagged;
+    }
+    if (is_visible) {
+      ++visible;
+      visible_ok += !flagged && (result.series.points[3][f] - truth).norm() < 0.5;
+    }
+  }
+  EXPECT_GT(hidden, 5);
+  EXPECT_EQ(hidden_flagged, hidden);
+  EXPECT_EQ(visible_ok, visible);
+}
+
+}  // namespace
+}  // namespace skjump

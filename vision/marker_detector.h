@@ -1,0 +1,39 @@
+#pragma once
+// High-contrast joint markers: a bright disc inside a dark ring (as painted on suits for
+// digitising, and as `skjump synth --markers on` renders them). Used to check seeds (a seed
+// should sit on a marker when the video has markers), to snap a clicked seed onto its
+// marker's centre, and to find the seven markers of a frame automatically.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace skjump {
+
+struct MarkerFit {
+  bool is_marker = false;    // contrast and centring pass the test
+  double contrast = 0;       // mean of the disc minus mean of the ring around it (grey levels)
+  double radius = 0;         // px, disc radius with the best contrast
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // intensity centroid of the disc (px)
+};
+
+// Looks for a marker centred at `near` (within about one disc radius) with a disc radius
+// between min_radius and max_radius px. is_marker when the disc is at least `min_contrast`
+// grey levels brighter than its ring and the centroid is within max(1.5, radius) px of `near`.
+MarkerFit FitMarker(const cv::Mat& image, const Eigen::Vector2d& near, double min_radius = 1.5,
+                    double max_radius = 12, double min_contrast = 50);
+
+// Every marker-like blob in the image (local maxima of disc-minus-ring contrast), strongest
+// first, at most `max_count`.
+std::vector<MarkerFit> FindMarkers(const cv::Mat& image, double min_radius = 1.5, double max_radius = 12,
+                                   double min_contrast = 50, int max_count = 40);
+
+// Names seven marker positions (kLandmarkNames order) from blobs found in one frame of the
+// right-side view: the two blobs farthest apart are the ski's ends (tip to the image's right,
+// the jump direction), and the remaining chain shoulder-hip-knee-ankle-toe is the ordering
+// whose segment lengths best match Winter's proportions scaled by the ski (1.46 x height).
+// Returns nothing when fewer than seven blobs or no plausible assignment.
+std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs);
+
+}  // namespace skjump

@@ -1,0 +1,203 @@
+#include "vision/patch_match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace skjump {
+
+cv::Mat GreyRegion(const cv::Mat& image, const cv::Rect& region) {
+  const cv::Rect bounds(0, 0, image.cols, image.rows);
+  cv::Rect inside = region & bounds;
+  if (inside.empty()) {  // entirely outside: replicate the nearest pixel
+    const int x = std::clamp(region.x, 0, image.cols - 1), y = std::clamp(region.y, 0, image.rows - 1);
+    inside = cv::Rect(x, y, 1, 1);
+  }
+  cv::Mat grey;
+  if (inside == region && image.type() == CV_8UC1) {
+    cv::Mat out;
+    image(region).convertTo(out, CV_32F);
+    return out;
+  }
+  if (image.channels() == 3)
+    cv::cvtColor(image(inside), grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = image(inside);
+  cv::Mat out;
+  grey.convertTo(out, CV_32F);
+  if (inside != region) {
+    const int top = inside.y - region.y, left = inside.x - region.x;
+    const int bottom = region.y + region.height - (inside.y + inside.height);
+    const int right = region.x + region.width - (inside.x + inside.width);
+    cv::copyMakeBorder(out, out, std::max(top, 0), std::max(bottom, 0), std::max(left, 0), std::max(right, 0),
+                       cv::BORDER_REPLICATE);
+    out = out(cv::Rect(std::max(-left, 0), std::max(-top, 0), region.width, region.height)).clone();
+  }
+  return out;
+}
+
+cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre, int half) {
+  const int size = 2 * half + 1;
+  cv::Mat patch(size, size, CV_32F);
+  const double fx = std::floor(centre.x()), fy = std::floor(centre.y());
+  const float ax = static_cast<float>(centre.x() - fx), ay = static_cast<float>(centre.y() - fy);
+  const int x0 = static_cast<int>(fx) - half, y0 = static_cast<int>(fy) - half;
+  if (image.type() == CV_8UC1 && x0 >= 0 && y0 >= 0 && x0 + size < image.cols && y0 + size < image.rows) {
+    // Fast path: bilinear straight from the grey frame.
+    const float w00 = (1 - ax) * (1 - ay), w01 = ax * (1 - ay), w10 = (1 - ax) * ay, w11 = ax * ay;
+    for (int y = 0; y < size; ++y) {
+      const uint8_t* r0 = image.ptr<uint8_t>(y0 + y) + x0;
+      const uint8_t* r1 = image.ptr<uint8_t>(y0 + y + 1) + x0;
+      float* out = patch.ptr<float>(y);
+      for (int x = 0; x < size; ++x) out[x] = w00 * r0[x] + w01 * r0[x + 1] + w10 * r1[x] + w11 * r1[x + 1];
+    }
+    return patch;
+  }
+  const int rx = x0 - 1, ry = y0 - 1, rsize = size + 3;
+  const cv::Mat region = GreyRegion(image, cv::Rect(rx, ry, rsize, rsize));
+  cv::getRectSubPix(region, cv::Size(size, size),
+                    cv::Point2f(static_cast<float>(centre.x() - rx), static_cast<float>(centre.y() - ry)), patch, CV_32F);
+  return patch;
+}
+
+double Ncc(const cv::Mat& a, const cv::Mat& b) {
+  const int n = a.rows * a.cols;
+  const float* pa = a.ptr<float>();
+  const float* pb = b.ptr<float>();
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  for (int i = 0; i < n; ++i) {
+    sa += pa[i];
+    sb += pb[i];
+    saa += double(pa[i]) * pa[i];
+    sbb += double(pb[i]) * pb[i];
+    sab += double(pa[i]) * pb[i];
+  }
+  const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+  if (va < 1e-6 * n || vb < 1e-6 * n) return 0;
+  return (sab - sa * sb / n) / std::sqrt(va * vb);
+}
+
+namespace {
+
+// Vertex offset of the parabola through (-1, a), (0, b), (1, c), clamped to [-0.5, 0.5].
+double ParabolaPeak(double a, double b, double c) {
+  const double denominator = a - 2 * b + c;
+  if (denominator >= 0) return 0;  // not a maximum
+  return std::clamp(0.5 * (a - c) / denominator, -0.5, 0.5);
+}
+
+}  // namespace
+
+NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius) {
+  NccMatch match;
+  const int half = templ.cols / 2;
+  const int cx = static_cast<int>(std::lround(predicted.x())), cy = static_cast<int>(std::lround(predicted.y()));
+  const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
+  const cv::Mat region = GreyRegion(image, region_rect);
+  cv::Mat scores;
+  cv::matchTemplate(region, templ, scores, cv::TM_CCOEFF_NORMED);
+  // Flat regions give NaN/inf in OpenCV's normalisation; treat them as no match.
+  cv::patchNaNs(scores, -1);
+  double best = -2;
+  cv::Point at;
+  cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
+  if (best <= -1) return match;
+  match.found = true;
+  match.score = best;
+  double dx = 0, dy = 0;
+  if (at.x > 0 && at.x < scores.cols - 1)
+    dx = ParabolaPeak(scores.at<float>(at.y, at.x - 1), best, scores.at<float>(at.y, at.x + 1));
+  if (at.y > 0 && at.y < scores.rows - 1)
+    dy = ParabolaPeak(scores.at<float>(at.y - 1, at.x), best, scores.at<float>(at.y + 1, at.x));
+  match.position = Eigen::Vector2d(region_rect.x + at.x + half + dx, region_rect.y + at.y + half + dy);
+  double second = -1;
+  for (int y = 0; y < scores.rows; ++y)
+    for (int x = 0; x < scores.cols; ++x)
+      if (std::abs(x - at.x) >= 3 || std::abs(y - at.y) >= 3) second = std::max(second, double(scores.at<float>(y, x)));
+  match.second_score = second;
+  return match;
+}
+
+LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& start, int max_iterations,
+                           double max_travel) {
+  LkResult result;
+  result.position = start;
+  const int size = templ.cols, half = size / 2, n = size * size;
+  const double sigma = 0.6 * half;
+  // Weighted template statistics and gradients (central differences; the border gets no weight).
+  thread_local std::vector<float> gx, gy, w, t0;
+  gx.assign(n, 0.f);
+  gy.assign(n, 0.f);
+  w.assign(n, 0.f);
+  t0.assign(n, 0.f);
+  double wsum = 0, t_mean = 0;
+  for (int y = 1; y < size - 1; ++y) {
+    const float* row = templ.ptr<float>(y);
+    const float* up = templ.ptr<float>(y - 1);
+    const float* down = templ.ptr<float>(y + 1);
+    for (int x = 1; x < size - 1; ++x) {
+      const int k = y * size + x;
+      const double r2 = (x - half) * (x - half) + (y - half) * (y - half);
+      w[k] = static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
+      gx[k] = 0.5f * (row[x + 1] - row[x - 1]);
+      gy[k] = 0.5f * (down[x] - up[x]);
+      wsum += w[k];
+      t_mean += w[k] * row[x];
+    }
+  }
+  t_mean /= wsum;
+  double t_var = 0, hxx = 0, hxy = 0, hyy = 0;
+  const float* tp = templ.ptr<float>();
+  for (int k = 0; k < n; ++k) {
+    t0[k] = static_cast<float>(tp[k] - t_mean);
+    t_var += w[k] * t0[k] * t0[k];
+    hxx += w[k] * gx[k] * gx[k];
+    hxy += w[k] * gx[k] * gy[k];
+    hyy += w[k] * gy[k] * gy[k];
+  }
+  const double t_std = std::sqrt(t_var / wsum);
+  const double trace = hxx + hyy, det = hxx * hyy - hxy * hxy;
+  result.min_eigen = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det))) / wsum;
+  if (det <= 1e-9 * trace * trace || t_std < 1e-6) {
+    result.ncc = Ncc(SamplePatch(image, start, half), templ);
+    return result;
+  }
+  Eigen::Vector2d p = start;
+  cv::Mat patch;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    patch = SamplePatch(image, p, half);
+    const float* ip = patch.ptr<float>();
+    double i_mean = 0;
+    for (int k = 0; k < n; ++k) i_mean += w[k] * ip[k];
+    i_mean /= wsum;
+    double i_var = 0;
+    for (int k = 0; k < n; ++k) i_var += w[k] * (ip[k] - i_mean) * (ip[k] - i_mean);
+    const double i_std = std::sqrt(i_var / wsum);
+    if (i_std < 1e-6) break;
+    const double gain = t_std / i_std;
+    double bx = 0, by = 0;
+    for (int k = 0; k < n; ++k) {
+      const double error = (ip[k] - i_mean) * gain - t0[k];
+      bx += w[k] * gx[k] * error;
+      by += w[k] * gy[k] * error;
+    }
+    const Eigen::Vector2d delta((hyy * bx - hxy * by) / det, (hxx * by - hxy * bx) / det);
+    p -= delta;
+    if ((p - start).norm() > max_travel) {
+      result.position = p;
+      result.ncc = Ncc(SamplePatch(image, p, half), templ);
+      return result;
+    }
+    if (delta.norm() < 0.01) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.position = p;
+  result.ncc = Ncc(SamplePatch(image, p, half), templ);
+  return result;
+}
+
+}  // namespace skjump
