@@ -50,6 +50,8 @@ Athlete LoadAthleteOrTrialAthlete(const std::string& path) {
 void ParseCutoff(const std::string& text, KinematicsOptions& k) {
   if (text == "auto") {
     k.cutoff_mode = CutoffMode::kAuto;
+  } else if (text == "auto-pooled") {
+    k.cutoff_mode = CutoffMode::kAutoPooled;
   } else if (text == "none") {
     k.cutoff_mode = CutoffMode::kNone;
   } else {
@@ -60,7 +62,7 @@ void ParseCutoff(const std::string& text, KinematicsOptions& k) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != text.size() || !(hz > 0)) throw UsageError("--cutoff must be a frequency in Hz, 'auto' or 'none', not '" + text + "'");
+    if (used != text.size() || !(hz > 0)) throw UsageError("--cutoff must be a frequency in Hz, 'auto', 'auto-pooled' or 'none', not '" + text + "'");
     k.cutoff_mode = CutoffMode::kFixed;
     k.cutoff_hz = hz;
   }
@@ -229,7 +231,8 @@ void AddKinematicsCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--fps", o->fps, "Frame rate of the frame numbers")->capture_default_str();
-  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff in Hz, 'auto' (Winter's residual analysis) or 'none'")
+  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff in Hz, 'auto' (Winter's residual analysis per coordinate), 'auto-pooled' (one residual "
+                  "analysis over all coordinates) or 'none'")
       ->capture_default_str();
   cmd->add_flag("--dual-pass-correction", o->dual_pass,
                 "Raise the per-pass cutoff so that the forward-backward filter's -3 dB point is the cutoff");

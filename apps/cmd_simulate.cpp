@@ -183,8 +183,7 @@ void AddSimulateCommand(CLI::App& app) {
 
     // The study's values for comparison.
     Json thesis = nullptr;
-    if (spec && !spec->thesis_reference_name.empty() && !posture_aero && o->what_if.empty() &&
-        o->step > 0) {
+    if (spec && !spec->thesis_reference_name.empty() && !posture_aero) {
       const Json ref = ReadJsonFile(DataDirectory() / "thesis_reference.json").at("experiment4_chapter5");
       const std::string& n = spec->thesis_reference_name;
       thesis = Json::object();

@@ -14,3 +14,6 @@ target_link_libraries(bench_study PRIVATE skjump_study benchmark::benchmark)
 
 add_executable(bench_calib bench_calib.cpp)
 target_link_libraries(bench_calib PRIVATE skjump_calib benchmark::benchmark)
+
+add_executable(bench_sync bench_sync.cpp)
+target_link_libraries(bench_sync PRIVATE skjump_sync benchmark::benchmark)

@@ -23,8 +23,10 @@ std::array<double, 5> PostureAeroModel::Variables(const Posture& posture) const 
 
 AeroCoefficients PostureAeroModel::EvaluateInsideDomain(const Posture& posture) const {
   const auto x = Variables(posture);
-  return {S_L.Evaluate(x), S_D.Evaluate(x),
-          has_moment() ? Q_M->Evaluate(x) : std::numeric_limits<double>::quiet_NaN()};
+  const PosturePolynomial* polys[3] = {&S_L, &S_D, has_moment() ? &*Q_M : nullptr};
+  double values[3] = {0.0, 0.0, std::numeric_limits<double>::quiet_NaN()};
+  PosturePolynomial::EvaluateMany(polys, has_moment() ? 3 : 2, x, values);
+  return {values[0], values[1], values[2]};
 }
 
 AeroCoefficients PostureAeroModel::Evaluate(const Posture& posture, const std::string& context) const {

@@ -119,7 +119,8 @@ LoadedAeroModel LoadAeroModel(const fs::path& folder) {
     if (!meta.is_object()) throw InputError(file, "", "must be a JSON object");
     if (meta.contains("name")) model.name = RequireString(meta, "name", file);
     if (meta.contains("source")) model.source = RequireString(meta, "source", file);
-    if (meta.contains("coefficients")) loaded.folder = folder / RequireString(meta, "coefficients", file);
+    if (meta.contains("coefficients"))
+      loaded.folder = (folder / RequireString(meta, "coefficients", file)).lexically_normal();
     if (meta.contains("angle_unit")) {
       const std::string unit = RequireString(meta, "angle_unit", file);
       if (unit == "deg")

@@ -101,6 +101,16 @@ std::string IntegrityReport::Summary() const {
     const auto& list = !c.worst_typical.empty() ? c.worst_typical : c.worst_grid;
     if (!list.empty()) text += " (e.g. " + list.front().detail + " at " + DescribePosture(list.front().posture) + ")";
   }
+  // The study's own figure for comparison: Fig. 37 shows S_D rising and positive at this posture.
+  const std::pair<Posture, AeroCoefficients>* lowest = nullptr;
+  for (const auto& entry : figure37)
+    if (!lowest || entry.second.S_D < lowest->second.S_D) lowest = &entry;
+  if (lowest && lowest->second.S_D < 0)
+    text += "; at Fig. 37's posture (theta 75, sigma 70, lambda 0, phi 170) S_D = " + Fmt("%.3f", lowest->second.S_D) +
+            " m^2 at alpha " + Fmt("%g", lowest->first.alpha);
+  for (const auto& entry : figure37)
+    if (entry.first.alpha == 10.0 && lowest && lowest->first.alpha != 10.0 && entry.second.S_D < 0)
+      text += " (" + Fmt("%.3f", entry.second.S_D) + " m^2 at alpha 10)";
   return text;
 }
 

@@ -110,9 +110,8 @@ PosturePolynomial::PowerTables PosturePolynomial::Powers(const std::array<double
   return tables;
 }
 
-double PosturePolynomial::EvaluateTables(const PowerTables& tables) const {
+int PosturePolynomial::BuildTail(const PowerTables& tables, double* tail) const {
   // Outer product of the tables of x1..x4 in CSV order (m fastest): tail[t] = x1^j x2^k x3^l x4^m.
-  alignas(64) double tail[kMaxTailTerms];
   int size = degrees_.max[4] + 1;
   for (int n = 0; n < size; ++n) tail[n] = tables[4][n];
   for (int v = 3; v >= 1; --v) {
@@ -125,6 +124,10 @@ double PosturePolynomial::EvaluateTables(const PowerTables& tables) const {
     }
     size *= count;
   }
+  return size;
+}
+
+double PosturePolynomial::DotWithTail(const PowerTables& tables, const double* tail, int size) const {
   // sum_i x0^i * <c_i, tail>, each dot product with four independent accumulators.
   double total = 0.0;
   const double* c = coefficients_.data();
@@ -141,6 +144,33 @@ double PosturePolynomial::EvaluateTables(const PowerTables& tables) const {
     total += tables[0][i] * ((s0 + s1) + (s2 + s3));
   }
   return total;
+}
+
+double PosturePolynomial::EvaluateTables(const PowerTables& tables) const {
+  alignas(64) double tail[kMaxTailTerms];
+  const int size = BuildTail(tables, tail);
+  return DotWithTail(tables, tail, size);
+}
+
+void PosturePolynomial::EvaluateMany(const PosturePolynomial* const* polys, int count, const std::array<double, 5>& x,
+                                     double* out) {
+  alignas(64) double tail[kMaxTailTerms];
+  const PosturePolynomial* shared = nullptr;  // the polynomial whose tables are in `tail`
+  PowerTables tables;
+  int size = 0;
+  for (int n = 0; n < count; ++n) {
+    const PosturePolynomial& p = *polys[n];
+    if (p.coefficients_.empty()) {
+      out[n] = 0.0;
+      continue;
+    }
+    if (!shared || !(shared->degrees_ == p.degrees_)) {
+      tables = p.Powers(x);
+      size = p.BuildTail(tables, tail);
+      shared = &p;
+    }
+    out[n] = p.DotWithTail(tables, tail, size);
+  }
 }
 
 double PosturePolynomial::Evaluate(const std::array<double, 5>& x) const {

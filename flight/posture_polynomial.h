@@ -63,6 +63,9 @@ class PosturePolynomial {
 
   /// P(x). No domain check here (see PostureAeroModel).
   double Evaluate(const std::array<double, 5>& x) const;
+  /// out[n] = polys[n]->Evaluate(x) for `count` polynomials; the power tables are shared when
+  /// the degrees are equal (the S_L, S_D, Q_M of one model), which saves a fifth of the work.
+  static void EvaluateMany(const PosturePolynomial* const* polys, int count, const std::array<double, 5>& x, double* out);
   /// dP/dx_v for v = 0..4, exact (the derivative polynomial evaluated the same way).
   std::array<double, 5> Gradient(const std::array<double, 5>& x) const;
   /// Sum of |c * x^p| over the terms: the scale against which rounding errors are measured.
@@ -75,6 +78,8 @@ class PosturePolynomial {
   // tables[v][n] holds x_v^n (or its derivative) for n = 0..degree.
   using PowerTables = std::array<std::array<double, kMaxDegree + 1>, 5>;
   double EvaluateTables(const PowerTables& tables) const;
+  int BuildTail(const PowerTables& tables, double* tail) const;  // returns its size
+  double DotWithTail(const PowerTables& tables, const double* tail, int size) const;
   PowerTables Powers(const std::array<double, 5>& x) const;
 
   PolynomialDegrees degrees_{};

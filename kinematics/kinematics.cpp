@@ -1,6 +1,7 @@
 #include "kinematics/kinematics.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -22,6 +23,12 @@ const std::vector<std::string> kQuantityOrder = {"CGx",   "CGy",   "Vx",    "Vy"
                                                  "gamma", "alpha", "tau",   "kappa",   "theta", "epsilon",
                                                  "sigma", "knee",  "hip",   "thigh",   "shank", "foot",
                                                  "kappa_dot", "tau_dot"};
+
+std::string Fmt(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 std::string FrameRange(int first, int last) {
   return first == last ? "frame " + std::to_string(first)
@@ -96,8 +103,8 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
   const double nyquist = result.sample_rate / 2;
   if (options.cutoff_mode == CutoffMode::kFixed) {
     if (!(options.cutoff_hz > 0 && options.cutoff_hz < nyquist))
-      throw UsageError("--cutoff " + std::to_string(options.cutoff_hz) + " Hz must lie between 0 and the Nyquist frequency " +
-                       std::to_string(nyquist) + " Hz of " + std::to_string(result.sample_rate) + " samples/s");
+      throw UsageError("--cutoff " + Fmt(options.cutoff_hz) + " Hz must lie between 0 and the Nyquist frequency " +
+                       Fmt(nyquist) + " Hz of " + Fmt(result.sample_rate) + " samples/s");
     if (options.dual_pass_correction && !(PerPass(options.cutoff_hz, result.sample_rate, options) < nyquist * 0.999))
       throw UsageError("--cutoff with --dual-pass-correction reaches the Nyquist frequency; lower the cutoff");
   }
@@ -111,66 +118,86 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
   }
   auto frame_of = [&](size_t i) { return table.frames[i]; };
 
-  // --- Landmarks: gaps, filtering per run -----------------------------------------------------
-  std::vector<Track> tracks;
+  // --- Landmarks: gaps, then filtering per run -------------------------------------------------
+  struct Coordinate {
+    std::string landmark, name;
+    std::vector<double> values;  // short gaps filled
+    std::vector<SampleRun> runs;
+  };
+  std::vector<Coordinate> coordinates;
   for (const int li : OrderedLandmarks(world)) {
-    Track track{world.names[li], {}, {}};
-    result.landmarks.push_back(track.name);
+    result.landmarks.push_back(world.names[li]);
     for (int axis = 0; axis < 2; ++axis) {
       std::vector<double> raw(n, kNaN);
       for (size_t r = 0; r < world.rows(); ++r) {
         const double v = world.points[li][r][axis];
         raw[(world.frames[r] - world.frames.front()) / step] = std::isfinite(v) ? v : kNaN;
       }
-      const GapFilling filled = FillShortGaps(raw, options.max_gap);
+      GapFilling filled = FillShortGaps(raw, options.max_gap);
       if (axis == 0)
         for (const SampleGap& gap : filled.gaps)
-          result.gaps.push_back({track.name, frame_of(gap.begin), frame_of(gap.end - 1), static_cast<int>(gap.size()) * step,
-                                 gap.filled});
-      const std::vector<SampleRun> runs = FiniteRuns(filled.values);
-      CoordinateFilter report{track.name + (axis == 0 ? "_x" : "_y"), kNaN, kNaN, std::nullopt};
-      std::vector<double> out(n, kNaN);
-      if (options.cutoff_mode == CutoffMode::kNone) {
-        out = filled.values;
-      } else {
-        double cutoff = options.cutoff_hz;
-        if (options.cutoff_mode == CutoffMode::kAuto) {
-          std::vector<std::vector<double>> pieces;
-          for (const SampleRun& run : runs)
-            pieces.emplace_back(filled.values.begin() + run.begin, filled.values.begin() + run.end);
-          ResidualAnalysisOptions ro = options.residual;
-          ro.order = options.order;
-          ro.dual_pass_correction = options.dual_pass_correction;
-          ro.edge = options.edge;
-          try {
-            report.residual = WinterResidualAnalysis(pieces, result.sample_rate, ro);
-          } catch (const std::invalid_argument& e) {
-            throw InputError(source, "landmark '" + track.name + "'", std::string("residual analysis failed: ") + e.what(),
-                             "give a fixed --cutoff");
-          }
-          cutoff = report.residual->cutoff_hz;
-        }
-        report.cutoff_hz = cutoff;
-        report.per_pass_hz = PerPass(cutoff, result.sample_rate, options);
-        const size_t shortest = static_cast<size_t>(MinimumFilterRun(options.order));
-        for (const SampleRun& run : runs) {
-          if (run.size() < shortest) {
-            if (axis == 0)
-              result.dropped.push_back({track.name, frame_of(run.begin), frame_of(run.end - 1),
-                                        "a run of " + std::to_string(run.size()) + " frames is too short to filter (needs " +
-                                            std::to_string(shortest) + ")"});
-            continue;
-          }
-          const std::vector<double> piece(filled.values.begin() + run.begin, filled.values.begin() + run.end);
-          const std::vector<double> y =
-              ZeroLagLowPass(piece, options.order, report.per_pass_hz, result.sample_rate, options.edge);
-          std::copy(y.begin(), y.end(), out.begin() + run.begin);
-        }
-      }
-      result.filter.push_back(report);
-      (axis == 0 ? track.x : track.y) = std::move(out);
+          result.gaps.push_back({world.names[li], frame_of(gap.begin), frame_of(gap.end - 1),
+                                 static_cast<int>(gap.size()) * step, gap.filled});
+      Coordinate c{world.names[li], world.names[li] + (axis == 0 ? "_x" : "_y"), std::move(filled.values), {}};
+      c.runs = FiniteRuns(c.values);
+      coordinates.push_back(std::move(c));
     }
-    tracks.push_back(std::move(track));
+  }
+  auto pieces_of = [](const Coordinate& c, std::vector<std::vector<double>>& pieces) {
+    for (const SampleRun& run : c.runs) pieces.emplace_back(c.values.begin() + run.begin, c.values.begin() + run.end);
+  };
+  auto residual_analysis = [&](const std::vector<std::vector<double>>& pieces, const std::string& what) {
+    ResidualAnalysisOptions ro = options.residual;
+    ro.order = options.order;
+    ro.dual_pass_correction = options.dual_pass_correction;
+    ro.edge = options.edge;
+    try {
+      return WinterResidualAnalysis(pieces, result.sample_rate, ro);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source, what, std::string("residual analysis failed: ") + e.what(), "give a fixed --cutoff");
+    }
+  };
+  if (options.cutoff_mode == CutoffMode::kAutoPooled) {
+    std::vector<std::vector<double>> pieces;
+    for (const Coordinate& c : coordinates) pieces_of(c, pieces);
+    result.pooled_residual = residual_analysis(pieces, "all landmarks");
+  }
+  std::vector<Track> tracks;
+  const size_t shortest = static_cast<size_t>(MinimumFilterRun(options.order));
+  for (size_t ci = 0; ci < coordinates.size(); ++ci) {
+    const Coordinate& c = coordinates[ci];
+    if (ci % 2 == 0) tracks.push_back({c.landmark, {}, {}});
+    CoordinateFilter report{c.name, kNaN, kNaN, std::nullopt};
+    std::vector<double> out(n, kNaN);
+    if (options.cutoff_mode == CutoffMode::kNone) {
+      out = c.values;
+    } else {
+      double cutoff = options.cutoff_hz;
+      if (options.cutoff_mode == CutoffMode::kAuto) {
+        std::vector<std::vector<double>> pieces;
+        pieces_of(c, pieces);
+        report.residual = residual_analysis(pieces, "landmark '" + c.landmark + "'");
+        cutoff = report.residual->cutoff_hz;
+      } else if (options.cutoff_mode == CutoffMode::kAutoPooled) {
+        cutoff = result.pooled_residual->cutoff_hz;
+      }
+      report.cutoff_hz = cutoff;
+      report.per_pass_hz = PerPass(cutoff, result.sample_rate, options);
+      for (const SampleRun& run : c.runs) {
+        if (run.size() < shortest) {
+          if (ci % 2 == 0)
+            result.dropped.push_back({c.landmark, frame_of(run.begin), frame_of(run.end - 1),
+                                      "a run of " + std::to_string(run.size()) + " frames is too short to filter (needs " +
+                                          std::to_string(shortest) + ")"});
+          continue;
+        }
+        const std::vector<double> piece(c.values.begin() + run.begin, c.values.begin() + run.end);
+        const std::vector<double> y = ZeroLagLowPass(piece, options.order, report.per_pass_hz, result.sample_rate, options.edge);
+        std::copy(y.begin(), y.end(), out.begin() + run.begin);
+      }
+    }
+    result.filter.push_back(report);
+    (ci % 2 == 0 ? tracks.back().x : tracks.back().y) = std::move(out);
   }
   auto find_track = [&](std::string_view name) -> const Track* {
     for (const Track& t : tracks)

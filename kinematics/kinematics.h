@@ -28,7 +28,8 @@ namespace skjump {
 
 enum class CutoffMode {
   kFixed,  // cutoff_hz for every coordinate (the study: 6 Hz)
-  kAuto,   // Winter's residual analysis per coordinate
+  kAuto,        // Winter's residual analysis per coordinate
+  kAutoPooled,  // one residual analysis over all coordinates pooled: one cutoff for the trial
   kNone,   // no filtering (e.g. truth landmarks)
 };
 
@@ -112,6 +113,7 @@ struct KinematicsResult {
   bool ski_trial = false;   // all seven landmarks: ski quantities, events and by-distance rows
   KinematicsTable frames;
   std::vector<CoordinateFilter> filter;
+  std::optional<ResidualAnalysis> pooled_residual;  // with kAutoPooled
   std::vector<LandmarkGap> gaps;
   std::vector<DroppedRun> dropped;
   std::vector<std::string> omitted;  // quantities left out and why

@@ -1,5 +1,6 @@
 #include "kinematics/kinematics_output.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/csv.h"
@@ -90,13 +91,26 @@ Json KinematicsJson(const KinematicsResult& r) {
                    {"last", r.frames.frames.empty() ? 0 : r.frames.frames.back()},
                    {"count", r.frames.rows()}};
   out["t0"] = r.options.t0;
-  const char* mode = r.options.cutoff_mode == CutoffMode::kAuto ? "auto"
-                     : r.options.cutoff_mode == CutoffMode::kNone ? "none"
-                                                                   : "fixed";
+  const char* mode = r.options.cutoff_mode == CutoffMode::kAuto         ? "auto"
+                     : r.options.cutoff_mode == CutoffMode::kAutoPooled ? "auto-pooled"
+                     : r.options.cutoff_mode == CutoffMode::kNone       ? "none"
+                                                                        : "fixed";
   Json filter = {{"type", "butterworth"}, {"mode", mode}, {"order", r.options.order}, {"passes", 2},
                  {"dual_pass_correction", r.options.dual_pass_correction}, {"edge", EdgeHandlingName(r.options.edge)},
                  {"max_gap", r.options.max_gap}};
   if (r.options.cutoff_mode == CutoffMode::kFixed) filter["cutoff"] = r.options.cutoff_hz;
+  if (r.pooled_residual) {
+    filter["cutoff"] = r.pooled_residual->cutoff_hz;
+    filter["noise_rms"] = r.pooled_residual->noise_rms;
+  }
+  if (r.options.cutoff_mode == CutoffMode::kAuto) {
+    std::vector<double> cutoffs;
+    for (const CoordinateFilter& c : r.filter) cutoffs.push_back(c.cutoff_hz);
+    std::sort(cutoffs.begin(), cutoffs.end());
+    if (!cutoffs.empty())
+      filter["median_cutoff"] = cutoffs.size() % 2 ? cutoffs[cutoffs.size() / 2]
+                                                   : 0.5 * (cutoffs[cutoffs.size() / 2 - 1] + cutoffs[cutoffs.size() / 2]);
+  }
   Json coords = Json::object();
   for (const CoordinateFilter& c : r.filter) {
     if (r.options.cutoff_mode == CutoffMode::kNone) break;

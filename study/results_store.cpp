@@ -410,6 +410,9 @@ void StoreResultsBatch(Database& db, const std::vector<fs::path>& files,
   for (const auto& file : files) documents.push_back(ReadJsonFile(file));
   const char* delay = std::getenv("SKJUMP_TEST_STORE_DELAY_MS");
   const int delay_ms = delay ? std::atoi(delay) : 0;
+  // Under the test hook, a tiny page cache makes SQLite spill uncommitted pages to the WAL file
+  // during the transaction, so a test that kills the process finds them on disk.
+  if (delay_ms > 0) db.Execute("PRAGMA cache_size = 8");
   Database::Transaction transaction(db);
   ResultsStore store(db);
   for (size_t i = 0; i < documents.size(); ++i) {

@@ -54,7 +54,8 @@ int64_t StoreResults(Database& db, const Json& results, const std::string& sourc
 
 // Many documents in ONE transaction (all or nothing). `progress(i, n)` is called after each.
 // Test hook: with the environment variable SKJUMP_TEST_STORE_DELAY_MS set, waits that long after
-// each document inside the transaction (so a test can kill the process mid-write).
+// each document inside the transaction, with a page cache so small that uncommitted pages are
+// spilled to the WAL file (so a test can kill the process mid-write with them on disk).
 void StoreResultsBatch(Database& db, const std::vector<std::filesystem::path>& files,
                        const std::function<void(size_t, size_t)>& progress = {});
 

@@ -14,8 +14,16 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+bool Constant(const std::vector<double>& v) {
+  for (double x : v)
+    if (x != v.front()) return false;
+  return true;
+}
+
+// Exactly 0 for identical values (the mean's rounding would leave a tiny positive number).
 double Variance(const std::vector<double>& v) {
   if (v.size() < 2) return kNaN;
+  if (Constant(v)) return 0.0;
   const double m = Mean(v);
   double s = 0;
   for (double x : v) s += (x - m) * (x - m);
@@ -55,7 +63,7 @@ std::vector<double> UCounts(size_t m, size_t n) {
 Correlation PearsonOf(const std::vector<double>& x, const std::vector<double>& y) {
   Correlation c;
   c.n = x.size();
-  if (c.n < 3) return {c.n, kNaN, kNaN};
+  if (c.n < 3 || Constant(x) || Constant(y)) return {c.n, kNaN, kNaN};
   const double mx = Mean(x), my = Mean(y);
   double sxy = 0, sxx = 0, syy = 0;
   for (size_t i = 0; i < c.n; ++i) {
@@ -146,9 +154,14 @@ FTest VarianceFTest(const std::vector<double>& a, const std::vector<double>& b) 
   if (a.size() < 2 || b.size() < 2) return result;
   result.df1 = static_cast<double>(a.size() - 1);
   result.df2 = static_cast<double>(b.size() - 1);
-  const double vb = Variance(b);
-  if (vb == 0) return result;
-  result.F = Variance(a) / vb;
+  const double va = Variance(a), vb = Variance(b);
+  if (va == 0 && vb == 0) return result;
+  if (vb == 0) {  // one group without spread: the variances plainly differ
+    result.F = std::numeric_limits<double>::infinity();
+    result.p = 0.0;
+    return result;
+  }
+  result.F = va / vb;
   boost::math::fisher_f dist(result.df1, result.df2);
   const double lower = boost::math::cdf(dist, result.F);
   const double upper = boost::math::cdf(boost::math::complement(dist, result.F));
@@ -196,7 +209,10 @@ UTest MannWhitneyU(const std::vector<double>& a, const std::vector<double>& b, U
     const double n = static_cast<double>(n1 + n2);
     const double mu = static_cast<double>(n1 * n2) / 2.0;
     const double s = std::sqrt(static_cast<double>(n1 * n2) / 12.0 * ((n + 1) - tie_term / (n * (n - 1))));
-    if (s == 0) return result;
+    if (s == 0) {  // every value tied: no evidence of a difference (as scipy)
+      result.p = 1.0;
+      return result;
+    }
     const double z = (u - mu - 0.5) / s;
     boost::math::normal normal;
     result.p = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, z)));

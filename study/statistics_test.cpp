@@ -125,6 +125,15 @@ TEST(StatisticsTest, DegenerateInputsGiveNaNNotNumbers) {
   EXPECT_TRUE(std::isnan(StandardDeviation({1})));
   EXPECT_TRUE(std::isnan(OneWayAnova({{1, 2}}).F));
   EXPECT_EQ(Finite({1, NAN, 2, INFINITY}).size(), 2u);
+  // identical values (whose mean is not exact in floating point) have no spread at all
+  const std::vector<double> same(7, 0.72), other = {1, 2, 3, 4, 5, 6, 7};
+  EXPECT_EQ(StandardDeviation(same), 0.0);
+  EXPECT_TRUE(std::isnan(Pearson(same, other).r));
+  EXPECT_TRUE(std::isnan(Spearman(other, same).r));
+  EXPECT_TRUE(std::isnan(StudentT(same, same, true).p));
+  EXPECT_TRUE(std::isnan(VarianceFTest(same, same).p));
+  EXPECT_EQ(VarianceFTest(other, same).p, 0.0);
+  EXPECT_EQ(MannWhitneyU(same, same).p, 1.0);
 }
 
 TEST(StatisticsTest, SignificanceMarksFollowTheStudy) {

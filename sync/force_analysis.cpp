@@ -259,8 +259,10 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
   analysis.photocells = track.cells();
   analysis.speeds = track.speeds();
 
-  std::vector<double> t(n);
-  for (size_t k = 0; k < n; ++k) t[k] = recording.t[k] - analysis.recorder_time_of_pc0;
+  ForceCurve& curve = analysis.curve;
+  curve.t.resize(n);
+  for (size_t k = 0; k < n; ++k) curve.t[k] = recording.t[k] - analysis.recorder_time_of_pc0;
+  const std::vector<double>& t = curve.t;
   if (t.front() > -0.05 || t.back() < 0.0)
     throw InputError(source, "", "the recording does not cover the passage over the plate up to the 0 m photocell",
                      "record from before the first photocell until after the edge");
@@ -273,7 +275,7 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
     return *cell;
   };
 
-  std::vector<double> fa1, fa2;
+  std::vector<double> fa1;
   if (want1) {
     const PhotocellTime& cell6 = require_cell(6, "experiment 1");
     fa1 = LowPass(recording.Fa, options.cutoff_exp1, recording.sample_rate, options, source);
@@ -281,11 +283,9 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
   }
 
   // Per-sample geometry and the net force (equations 1 and 2).
-  ForceCurve& curve = analysis.curve;
-  curve.t = t;
   curve.Fa = recording.Fa;
   curve.cutoff = want2 ? options.cutoff_exp2 : options.cutoff_exp1;
-  curve.Fa_filtered = want2 ? LowPass(recording.Fa, options.cutoff_exp2, recording.sample_rate, options, source) : fa1;
+  curve.Fa_filtered = want2 ? LowPass(recording.Fa, options.cutoff_exp2, recording.sample_rate, options, source) : std::move(fa1);
   const PlateParts parts = PartsOf(profile);
   curve.s.resize(n);
   curve.speed.resize(n);
@@ -348,16 +348,15 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
 
     // Integration from Ts: v and DCG by trapezoids, the first (partial) interval from Ts.
     const size_t k0 = Bracket(t, e.Ts_t);
-    std::vector<double> a(n);
-    for (size_t k = 0; k < n; ++k) a[k] = curve.F[k] / m;
-    const double a_ts = Interpolate(t, a, e.Ts_t);
-    double v = 0.5 * (a_ts + a[k0 + 1]) * (t[k0 + 1] - e.Ts_t);
+    auto a = [&](size_t k) { return curve.F[k] / m; };
+    const double a_ts = Interpolate(t, curve.F, e.Ts_t) / m;
+    double v = 0.5 * (a_ts + a(k0 + 1)) * (t[k0 + 1] - e.Ts_t);
     double d = 0.5 * v * (t[k0 + 1] - e.Ts_t);
     curve.v[k0 + 1] = v;
     curve.DCG[k0 + 1] = d;
     for (size_t k = k0 + 1; k + 1 < n; ++k) {
       const double h = t[k + 1] - t[k];
-      const double v_next = v + 0.5 * (a[k] + a[k + 1]) * h;
+      const double v_next = v + 0.5 * (a(k) + a(k + 1)) * h;
       d += 0.5 * (v + v_next) * h;
       v = v_next;
       curve.v[k + 1] = v;

@@ -10,7 +10,8 @@
 namespace skjump {
 namespace {
 
-double Median(std::vector<double> values) {
+// Median of `values`, reordering them (callers pass a scratch copy).
+double MedianInPlace(std::vector<double>& values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), middle, values.end());
@@ -59,10 +60,11 @@ PhotocellChannel DetectPhotocell(const std::vector<double>& t, const std::vector
   if (n < 3 || t.size() != n) throw InputError(source, "channel '" + name + "'", "has too few samples");
 
   // The beam is clear almost all the time, so the median is the idle level.
-  channel.idle_level = Median(volts);
-  std::vector<double> steps(n - 1);
-  for (size_t k = 0; k + 1 < n; ++k) steps[k] = std::abs(volts[k + 1] - volts[k]);
-  channel.noise = 1.4826 * Median(steps) / std::sqrt(2.0);
+  std::vector<double> scratch(volts);
+  channel.idle_level = MedianInPlace(scratch);
+  scratch.resize(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k) scratch[k] = std::abs(volts[k + 1] - volts[k]);
+  channel.noise = 1.4826 * MedianInPlace(scratch) / std::sqrt(2.0);
 
   // Extremes of a 3-sample running median: single-sample spikes do not count as switching.
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -153,9 +155,9 @@ PhotocellChannel DetectPhotocell(const std::vector<double>& t, const std::vector
     previous_end = interval.end;
   }
 
-  std::vector<double> inside(volts.begin() + static_cast<std::ptrdiff_t>(passes.front().begin),
-                             volts.begin() + static_cast<std::ptrdiff_t>(passes.front().end));
-  channel.cut_level = Median(inside);
+  scratch.assign(volts.begin() + static_cast<std::ptrdiff_t>(passes.front().begin),
+                 volts.begin() + static_cast<std::ptrdiff_t>(passes.front().end));
+  channel.cut_level = MedianInPlace(scratch);
 
   const PhotocellPass& first = channel.passes.front();
   bool use_cut = true;

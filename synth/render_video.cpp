@@ -155,7 +155,8 @@ cv::Mat FrameRenderer::Background() const {
 bool FrameRenderer::LandmarkVisible(const Eigen::Vector2d& world, double margin_px) const {
   const Eigen::Vector2d p = Project(world);
   const int w = impl_->camera.width, h = impl_->camera.height;
-  if (margin_px <= 0) {
+  if (margin_px < 0) margin_px = MarkerRadiusPx(world) + 1;
+  if (margin_px == 0) {
     if (!(p.x() >= -0.5 && p.y() >= -0.5 && p.x() < w - 0.5 && p.y() < h - 0.5)) return false;
     const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
     return impl_->layers.barrier_alpha.at<float>(std::min(y, h - 1), std::min(x, w - 1)) < 0.5f;

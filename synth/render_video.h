@@ -72,11 +72,13 @@ class FrameRenderer {
   // The static scene without the athlete (CV_8UC3, no noise).
   cv::Mat Background() const;
 
-  // True when the landmark at world (x, y) (athlete's plane) projects inside the image and is
-  // not hidden by the barrier. With margin_px > 0, additionally the whole disc of that radius
-  // around the pixel is inside the image and clear of the barrier.
-  bool LandmarkVisible(const Eigen::Vector2d& world, double margin_px = 0) const;
-  std::array<bool, 7> VisibleLandmarks(const BodyPose& pose, double margin_px = 0) const;
+  // True when the landmark at world (x, y) (athlete's plane) can be seen: the disc of radius
+  // margin_px around its pixel lies inside the image and clear of the barrier. The default
+  // (margin_px < 0) is the marker disc's radius + 1 px, so a visible landmark's marker is whole
+  // and its thresholded centroid unbiased (a marker half behind the barrier's end is "hidden").
+  // margin_px = 0 tests the point alone.
+  bool LandmarkVisible(const Eigen::Vector2d& world, double margin_px = -1) const;
+  std::array<bool, 7> VisibleLandmarks(const BodyPose& pose, double margin_px = -1) const;
   // Pixel of an athlete point (ProjectAthletePoint with the options' plane_offset).
   Eigen::Vector2d Project(const Eigen::Vector2d& world) const;
   // Marker disc radius in px at a landmark (the dark ring reaches kMarkerRingFactor times it).

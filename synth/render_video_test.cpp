@@ -51,22 +51,28 @@ struct ErrorStats {
   double rms() const { return n ? std::sqrt(sum2 / n) : 0; }
 };
 
-// Marker centroid errors over every visible landmark of `poses`.
-ErrorStats MarkerErrors(const FrameRenderer& renderer, const std::vector<BodyPose>& poses, int* hidden = nullptr,
-                        bool weighted = false) {
-  ErrorStats stats;
+// Marker centroid errors over every visible landmark of `poses`: binary (simple thresholding)
+// and grey-weighted centroids of the thresholded blob.
+struct MarkerStats {
+  ErrorStats binary, weighted;
+  int hidden = 0;
+};
+MarkerStats MarkerErrors(const FrameRenderer& renderer, const std::vector<BodyPose>& poses) {
+  MarkerStats stats;
   for (const auto& pose : poses) {
     const cv::Mat image = renderer.RenderSharp(pose);
     for (size_t i = 0; i < pose.landmarks.size(); ++i) {
       const double ring = kMarkerRingFactor * renderer.MarkerRadiusPx(pose.landmarks[i]);
-      if (!renderer.LandmarkVisible(pose.landmarks[i], ring + 1)) {
-        if (hidden) ++*hidden;
+      if (!renderer.LandmarkVisible(pose.landmarks[i])) {
+        ++stats.hidden;
         continue;
       }
       const Eigen::Vector2d truth = renderer.Project(pose.landmarks[i]);
-      const auto found = BlobCentroid(image, truth, ring, kThreshold, weighted);
-      EXPECT_TRUE(found.has_value()) << kLandmarkNames[i] << " at " << truth.transpose();
-      if (found) stats.Add((*found - truth).norm());
+      const auto binary = BlobCentroid(image, truth, ring, kThreshold);
+      const auto weighted = BlobCentroid(image, truth, ring, kThreshold, true);
+      EXPECT_TRUE(binary.has_value()) << kLandmarkNames[i] << " at " << truth.transpose();
+      if (binary) stats.binary.Add((*binary - truth).norm());
+      if (weighted) stats.weighted.Add((*weighted - truth).norm());
     }
   }
   return stats;
@@ -94,9 +100,10 @@ TEST(RenderVideo, MarkerCentroidsMatchProjection) {
     RenderOptions o = Sharp(c.width, c.height);
     o.plane_offset = c.plane_offset;
     const FrameRenderer renderer(DefaultSyntheticCamera(c.width, c.height, c.k1), Hill(), o);
-    int hidden = 0;
-    const ErrorStats binary = MarkerErrors(renderer, PoseSweep(), &hidden);
-    const ErrorStats weighted = MarkerErrors(renderer, PoseSweep(), nullptr, true);
+    const MarkerStats stats = MarkerErrors(renderer, PoseSweep());
+    const ErrorStats& binary = stats.binary;
+    const ErrorStats& weighted = stats.weighted;
+    const int hidden = stats.hidden;
     std::printf("[ centroid ] %dx%d k1=%+.2f offset=%.1f: %d markers (%d hidden): binary rms %.3f max %.3f px, "
                 "weighted rms %.3f max %.3f px\n",
                 c.width, c.height, c.k1, c.plane_offset, binary.n, hidden, binary.rms(), binary.max, weighted.rms(),
@@ -142,6 +149,16 @@ TEST(RenderVideo, BarrierHidesTheFeetOnTheInrun) {
   EXPECT_TRUE(BlobCentroid(open_image, open.Project(inrun.landmarks[3]), 3, kThreshold).has_value());
   // Outside the image: not visible.
   EXPECT_FALSE(barrier.LandmarkVisible({-9.0, 1.0}));
+  // A point just clear of the barrier's end with its marker disc partly behind it: the point is
+  // visible, the landmark (by default: its whole disc) is not.
+  const CameraModel& cam = barrier.camera();
+  const double zb = with.barrier_z;
+  const Eigen::Vector2d end = cam.Project({0, with.barrier_height / 2, zb});  // barrier's end, mid-height
+  const Eigen::Vector2d just_clear = cam.BackProjectToPlane(end + Eigen::Vector2d(1.5, 0), 0).head<2>();
+  EXPECT_TRUE(barrier.LandmarkVisible(just_clear, 0));
+  EXPECT_FALSE(barrier.LandmarkVisible(just_clear));
+  const Eigen::Vector2d well_clear = cam.BackProjectToPlane(end + Eigen::Vector2d(6, 0), 0).head<2>();
+  EXPECT_TRUE(barrier.LandmarkVisible(well_clear));
 }
 
 TEST(RenderVideo, MotionBlurKeepsTheCentroidAtTheFrameTime) {
@@ -254,7 +271,7 @@ DecodedCheck WriteAndDecode(const std::string& fourcc) {
     const BodyPose truth = pose(times[decoded]);
     for (size_t i = 0; i < truth.landmarks.size(); ++i) {
       const double ring = kMarkerRingFactor * renderer.MarkerRadiusPx(truth.landmarks[i]);
-      if (!renderer.LandmarkVisible(truth.landmarks[i], ring + 2)) continue;
+      if (!renderer.LandmarkVisible(truth.landmarks[i])) continue;  // as truth/frames.csv says
       const Eigen::Vector2d p = renderer.Project(truth.landmarks[i]);
       const auto found = BlobCentroid(frame, p, ring, kThreshold);
       EXPECT_TRUE(found.has_value()) << "frame " << decoded << " " << kLandmarkNames[i];

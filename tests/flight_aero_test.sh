@@ -19,7 +19,7 @@ grep -q "drag_falls_with_alpha" "$TMP/check.txt" || fail "falling drag not repor
 grep -Eq "^ +10\.0 +-0\.0099 +-0\.1480" "$TMP/check.txt" || { cat "$TMP/check.txt"; fail "Fig. 37 row alpha 10 (S_D -0.148) missing"; }
 grep -q "integrity check" "$TMP/check.err" || fail "no error message on stderr"
 
-"$SKJUMP" aero --model thesis-printed --check --json > "$TMP/check.json"
+"$SKJUMP" aero --model thesis-printed --check --json > "$TMP/check.json" 2> /dev/null
 [ $? -eq 2 ] || fail "--check --json exit code"
 /usr/bin/python3 - "$TMP/check.json" <<'PY' || fail "check JSON"
 import json, sys

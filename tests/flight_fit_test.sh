@@ -64,7 +64,7 @@ PY
 grep -q "1500 -> 2850" "$TMP/cases.err" || { cat "$TMP/cases.err"; fail "densify count"; }
 [ -s "$TMP/cases/densified.csv" ] || fail "densified.csv"
 grep -q "interpolated (alpha PCHIP)" "$TMP/cases/densified.csv" || fail "interpolated rows not marked"
-"$SKJUMP" aero --coefficients "$TMP/cases" --check > "$TMP/cases_check.txt" || { cat "$TMP/cases_check.txt"; fail "fitted case model does not pass"; }
+"$SKJUMP" aero --coefficients "$TMP/cases" --check > "$TMP/cases_check.txt" 2> /dev/null || { cat "$TMP/cases_check.txt"; fail "fitted case model does not pass"; }
 grep -q "PASSED" "$TMP/cases_check.txt" || fail "PASSED not printed"
 
 # Bad input: fewer postures than terms; a table without S_D; an existing folder.

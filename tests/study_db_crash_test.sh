@@ -26,11 +26,15 @@ for _ in $(seq 1 200); do
   sleep 0.05
 done
 grep -q "stored 8/36" "$TMP/writer.err" || fail "the writer did not start"
+# uncommitted pages of the open transaction are on disk (spilled to the WAL), not only in memory
+wal_bytes=$(stat -c %s "$DB-wal" 2> /dev/null || echo 0)
+[ "$wal_bytes" -gt 100000 ] || fail "no uncommitted pages in the WAL ($wal_bytes bytes): the test would not test a crash"
 # readers while the writer holds the write lock: they see the committed state
 "$SKJUMP" db info --db "$DB" --json > "$TMP/during.json" || fail "a reader failed during the write"
 "$SKJUMP" study --db "$DB" --out "$TMP/study_during" > /dev/null || fail "study failed during the write"
 $PY -c "import json,sys; r=json.load(open('$TMP/during.json'))['rows']; sys.exit(0 if r['trials']==8 else 1)" \
   || fail "a reader saw uncommitted rows"
+echo "killing the writer with $wal_bytes bytes of uncommitted WAL"
 kill -9 "$WRITER"
 wait "$WRITER" 2> /dev/null || true
 WRITER=""

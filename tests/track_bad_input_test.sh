@@ -12,7 +12,7 @@ ffmpeg -v error -f lavfi -i testsrc=size=640x480:rate=240 -frames:v 60 -c:v libx
 ffmpeg -v error -i "$tmp/clip.mp4" -c copy -movflags +faststart "$tmp/faststart.mp4"
 cat >"$tmp/seeds.csv" <<'CSV'
 frame,hip_u,hip_v,knee_u,knee_v
-5,320.5,240.25,330,260
+2,320.5,240.25,330,260
 CSV
 
 expect_exit2() {  # expect_exit2 NAME PATTERN COMMAND...
@@ -45,7 +45,7 @@ grep -qi "truncated" "$tmp/partial.err" || fail "no truncation warning"
 import json, sys
 d = json.load(open(sys.argv[1]))
 v = d["video"]
-assert v["truncated"] and 5 < v["frames"] < 60 and d["rows"] == v["frames"], v
+assert v["truncated"] and 2 < v["frames"] < 60 and d["rows"] == v["frames"], v
 print(f"ok: truncated video, {v['frames']} of {v['container_frames']} frames tracked with --allow-truncated")
 PY
 

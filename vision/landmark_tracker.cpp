@@ -113,8 +113,19 @@ class Tracker {
     return BackgroundDifference(image, p) < background_threshold_;
   }
 
+  // How much the neighbourhood of p looks like a whole marker (disc and ring), in NCC: a marker
+  // half behind the barrier or another limb scores low; one cut by the image border is judged
+  // on its part inside the image.
+  double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p) const {
+    if (generic_marker_.empty()) return 1;
+    return NccInside(SamplePatch(image, p, half_), generic_marker_, p, image.size(),
+                     std::min<double>(half_, 1.8 * marker_radius_ + 0.5));
+  }
+
   bool Inside(const Eigen::Vector2d& p) const {
-    return p.allFinite() && p.x() >= -0.5 && p.y() >= -0.5 && p.x() <= width_ - 0.5 && p.y() <= height_ - 0.5;
+    // Up to a pixel beyond the border still counts: a marker whose centre is on the last
+    // pixel column is still seen, and its estimate may land just outside.
+    return p.allFinite() && p.x() >= -1.5 && p.y() >= -1.5 && p.x() <= width_ + 0.5 && p.y() <= height_ + 0.5;
   }
 
   void InitialisePoints(const cv::Mat& image) {
@@ -141,6 +152,14 @@ class Tracker {
           ++n;
         }
       if (n > 0) generic /= n;
+      generic_marker_ = generic;
+      std::vector<double> radii;
+      for (size_t i = 0; i < names_.size(); ++i)
+        if (fits[i].is_marker) radii.push_back(fits[i].radius);
+      if (!radii.empty()) {
+        std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+        marker_radius_ = radii[radii.size() / 2];
+      }
     }
     const int row = seed_frame_ - first_;
     for (size_t i = 0; i < names_.size(); ++i) {
@@ -279,15 +298,11 @@ class Tracker {
       const LkResult lk = RefineLucasKanade(image, point.adaptive, position, 10, 1.5);
       if (lk.converged) position = lk.position;
       const LkResult drift = RefineLucasKanade(image, point.reference, position, 10, 1.5);
-      double ncc_reference = drift.ncc;
       const double accept = point.marker ? 0.6 : 0.85;
-      if (drift.converged && drift.ncc >= accept && (drift.position - position).norm() <= 1.0) {
-        position = drift.position;
-      } else if (point.marker) {
-        ncc_reference = Ncc(SamplePatch(image, position, half_), point.reference);
-      }
+      if (drift.converged && drift.ncc >= accept && (drift.position - position).norm() <= 1.0) position = drift.position;
       const cv::Mat look = SamplePatch(image, position, half_);
-      point.ncc_adapt = Ncc(look, point.adaptive);
+      point.ncc_adapt = NccInside(look, point.adaptive, position, image.size());
+      const double marker_look = point.marker ? MarkerVisibility(image, position) : 1.0;
       // 4: forward-backward: the new look, searched for in the previous frame.
       const NccMatch back = SearchNcc(previous, look, point.p, 2);
       double fb = 1e9;
@@ -298,11 +313,14 @@ class Tracker {
       double q = std::min(Ramp(point.ncc_adapt, 0.5, 0.8), 1 - Ramp(fb, 0.4, 1.5));
       const double background = BackgroundDifference(image, position);
       q = std::min(q, Ramp(background, background_threshold_, 1.6 * background_threshold_));
-      if (point.marker) q = std::min(q, Ramp(ncc_reference, 0.4, 0.7));
+      if (point.marker) q = std::min(q, Ramp(marker_look, 0.6, 0.85));
+      // Beyond the pixel area: kept (it may be the last glimpse) but not trusted.
+      if (position.x() < -0.75 || position.y() < -0.75 || position.x() > width_ - 0.25 || position.y() > height_ - 0.25)
+        q = std::min(q, 0.3);
       point.candidate = position;
       point.q = q;
       point.fail = point.ncc_adapt < 0.4 || fb > 2.5 || background < background_threshold_ ||
-                   (point.marker && ncc_reference < 0.4) || !Inside(position);
+                   marker_look < 0.4 || !Inside(position);
     }
     // Plausibility of segment lengths among the points that were found.
     std::vector<double> plausible(points.size(), -1);  // best segment term per point, -1 = none evaluated
@@ -380,8 +398,9 @@ class Tracker {
     if (!match.found || !Inside(match.position)) return;
     const LkResult lk = RefineLucasKanade(image, point.reference, match.position, 10, 1.5);
     const Eigen::Vector2d position = lk.converged ? lk.position : match.position;
-    const double ncc = Ncc(SamplePatch(image, position, half_), point.reference);
-    if (ncc < (point.marker ? 0.8 : 0.9) || ShowsBackground(image, position)) return;
+    const double ncc = point.marker ? MarkerVisibility(image, position)
+                                    : NccInside(SamplePatch(image, position, half_), point.reference, position, image.size());
+    if (ncc < (point.marker ? 0.85 : 0.9) || ShowsBackground(image, position)) return;
     // Not another landmark's marker.
     for (size_t other = 0; other < points.size(); ++other)
       if (int(other) != k && !points[other].lost && (points[other].p - position).norm() < 0.7 * half_) return;
@@ -394,7 +413,7 @@ class Tracker {
     }
     point.lost = false;
     point.p = position;
-    point.q = std::min(Ramp(ncc, 0.5, 0.8), point.cap);
+    point.q = std::min(point.marker ? Ramp(ncc, 0.6, 0.85) : Ramp(ncc, 0.5, 0.8), point.cap);
     point.adaptive = SamplePatch(image, position, half_);
   }
 
@@ -427,6 +446,8 @@ class Tracker {
   double scale_ = 1;
   cv::Mat background_;
   cv::Mat grey_;
+  cv::Mat generic_marker_;     // the markers' common look (average of the seeds on markers)
+  double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds)
   double background_threshold_ = 8;
   std::vector<Point> seed_points_;
   std::vector<Segment> seed_segments_;

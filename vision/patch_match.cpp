@@ -79,6 +79,34 @@ double Ncc(const cv::Mat& a, const cv::Mat& b) {
   return (sab - sa * sb / n) / std::sqrt(va * vb);
 }
 
+double NccInside(const cv::Mat& a, const cv::Mat& b, const Eigen::Vector2d& centre, const cv::Size& image_size,
+                 double radius) {
+  const int half = a.cols / 2;
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  int n = 0;
+  for (int y = 0; y < a.rows; ++y) {
+    const double v = centre.y() + y - half;
+    if (v < 0 || v > image_size.height - 1) continue;
+    const float* pa = a.ptr<float>(y);
+    const float* pb = b.ptr<float>(y);
+    for (int x = 0; x < a.cols; ++x) {
+      const double u = centre.x() + x - half;
+      if (u < 0 || u > image_size.width - 1) continue;
+      if (radius > 0 && (x - half) * (x - half) + (y - half) * (y - half) > radius * radius) continue;
+      sa += pa[x];
+      sb += pb[x];
+      saa += double(pa[x]) * pa[x];
+      sbb += double(pb[x]) * pb[x];
+      sab += double(pa[x]) * pb[x];
+      ++n;
+    }
+  }
+  if (n < 5) return 0;
+  const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+  if (va < 1e-6 * n || vb < 1e-6 * n) return 0;
+  return (sab - sa * sb / n) / std::sqrt(va * vb);
+}
+
 namespace {
 
 // Vertex offset of the parabola through (-1, a), (0, b), (1, c), clamped to [-0.5, 0.5].

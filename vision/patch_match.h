@@ -23,6 +23,12 @@ cv::Mat GreyRegion(const cv::Mat& image, const cv::Rect& region);
 // 0 when either is flat.
 double Ncc(const cv::Mat& a, const cv::Mat& b);
 
+// NCC of two patches sampled at `centre` (same half-size), over the samples that lie inside an
+// image of `image_size` and within `radius` px of the centre (all of them for radius <= 0).
+// Used where a patch straddles the image border or only its middle (a marker) matters.
+double NccInside(const cv::Mat& a, const cv::Mat& b, const Eigen::Vector2d& centre, const cv::Size& image_size,
+                 double radius = 0);
+
 struct NccMatch {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // where the template's centre matches best
   double score = -1;         // NCC at the best integer position

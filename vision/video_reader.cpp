@@ -141,7 +141,7 @@ void VideoReader::DecodeUpTo(int n) {
   if (at_end_ && !truncation_noted_ && info_.container_frames > 0 && FramesKnown() < info_.container_frames - 1) {
     truncation_noted_ = true;
     issues_.push_back({FramesKnown(), "truncated",
-                       "the file ends after " + std::to_string(FramesKnown()) + " readable frames; its container states " +
+                       "truncated: the file ends after " + std::to_string(FramesKnown()) + " readable frames; its container states " +
                            std::to_string(info_.container_frames)});
   }
 }

@@ -7,7 +7,7 @@ frame 80.3, t = 0) are known exactly.
 
     analytic_trial.py write DIR      -> DIR/world.csv (metres), DIR/pixels.csv, DIR/calib.json
                                         (1920x1080, 80 px/m), DIR/athlete.json, DIR/expected.json
-    analytic_trial.py gap DIR IN OUT FIRST LAST [NAMES]  -> OUT = IN with frames FIRST..LAST empty
+    analytic_trial.py gap IN OUT FIRST LAST [NAMES]  -> OUT = IN with frames FIRST..LAST empty
 """
 import json
 import math
@@ -85,7 +85,7 @@ def write(out):
               indent=1)
 
 
-def gap(_, src, dst, first, last, names=None):
+def gap(src, dst, first, last, names=None):
     first, last = int(first), int(last)
     names = names.split(",") if names else NAMES
     lines = open(src).read().splitlines()

@@ -37,7 +37,7 @@ def close(actual, expected, what):
     global checked
     checked += 1
     a, e = num(actual) if isinstance(actual, str) else actual, expected
-    if (isinstance(e, float) and math.isnan(e)) or e is None:
+    if e is None or (isinstance(e, float) and not math.isfinite(e)):  # NaN and inf are written as empty cells
         if not (isinstance(a, float) and math.isnan(a)):
             failures.append("%s: expected empty, got %r" % (what, actual))
         return
@@ -62,15 +62,21 @@ def compare(row, a, b, what, welch=False, f_alpha=0.05):
     close(row["mean_b"], float(np.mean(b)), what + " mean_b")
     close(row["sd_a"], float(np.std(a, ddof=1)), what + " sd_a")
     close(row["sd_b"], float(np.std(b, ddof=1)), what + " sd_b")
-    if np.var(a, ddof=1) == 0 and np.var(b, ddof=1) == 0:
+    const_a, const_b = min(a) == max(a), min(b) == max(b)
+    if const_a and const_b:  # no spread at all: no test (skjump leaves them empty), U p = 1
+        for key in ("t", "p_t", "F", "p_F", "p_welch"):
+            close(row[key], math.nan, what + " " + key)
+        close(row["p_U"], 1.0, what + " p_U")
         return
     t = stats.ttest_ind(a, b, equal_var=True)
     close(row["t"], float(t.statistic), what + " t")
     close(row["p_t"], float(t.pvalue), what + " p_t")
     w = stats.ttest_ind(a, b, equal_var=False)
     close(row["p_welch"], float(w.pvalue), what + " p_welch")
-    F = np.var(a, ddof=1) / np.var(b, ddof=1)
-    pF = min(1.0, 2 * min(stats.f.cdf(F, len(a) - 1, len(b) - 1), stats.f.sf(F, len(a) - 1, len(b) - 1)))
+    va = 0.0 if const_a else np.var(a, ddof=1)
+    vb = 0.0 if const_b else np.var(b, ddof=1)
+    F = va / vb if vb > 0 else math.inf
+    pF = 0.0 if vb == 0 else min(1.0, 2 * min(stats.f.cdf(F, len(a) - 1, len(b) - 1), stats.f.sf(F, len(a) - 1, len(b) - 1)))
     close(row["F"], float(F), what + " F")
     close(row["p_F"], float(pF), what + " p_F")
     u = stats.mannwhitneyu(a, b, method="auto")
