@@ -182,7 +182,11 @@ void Run(const ForceCommandOptions& o) {
     const double fps = o.fps ? *o.fps : (trial ? trial->fps : 240.0);
     const double latency = o.latency ? *o.latency : (trial ? trial->trigger_latency : 0.0);
     if (!(fps > 0)) throw UsageError("--fps must be positive");
-    const std::string trigger = o.trigger.empty() ? PhotocellName(profile.trigger_photocell()) : o.trigger;
+    // The trigger cell: --trigger, else trial.json's force.trigger_photocell (m), else the hill's.
+    double trigger_s = profile.trigger_photocell();
+    if (trial && trial->raw.contains("force") && trial->raw.at("force").is_object())
+      trigger_s = OptionalNumber(trial->raw.at("force"), "trigger_photocell", trigger_s, trial->path.string());
+    const std::string trigger = o.trigger.empty() ? PhotocellName(trigger_s) : o.trigger;
     const double trigger_time = analysis.PhotocellTimeOf(trigger);
     if (std::isnan(trigger_time))
       throw InputError(recording.source, "header", "has no trigger photocell '" + trigger + "' for the video clock",
@@ -251,7 +255,7 @@ void AddForceCommand(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "Video frame rate (default: the trial's, else 240)");
   cmd->add_option("--latency", o->latency, "Trigger latency from the trigger photocell to video frame 0 (s; default the trial's, else 0)");
   cmd->add_flag("--estimate-latency", o->estimate_latency, "Estimate the latency from the take-off frame and the 0 m photocell");
-  cmd->add_option("--trigger", o->trigger, "The photocell that triggers the camera (default from the hill file, pc12)");
+  cmd->add_option("--trigger", o->trigger, "The photocell that triggers the camera, e.g. pc12 (default: the trial's force.trigger_photocell, else the hill file's)");
   cmd->add_option("--video-crossing", o->crossings, "More sync events, PHOTOCELL=FRAME: the frame where the ankle passes that cell");
   cmd->callback([o] { Run(*o); });
 }

@@ -132,7 +132,7 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + EscapeHtml(title) +
       "</title>\n<style>\n"
-      "body{font-family:sans-serif;margin:2em;color:#222;max-width:1200px}h1{font-size:1.5em}h2{font-size:1.2em;"
+      "body{font-family:sans-serif;margin:2em;color:#222;max-width:1320px}h1{font-size:1.5em}h2{font-size:1.2em;"
       "border-bottom:1px solid #ccc;margin-top:2em}table{border-collapse:collapse;font-size:0.8em;margin:0.5em 0}"
       "th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f0f0f0}td.t{text-align:left}"
       ".note{color:#555;font-size:0.85em}.fig{display:inline-block;margin:0.5em}svg{font-size:11px}"
@@ -144,6 +144,12 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
     html += "<li><a href=\"#" + EscapeHtml(t.name) + "\">" + EscapeHtml(t.title) + "</a> (" + EscapeHtml(t.name) + ".csv, " +
             std::to_string(t.rows.size()) + " rows)</li>";
   html += "<li><a href=\"#figures\">Figures</a></li></ul>\n";
+  html += "<h2 id=\"figures\">Figures</h2>\n";
+  for (const auto& f : report.figures) {
+    html += "<div class=\"fig\">" + FigureSvg(f);
+    if (!f.note.empty()) html += "<p class=\"note\">" + EscapeHtml(f.note) + "</p>";
+    html += "</div>\n";
+  }
   for (const auto& t : report.tables) {
     html += "<h2 id=\"" + EscapeHtml(t.name) + "\">" + EscapeHtml(t.title) + "</h2>\n<p class=\"note\">" + EscapeHtml(t.note) +
             " — " + EscapeHtml(t.name) + ".csv</p>\n";
@@ -171,12 +177,6 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
       html += "</tr>\n";
     }
     html += "</table>\n";
-  }
-  html += "<h2 id=\"figures\">Figures</h2>\n";
-  for (const auto& f : report.figures) {
-    html += "<div class=\"fig\">" + FigureSvg(f);
-    if (!f.note.empty()) html += "<p class=\"note\">" + EscapeHtml(f.note) + "</p>";
-    html += "</div>\n";
   }
   html += "</body></html>\n";
   return html;

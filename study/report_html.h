@@ -13,7 +13,7 @@ std::string EscapeHtml(const std::string& text);
 // One SVG figure (axes with ticks, scatter points or lines, +-error bars, a legend).
 std::string FigureSvg(const Figure& figure);
 
-// The page: title, the summary, every figure and every table except the long per-trial and
+// The page: title, the summary, every figure, then every table except the long per-trial and
 // per-sample ones (those are in the CSV files, which the page names).
 std::string StudyHtml(const StudyReport& report, const std::string& title, const std::string& subtitle);
 

@@ -139,6 +139,18 @@ SynthMotion::SynthMotion(const InrunProfile& hill, const BodyGeometry& body, con
   t_end_ = TimeAnkleReachesX(settings_.end_distance);
   if (!std::isfinite(t_end_)) throw UsageError("the synthetic flight does not reach the end distance");
   crouch_knee_ = SolveInrun(t_load_ - 1e-3, InrunGuess(t_load_ - 1e-3)).knee;
+  // A force style whose push is too long or too strong for the take-off posture needs a crouch
+  // no jumper holds: refuse it rather than generate it.
+  double min_knee = 180;
+  for (const auto& x : inrun_) min_knee = std::min(min_knee, x.knee);
+  if (crouch_knee_ < 45 || crouch_knee_ > 100 || min_knee < 40) {
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "F2/F1 = %.3g with Vmax = %.3g m/s and the %s take-off needs an in-run crouch with the knee at "
+                  "%.0f deg (a plausible crouch is 45-100 deg); choose another --f2-f1, --vmax or --posture",
+                  preset.f2_f1, preset.vmax, preset.name.c_str(), crouch_knee_);
+    throw UsageError(text);
+  }
 }
 
 // ---- in-run CoG path ----

@@ -206,7 +206,7 @@ TEST(SynthMotion, GroupPosturesReproduceChapterFourWithin1Point5Degrees) {
                                                                                      {"hip_small", "Hip_Small"}}) {
     const SynthMotion& m = Motion(preset);
     const std::vector<Target> targets = ChapterFourTargets(group);
-    EXPECT_GE(targets.size(), 20u) << preset;
+    EXPECT_EQ(targets.size(), 19u) << preset;  // every angle the file gives for the group at 0-5 m
     for (const Target& target : targets) {
       const TruthSample s = SampleTruth(m, m.TimeAnkleReachesX(target.at));
       EXPECT_NEAR(Quantity(s.posture, target.quantity), target.value, 1.5) << preset << " " << target.source;
@@ -268,12 +268,17 @@ TEST(SynthMotion, ChapterThreeJointAnglesAtTheZeroMetrePhotocell) {
 }
 
 TEST(SynthMotion, TakeoffCogNearTableSeven) {
-  // Table 7: the CoG at the ankle's X = 0 (CGx 0.40-0.42, CGy 0.68-0.74 m).
+  // Table 7: the CoG at the ankle's X = 0 (CGx 0.40-0.42, CGy 0.68-0.74 m). Those come from the
+  // chapter-5 models, which share M.H.'s leg and ski angles, so the chapter-4 groups' own postures
+  // agree only roughly (Hip_Small's more upright leg puts its CoG less far forward).
   for (const auto& name : kPresets) {
     const Eigen::Vector2d cog = Motion(name).Cog(0).position;
-    EXPECT_NEAR(cog.x(), 0.41, 0.06) << name;
+    EXPECT_NEAR(cog.x(), 0.41, 0.09) << name;
     EXPECT_NEAR(cog.y(), 0.71, 0.06) << name;
   }
+  EXPECT_NEAR(Motion("hip_large").Cog(0).position.x(), 0.41, 0.04);
+  EXPECT_NEAR(Motion("hip_large").Cog(0).position.y(), 0.72, 0.02);
+  EXPECT_NEAR(Motion("mh").Cog(0).position.y(), 0.74, 0.02);
 }
 
 TEST(SynthMotion, ForceStylesAcrossTheSeasonRange) {

@@ -60,10 +60,6 @@ Polygon BarrierPolygon(const InrunProfile& hill, const SceneOptions& options) {
   return polygon;
 }
 
-void ApplyLayer(cv::Mat& image, const cv::Mat& premultiplied, const cv::Mat& alpha) {
-  CompositeOver(image, premultiplied, alpha);
-}
-
 SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, const SceneOptions& options,
                         const std::function<void(SampleCanvas&)>& extra) {
   const int w = camera.width, h = camera.height;

@@ -43,7 +43,4 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
 // The barrier's polygon in world metres (its plane is Z = options.barrier_z).
 Polygon BarrierPolygon(const InrunProfile& hill, const SceneOptions& options);
 
-// background * (1 - a) + layer, in place (full-image CV_32F mats).
-void ApplyLayer(cv::Mat& image, const cv::Mat& premultiplied, const cv::Mat& alpha);
-
 }  // namespace skjump

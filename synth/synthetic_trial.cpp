@@ -202,7 +202,9 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   std::vector<double> times(data.video.frames);
   for (int n = 0; n < data.video.frames; ++n) times[n] = data.video.FrameTime(n);
   const PoseFunction pose = [&motion](double t) { return motion.Pose(t); };
-  const VideoReport video = RenderVideo(pose, times, data.camera, *data.hill, render, dir.File("video.mp4"));
+  const VideoReport video = RenderVideo(renderer, pose, times, dir.File("video.mp4"), [&](int done, int total) {
+    if (done % 60 == 0 || done == total) say("  " + std::to_string(done) + "/" + std::to_string(total) + " frames");
+  });
   dir.Commit();
 
   SynthReport report;

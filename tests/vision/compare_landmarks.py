@@ -48,10 +48,27 @@ def main():
     p.add_argument("--flag-hidden", action="append", default=[])
     p.add_argument("--low-quality", action="append", default=[])
     p.add_argument("--report")
+    p.add_argument("--border", type=float, default=0.0,
+                   help="points whose truth lies within this many px of the image border are not counted by "
+                        "--no-flag-visible / --flag-hidden (a marker cut by the border); needs --camera")
+    p.add_argument("--camera", help="truth/camera.json (image width and height) for --border")
     a = p.parse_args()
     _, tracked = read(a.tracked)
     _, truth = read(a.truth)
     names = a.names.split(",")
+    size = None
+    if a.border > 0:
+        import json
+        cam = json.load(open(a.camera))
+        cam = cam.get("camera", cam)
+        size = tuple(float(x) for x in cam["image_size"]) if "image_size" in cam else (float(cam["width"]), float(cam["height"]))
+
+    def at_border(t, name):
+        if size is None:
+            return False
+        u, v = num(t, name + "_u"), num(t, name + "_v")
+        near = lambda x, edge: abs(x - edge) < a.border
+        return near(u, -0.5) or near(v, -0.5) or near(u, size[0] - 0.5) or near(v, size[1] - 0.5)
     failures = []
     sq, n, worst, flagged_visible, per = 0.0, 0, 0.0, [], {}
     for name in names:
@@ -63,7 +80,7 @@ def main():
             visible = num(t, name + "_visible") == 1
             u, v, q = num(d, name + "_u"), num(d, name + "_v"), num(d, name + "_q")
             ok = not math.isnan(u) and (math.isnan(q) or q >= 0.5)
-            if visible and not ok:
+            if visible and not ok and not at_border(t, name):
                 flagged_visible.append((name, frame))
             if visible and ok:
                 e = math.hypot(u - num(t, name + "_u"), v - num(t, name + "_v"))
@@ -90,7 +107,7 @@ def main():
     if a.no_flag_visible and flagged_visible:
         failures.append(f"{len(flagged_visible)} visible points flagged or missing")
     for name in a.flag_hidden:
-        hidden = [f for f, t in truth.items() if f in tracked and num(t, name + "_visible") == 0]
+        hidden = [f for f, t in truth.items() if f in tracked and num(t, name + "_visible") == 0 and not at_border(t, name)]
         wrong = [f for f in hidden if not (math.isnan(num(tracked[f], name + "_u")) or num(tracked[f], name + "_q") < 0.5)]
         lines.append(f"{name} hidden in {len(hidden)} frames, unflagged there: {len(wrong)} {wrong[:10]}")
         if not hidden:
