@@ -182,11 +182,10 @@ void Run(const ForceCommandOptions& o) {
     const double fps = o.fps ? *o.fps : (trial ? trial->fps : 240.0);
     const double latency = o.latency ? *o.latency : (trial ? trial->trigger_latency : 0.0);
     if (!(fps > 0)) throw UsageError("--fps must be positive");
-    // The trigger cell: --trigger, else trial.json's force.trigger_photocell (m), else the hill's.
-    double trigger_s = profile.trigger_photocell();
-    if (trial && trial->raw.contains("force") && trial->raw.at("force").is_object())
-      trigger_s = OptionalNumber(trial->raw.at("force"), "trigger_photocell", trigger_s, trial->path.string());
-    const std::string trigger = o.trigger.empty() ? PhotocellName(trigger_s) : o.trigger;
+    // The trigger cell: --trigger, else trial.json's force.trigger_photocell, else the hill's.
+    const std::string trigger = !o.trigger.empty() ? o.trigger
+                                : trial            ? TriggerPhotocellName(*trial, profile)
+                                                   : PhotocellName(profile.trigger_photocell());
     const double trigger_time = analysis.PhotocellTimeOf(trigger);
     if (std::isnan(trigger_time))
       throw InputError(recording.source, "header", "has no trigger photocell '" + trigger + "' for the video clock",

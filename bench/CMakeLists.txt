@@ -17,3 +17,6 @@ target_link_libraries(bench_calib PRIVATE skjump_calib benchmark::benchmark)
 
 add_executable(bench_sync bench_sync.cpp)
 target_link_libraries(bench_sync PRIVATE skjump_sync benchmark::benchmark)
+
+add_executable(bench_synth bench_synth.cpp)
+target_link_libraries(bench_synth PRIVATE skjump_synth benchmark::benchmark)

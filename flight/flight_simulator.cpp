@@ -115,8 +115,13 @@ Trajectory SimulateFlight(const FlightState& initial, const AeroAtTime& aero, co
     slot.t = t;
     return slot.sample;
   };
+  // The last stage (t + h) is taken a hair (1e-6 steps) inside the current step, so that areas
+  // that jump at a step boundary (the thesis-implied phases read as steps) act on the step they
+  // belong to; for continuous areas the shift changes the landing by far less than a micrometre.
+  double step_start = 0.0;
   auto areas_at = [&](double t, const FlightState&) {
-    const AeroSample& a = sample_at(t);
+    const double inside = std::min(t, step_start + h - 1e-6 * h);
+    const AeroSample& a = sample_at(inside);
     return std::pair<double, double>{a.S_L, a.S_D};
   };
   FlightState state = initial;
@@ -124,6 +129,7 @@ Trajectory SimulateFlight(const FlightState& initial, const AeroAtTime& aero, co
   for (long n = 0; n < max_steps; ++n) {
     const double t = n * h;
     trajectory.points.push_back(MakePoint(t, state, initial, sample_at(t), o));
+    step_start = t;
     const FlightState next = Rk4Step(state, t, h, areas_at, o.mass, o.rho, o.g);
     if (next.x > hill.x_max())
       throw InputError(hill.name(), "profile", "the CoG path leaves the profile at x = " + Fmt("%.2f", hill.x_max()) +

@@ -124,6 +124,11 @@ TEST(FlightSimulator, StepOf0p01AgreesWith0p001WithinAMillimetreAtTheLanding) {
     EXPECT_LT(difference, 0.001) << id;
     EXPECT_LT(std::abs(a.landing.distance - b.landing.distance), 0.001) << id;
     EXPECT_NEAR(a.At(1.0).CGx, b.At(1.0).CGx, 1e-6);
+    // Also with the areas read as steps that jump at 0.2 and 0.6 s (step boundaries).
+    const AeroAtTime steps = TimeFunctionAeroAt(TimeFunctionAero::FromPhases(
+        ReadImpliedAreaPhases(ThesisImpliedAreasPath(), spec.implied_areas_model), PhaseReading::kSteps));
+    const Trajectory c = SimulateFlight(spec.initial, steps, hill), d = SimulateFlight(spec.initial, steps, hill, fine);
+    EXPECT_LT(std::hypot(c.landing.x - d.landing.x, c.landing.y - d.landing.y), 0.001) << id << " (steps)";
   }
 }
 

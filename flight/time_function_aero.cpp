@@ -71,9 +71,14 @@ TimeFunctionAero TimeFunctionAero::FromPhases(const std::vector<AreaPhase>& phas
 
 double TimeFunctionAero::At(const std::vector<double>& values, double t) const {
   if (t <= t_.front()) return values.front();
-  if (t >= t_.back()) return values.back();
+  if (t >= t_.back() - (kind_ == Kind::kSteps ? 1e-12 : 0.0)) return values.back();
+  if (kind_ == Kind::kSteps) {
+    // A step starts at its knot; times within 1e-12 s of a knot (n * h computed in floating
+    // point) count as the knot.
+    const size_t i = std::upper_bound(t_.begin(), t_.end(), t + 1e-12) - t_.begin() - 1;
+    return values[i];
+  }
   const size_t i = std::upper_bound(t_.begin(), t_.end(), t) - t_.begin() - 1;  // t_i <= t < t_{i+1}
-  if (kind_ == Kind::kSteps) return values[i];
   const double w = (t - t_[i]) / (t_[i + 1] - t_[i]);
   return values[i] + w * (values[i + 1] - values[i]);
 }

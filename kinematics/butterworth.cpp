@@ -151,20 +151,41 @@ std::vector<double> FiltFilt(const ButterworthCoefficients& c, const std::vector
   for (int i = pad; i >= 1; --i) ext.push_back(2 * x[0] - x[i]);
   ext.insert(ext.end(), x.begin(), x.end());
   for (int i = len - 2; i >= len - 1 - pad; --i) ext.push_back(2 * x[len - 1] - x[i]);
-  return FiltFiltExtended(c, ext, pad);
+  return FiltFiltExtended(c, std::move(ext), pad);
 }
 
-std::vector<double> FiltFiltExtended(const ButterworthCoefficients& c, const std::vector<double>& ext, int pad) {
-  if (pad < 0 || ext.size() <= 2 * static_cast<size_t>(pad)) throw std::invalid_argument("filtfilt: nothing inside the padding");
+namespace {
+
+// One transposed-direct-form pass in place over y, forward or backward, starting from zi * y[first].
+void PassInPlace(const std::vector<double>& b, const std::vector<double>& a, const std::vector<double>& zi,
+                 std::vector<double>& y, bool backward) {
+  const size_t n = a.size() - 1;
+  const long len = static_cast<long>(y.size());
+  double z[16];
+  const double first = backward ? y[len - 1] : y[0];
+  for (size_t i = 0; i < n; ++i) z[i] = zi[i] * first;
+  for (long k = 0; k < len; ++k) {
+    double& v = y[backward ? len - 1 - k : k];
+    const double xk = v;
+    const double yk = b[0] * xk + (n > 0 ? z[0] : 0.0);
+    for (size_t i = 0; i + 1 < n; ++i) z[i] = b[i + 1] * xk + z[i + 1] - a[i + 1] * yk;
+    if (n > 0) z[n - 1] = b[n] * xk - a[n] * yk;
+    v = yk;
+  }
+}
+
+}  // namespace
+
+std::vector<double> FiltFiltExtended(const ButterworthCoefficients& c, std::vector<double> y, int pad) {
+  if (pad < 0 || y.size() <= 2 * static_cast<size_t>(pad)) throw std::invalid_argument("filtfilt: nothing inside the padding");
+  std::vector<double> b, a;
+  Normalised(c, b, a);
+  if (a.size() > 16) throw std::invalid_argument("filtfilt: filters above order 15 are not supported");
   const std::vector<double> zi = LFilterZi(c);
-  std::vector<double> state(zi.size());
-  for (size_t i = 0; i < zi.size(); ++i) state[i] = zi[i] * ext.front();
-  std::vector<double> forward = LFilter(c, ext, state);
-  std::reverse(forward.begin(), forward.end());
-  for (size_t i = 0; i < zi.size(); ++i) state[i] = zi[i] * forward.front();
-  std::vector<double> backward = LFilter(c, forward, state);
-  std::reverse(backward.begin(), backward.end());
-  return std::vector<double>(backward.begin() + pad, backward.end() - pad);
+  // Same arithmetic as lfilter forward, then lfilter on the reversed result (scipy's filtfilt).
+  PassInPlace(b, a, zi, y, false);
+  PassInPlace(b, a, zi, y, true);
+  return std::vector<double>(y.begin() + pad, y.end() - pad);
 }
 
 }  // namespace skjump

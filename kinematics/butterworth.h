@@ -33,7 +33,7 @@ std::vector<double> FiltFilt(const ButterworthCoefficients& c, const std::vector
 std::vector<double> FiltFilt(const ButterworthCoefficients& c, const std::vector<double>& x, int padlen);
 // The forward-backward passes on a signal already extended by `pad` samples at each end (any
 // extension, e.g. kinematics/zero_lag_filter.h); returns the len - 2 pad samples in between.
-std::vector<double> FiltFiltExtended(const ButterworthCoefficients& c, const std::vector<double>& extended, int pad);
+std::vector<double> FiltFiltExtended(const ButterworthCoefficients& c, std::vector<double> extended, int pad);
 
 // One direct-form-II-transposed pass (scipy.signal.lfilter(b, a, x, zi=zi)); `zi` is updated
 // to the final state. Exposed for tests and for single-pass (causal) use.

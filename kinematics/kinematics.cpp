@@ -60,7 +60,8 @@ std::vector<int> OrderedLandmarks(const LandmarkSeries& series) {
 
 struct Track {
   std::string name;
-  std::vector<double> x, y;  // filtered, on the grid
+  const std::vector<double>* x = nullptr;  // filtered, on the grid (held by the table)
+  const std::vector<double>* y = nullptr;
 };
 
 }  // namespace
@@ -166,7 +167,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
   const size_t shortest = static_cast<size_t>(MinimumFilterRun(options.order));
   for (size_t ci = 0; ci < coordinates.size(); ++ci) {
     const Coordinate& c = coordinates[ci];
-    if (ci % 2 == 0) tracks.push_back({c.landmark, {}, {}});
+    if (ci % 2 == 0) tracks.push_back({c.landmark, nullptr, nullptr});
     CoordinateFilter report{c.name, kNaN, kNaN, std::nullopt};
     std::vector<double> out(n, kNaN);
     if (options.cutoff_mode == CutoffMode::kNone) {
@@ -197,20 +198,17 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
       }
     }
     result.filter.push_back(report);
-    (ci % 2 == 0 ? tracks.back().x : tracks.back().y) = std::move(out);
+    std::vector<double>& stored = table.values[c.name];
+    stored = std::move(out);
+    (ci % 2 == 0 ? tracks.back().x : tracks.back().y) = &stored;
+    table.columns.push_back(c.name);
   }
   auto find_track = [&](std::string_view name) -> const Track* {
     for (const Track& t : tracks)
       if (t.name == name) return &t;
     return nullptr;
   };
-  auto point = [&](const Track* t, size_t i) { return Eigen::Vector2d(t->x[i], t->y[i]); };
-  for (const Track& t : tracks) {
-    table.values[t.name + "_x"] = t.x;
-    table.values[t.name + "_y"] = t.y;
-    table.columns.push_back(t.name + "_x");
-    table.columns.push_back(t.name + "_y");
-  }
+  auto point = [&](const Track* t, size_t i) { return Eigen::Vector2d((*t->x)[i], (*t->y)[i]); };
   table.one_sided.assign(n, false);
   auto mark_one_sided = [&](const Derivative& d) {
     for (size_t i = 0; i < n; ++i)
@@ -239,7 +237,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
       cgx[i] = cg.x();
       cgy[i] = cg.y();
     }
-    const Derivative vx = FirstDerivative(cgx, dt), vy = FirstDerivative(cgy, dt);
+    Derivative vx = FirstDerivative(cgx, dt), vy = FirstDerivative(cgy, dt);
     mark_one_sided(vx);
     std::vector<double> v(n), beta(n);
     for (size_t i = 0; i < n; ++i) {
@@ -247,14 +245,14 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
       beta[i] = DirectionDeg({vx.values[i], vy.values[i]});
     }
     UnwrapDeg(beta);
-    table.values["CGx"] = cgx;
-    table.values["CGy"] = cgy;
-    table.values["Vx"] = vx.values;
-    table.values["Vy"] = vy.values;
-    table.values["V"] = v;
-    table.values["beta"] = beta;
-    table.values["Ax"] = SecondDerivative(cgx, dt).values;
-    table.values["Ay"] = SecondDerivative(cgy, dt).values;
+    table.values["Ax"] = std::move(SecondDerivative(cgx, dt).values);
+    table.values["Ay"] = std::move(SecondDerivative(cgy, dt).values);
+    table.values["CGx"] = std::move(cgx);
+    table.values["CGy"] = std::move(cgy);
+    table.values["Vx"] = std::move(vx.values);
+    table.values["Vy"] = std::move(vy.values);
+    table.values["V"] = std::move(v);
+    table.values["beta"] = std::move(beta);
   }
 
   // --- Angles -----------------------------------------------------------------------------------
@@ -314,9 +312,9 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
   interior("hip", "shoulder", "hip", "knee");
   for (const char* name : {"kappa", "tau", "thigh", "shank", "foot"}) {
     if (!table.Has(name)) continue;
-    const Derivative d = FirstDerivative(table.values.at(name), dt);
+    Derivative d = FirstDerivative(table.values.at(name), dt);
     mark_one_sided(d);
-    table.values[std::string(name) + "_dot"] = d.values;
+    table.values[std::string(name) + "_dot"] = std::move(d.values);
   }
   for (const std::string& q : kQuantityOrder)
     if (table.Has(q)) table.columns.push_back(q);

@@ -1,12 +1,18 @@
 // Unit tests of the parts: gap filling, derivatives, angles and unwrapping, level crossings,
-// residual analysis.
+// residual analysis, landmark mapping files.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "kinematics/angles.h"
+#include "kinematics/landmark_mapping.h"
 #include "kinematics/butterworth.h"
 #include "kinematics/derivatives.h"
 #include "kinematics/events.h"
@@ -137,6 +143,43 @@ TEST(ResidualAnalysis, FindsNoiseLevelAndAPlausibleCutoff) {
   EXPECT_LT(r.cutoff_hz, 12.0);
   std::printf("residual analysis: noise %.4f m, cutoff %.2f Hz\n", r.noise_rms, r.cutoff_hz);
   EXPECT_THROW(WinterResidualAnalysis({std::vector<double>(5, 1.0)}, fs), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace skjump
+
+
+namespace skjump {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("skjump_kin_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(LandmarkMapping, ReadsOtherColumnNamesWithScaleAndRefusesUnknownNames) {
+  const std::string map = WriteTemp("map.json", R"({"unit": "m", "scale": 0.001, "frame": "Frame",
+      "landmarks": {"hip": "RGT", "knee": {"x": "RKNE_X", "y": "RKNE_Z"}}})");
+  const std::string csv = WriteTemp("walk.csv", "Frame,RGT_x,RGT_y,RKNE_X,RKNE_Z,other\n3,1000,900,1100,500,7\n4,,,1110,501,7\n");
+  const LandmarkSeries s = ReadMappedLandmarks(csv, LoadLandmarkMapping(map));
+  ASSERT_EQ(s.names, (std::vector<std::string>{"hip", "knee"}));
+  EXPECT_EQ(s.frames, (std::vector<int>{3, 4}));
+  EXPECT_NEAR(s.points[1][0].y(), 0.5, 1e-12);
+  EXPECT_NEAR(s.points[0][0].x(), 1.0, 1e-12);
+  const std::string bad = WriteTemp("bad.json", R"({"landmarks": {"elbow": "REL"}})");
+  try {
+    LoadLandmarkMapping(bad);
+    ADD_FAILURE() << "elbow accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("elbow"), std::string::npos);
+  }
+  EXPECT_TRUE(std::isnan(s.points[0][1].x()));
+  // Only one coordinate of a point: refused with the line.
+  const std::string half = WriteTemp("half.csv", "Frame,RGT_x,RGT_y\n3,1000,900\n4,1010,\n");
+  const std::string map2 = WriteTemp("m2.json", R"({"frame": "Frame", "landmarks": {"hip": "RGT"}})");
+  EXPECT_THROW(ReadMappedLandmarks(half, LoadLandmarkMapping(map2)), InputError);
+  for (const auto& f : {map, csv, bad, half, map2}) std::filesystem::remove(f);
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ std::vector<double> ZeroLagLowPass(const std::vector<double>& x, int order, doub
   for (int i = -pad; i < 0; ++i) ext.push_back(left(i));
   ext.insert(ext.end(), x.begin(), x.end());
   for (int i = 0; i < pad; ++i) ext.push_back(right(m + i));
-  return FiltFiltExtended(c, ext, pad);
+  return FiltFiltExtended(c, std::move(ext), pad);
 }
 
 }  // namespace skjump

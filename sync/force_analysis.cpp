@@ -402,9 +402,11 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
       while (k + 1 < n && f[k + 1] < w) ++k;
     }
     e.takeoff_start_t = k + 1 < n ? CrossingTime(t, f, k, w) : kNaN;
-    size_t j = k + 1;
-    while (j + 1 < n && !(f[j + 1] < w)) ++j;
-    e.takeoff_end_t = j + 1 < n ? CrossingTime(t, f, j, w) : kNaN;
+    // 100 %: the last fall through body weight before the athlete is gone (a dip below it
+    // where the curve's centrifugal load ends is not the end of the take-off).
+    e.takeoff_end_t = kNaN;
+    for (size_t j = k + 1; j + 1 < n && t[j] <= t_plate_end + 0.5; ++j)
+      if (f[j] >= w && f[j + 1] < w) e.takeoff_end_t = CrossingTime(t, f, j, w);
     if (std::isnan(e.takeoff_end_t)) analysis.warnings.push_back("the force never falls back to body weight: no 100 % of the take-off time");
     const double span = e.takeoff_end_t - e.takeoff_start_t;
     for (size_t i = 0; i < n; ++i) curve.takeoff_pct[i] = 100.0 * (t[i] - e.takeoff_start_t) / span;

@@ -30,7 +30,9 @@
 //     DCG_min = min DCG between Ts and the 0 m photocell, T1 its time (the upward zero crossing
 //     of v, interpolated; negative before the edge), DCG_0m = DCG at the 0 m photocell.
 //  7. Normalised take-off time: 0 % where Fa_f rises through the body weight m g on the
-//     loading ramp (the crossing next to Ts), 100 % where it next falls back through it.
+//     loading ramp (the crossing next to Ts), 100 % where it falls back through it for the
+//     last time (the unloading at the edge, within 0.5 s after the 0 m photocell; a dip below
+//     body weight where the curve's centrifugal load ends does not count).
 //     Relative force curve (Fa_f - m g) / m with the centrifugal reference v^2 / r.
 #include <optional>
 #include <string>

@@ -147,6 +147,19 @@ TEST(ForceAnalysis, TheCurveHoldsTheNetForceAndTheNormalisedTime) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,t_recorder,s,speed,Fa,Fa_filtered,F,F_rel,centrifugal,v,DCG,takeoff_pct");
 }
 
+// A dip below body weight where the curve's centrifugal load ends is not the end of the take-off.
+TEST(ForceAnalysis, TheTakeoffEndsAtTheLastFallThroughBodyWeight) {
+  AnalogRecording r = ReadAnalogRecording(kData + "force_2000.csv", {});
+  const ForceAnalysis clean = AnalyzeForce(r, Jumper(), Hakuba(), {});
+  const double t0 = clean.recorder_time_of_pc0;
+  for (size_t k = 0; k < r.size(); ++k)
+    if (r.t[k] - t0 > -0.27 && r.t[k] - t0 < -0.23) r.Fa[k] = 0.8 * clean.weight;
+  const ForceAnalysis dip = AnalyzeForce(r, Jumper(), Hakuba(), {});
+  EXPECT_NEAR(dip.exp2->takeoff_end_t, clean.exp2->takeoff_end_t, 1e-6);
+  EXPECT_GT(dip.exp2->takeoff_end_t, -0.05);
+  EXPECT_NEAR(dip.exp2->takeoff_start_t, clean.exp2->takeoff_start_t, 1e-6);
+}
+
 TEST(ForceAnalysis, OneProtocolOnly) {
   ForceOptions options;
   options.protocol = ForceProtocol::kExperiment1;

@@ -146,4 +146,11 @@ AnalogImport ImportSettingsOf(const Trial& trial) {
   return import;
 }
 
+std::string TriggerPhotocellName(const Trial& trial, const InrunProfile& profile) {
+  double s = profile.trigger_photocell();
+  if (trial.raw.contains("force") && trial.raw.at("force").is_object())
+    s = OptionalNumber(trial.raw.at("force"), "trigger_photocell", s, trial.path.string());
+  return PhotocellName(s);
+}
+
 }  // namespace skjump

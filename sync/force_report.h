@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/inrun_profile.h"
 #include "core/json_file.h"
 #include "core/trial.h"
 #include "sync/analog_recording.h"
@@ -25,5 +26,10 @@ std::string ForceCurveCsv(const ForceAnalysis& analysis);
 // The import settings of a trial's force object: columns, factors, units ("units" is read from
 // the raw trial.json, {"Fa": "V", ...}), sample_rate.
 AnalogImport ImportSettingsOf(const Trial& trial);
+
+// The photocell that triggers the camera, as a channel name ("pc12"): trial.json's
+// force.trigger_photocell (m before the edge) when given (skjump synth writes it), else the
+// hill file's camera_trigger_photocell_s.
+std::string TriggerPhotocellName(const Trial& trial, const InrunProfile& profile);
 
 }  // namespace skjump

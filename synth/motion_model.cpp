@@ -97,7 +97,7 @@ SynthMotion::SynthMotion(const InrunProfile& hill, const BodyGeometry& body, con
 
   // Fixed point over the timing that the pieces depend on each other through.
   t_ankle10_ = -(hill_.plate_start() + 0.1) / v0;
-  t_ankle62_ = -6.2 / v0;
+  t_ankle62_ = -hill_.pieces().back().s_from / v0;
   knot_times_.clear();
   for (const auto& knot : preset.knots)
     knot_times_.push_back(preset.knots_by_time ? knot.at : knot.at / (v0 * std::cos(hill_.SlopeDeg(0) * kDeg)));

@@ -4,6 +4,11 @@
 // centred on each corner (SPEC section 4: id 0 bottom-left, 1 bottom-right, 2 top-right,
 // 3 top-left as seen by the camera), the frame's bars (their centre lines meet at the corners) and
 // the scene with the take-off edge (world origin) visible.
+//
+// Pixel convention: corners_px and origin_px use SPEC's (pixel centres at integer coordinates).
+// libapriltag reports tag centres with pixel centres at +0.5, i.e. (0.5, 0.5) more than SPEC's:
+// subtract 0.5 from its u and v (measured in render_calibration_test.cpp: without the shift the
+// centres are off by about (+0.45, +0.4) px, with it within 0.33 px).
 #include <array>
 #include <filesystem>
 #include <limits>

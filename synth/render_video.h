@@ -39,9 +39,10 @@ struct RenderOptions {
   double plane_offset = 0;        // m, the athlete's landmarks lie at Z = plane_offset
   uint64_t seed = 1;              // noise seed; frame n uses a stream derived from (seed, n)
   // Video codec (fourcc); empty = automatic: 'MJPG' (MJPEG), else 'avc1' (H.264), else 'mp4v'.
-  // MJPEG is the default because it keeps the markers: decoded marker centroids stay within
-  // 0.22 px of the truth (raw frames 0.20 px), against 0.37 px for OpenCV's H.264 (its FFmpeg
-  // writer fixes libx264 at crf 23), at about 22 kB per 640x480 frame (render_video_test.cpp).
+  // MJPEG is the default because it keeps the markers: over 170 frames at 640x480 the decoded
+  // marker centroids stayed within 0.22 px of the truth (raw frames 0.20 px, mp4v 0.23 px)
+  // against 0.37 px for OpenCV's H.264 (its FFmpeg writer fixes libx264 at crf 23), at about
+  // 22 kB per 640x480 frame. render_video_test.cpp measures all three.
   std::string fourcc;
 };
 
@@ -56,8 +57,9 @@ struct VideoReport {
 // Called after each frame with (frames done, frames total), e.g. for progress on stderr.
 using RenderProgress = std::function<void(int done, int total)>;
 
-// Renders frames of one scene. Construction draws the static scene once (a few tens of ms);
-// each frame then redraws only the athlete's neighbourhood. Thread-compatible (const methods).
+// Renders frames of one scene. Construction draws the static scene once (about 0.2 s of CPU at
+// 640x480); each frame then redraws only the athlete's neighbourhood (about 5 ms of CPU with
+// blur and noise). Thread-compatible (const methods).
 class FrameRenderer {
  public:
   FrameRenderer(const CameraModel& camera, const InrunProfile& hill, const RenderOptions& options);

@@ -295,7 +295,9 @@ TEST(RenderVideo, DefaultVideoDecodesWithExactFramesAndFpsAndKeepsMarkers) {
   EXPECT_EQ(check.codec, "MJPG");
   EXPECT_GT(check.errors.n, 200);
   EXPECT_LT(check.errors.max, 0.3);
-  if (!check.probe.empty()) EXPECT_EQ(check.probe, "mjpeg,240/1,60\n");
+  if (!check.probe.empty()) {
+    EXPECT_EQ(check.probe, "mjpeg,240/1,60\n");
+  }
 }
 
 TEST(RenderVideo, OtherCodecsDecodeWithExactFramesAndFps) {
@@ -306,7 +308,9 @@ TEST(RenderVideo, OtherCodecsDecodeWithExactFramesAndFps) {
     EXPECT_EQ(check.codec, fourcc);
     EXPECT_GT(check.errors.n, 200);
     EXPECT_LT(check.errors.max, 0.6);
-    if (!check.probe.empty()) EXPECT_EQ(check.probe, std::string(name) + ",240/1,60\n");
+    if (!check.probe.empty()) {
+      EXPECT_EQ(check.probe, std::string(name) + ",240/1,60\n");
+    }
   }
 }
 

@@ -145,7 +145,15 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
     if (progress) progress(text);
   };
   ValidateSynthOptions(options);
-  OutputDirectory dir(out, force);  // refuses before any work: existing folder, unwritable parent
+  // Refuses before any work: an existing folder, a missing or unwritable parent.
+  std::unique_ptr<OutputDirectory> staged;
+  try {
+    staged = std::make_unique<OutputDirectory>(out, force);
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw InputError(out.string(), "", std::string("cannot be created: ") + e.code().message(),
+                     "choose a writable --out");
+  }
+  OutputDirectory& dir = *staged;
   say("motion and force plate");
   const SyntheticTrialData data = PrepareSyntheticTrial(options);
   const SynthMotion& motion = *data.motion;

@@ -48,6 +48,10 @@ ranges = {"Fmax1": (16, 18.2), "Fmax2": (19.7, 24), "Vmax": (2.1, 2.4), "T1": (-
 for k, (lo, hi) in ranges.items():
     if not lo <= out[k] <= hi:
         bad.append(k + " outside the study's range")
+# The normalised take-off time: 0 % on the loading ramp (next to Ts), 100 % at the unloading.
+print("  take-off time: 0 %% at %.4f s, 100 %% at %.4f s" % (out["takeoff_start_t"], out["takeoff_end_t"]))
+if abs(out["takeoff_start_t"] - out["Ts_t"]) > 0.01 or not -0.1 < out["takeoff_end_t"] < 0.03:
+    bad.append("normalised take-off time")
 if bad: print("  failed:", bad)
 sys.exit(1 if bad else 0)
 EOF
@@ -88,6 +92,8 @@ bad_input() {  # bad_input DESCRIPTION PATTERN TRIAL_JSON
   echo "  $what: $(head -1 err.txt)"
 }
 mkdir bad
+for f in default/*; do ln -s "../$f" "bad/$(basename "$f")"; done  # video, calibration, truth: as they are
+rm bad/trial.json bad/force.csv
 cp default/trial.json bad/trial.json
 awk -F, 'BEGIN{OFS=","} NR>1{$6="4.99"} {print}' default/force.csv > bad/force.csv
 bad_input "0 m photocell never switches" "never switches" bad/trial.json

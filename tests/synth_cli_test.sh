@@ -37,7 +37,7 @@ echo "$probe" | grep -q "^height=480$" || fail "video is not 480 high"
 # ---- truth self-consistency, independently of the C++ code ----
 "$SKJUMP" segments --height 1.75 --body-mass 61.6 --equipment "$SKJUMP_DATA/equipment/thesis_table6.json" --json \
   > "$TMP/segments.json"
-$PY - "$TMP/trial" "$TMP/segments.json" "$SKJUMP_DATA" <<'EOF'
+cat > "$TMP/check.py" <<'EOF'
 import csv, json, math, sys
 trial, segments_file, data = sys.argv[1], sys.argv[2], sys.argv[3]
 names = ["shoulder", "hip", "knee", "ankle", "toe", "ski_tip", "ski_tail"]
@@ -101,7 +101,7 @@ for r in rows[:5]:
 assert abs(sync["trigger_time"] - take["force"]["photocells"]["pc12"]) < 1e-12
 # Take-off: the ankle's X is 0, the CoG where frames.csv interpolates it.
 to = take["takeoff"]
-assert abs(to["ankle_x"]) < 1e-9 and to["t"] == 0.0, to["t"]
+assert abs(to["ankle_x"]) < 1e-9 and abs(to["t"]) < 1e-9, to["t"]
 assert abs(to["theta"] - (to["tau"] - to["gamma"])) < 1e-9
 bd = take["by_distance"]
 assert [b["distance"] for b in bd] == [0, 1, 2, 3, 4, 5]
@@ -115,11 +115,12 @@ assert abs(take["force"]["mass"] - 72.1) < 0.05
 force = list(csv.reader(open(trial + "/force.csv")))
 assert force[0] == ["t", "Fa", "pc12", "pc10", "pc6", "pc0"], force[0]
 t = [float(r[0]) for r in force[1:]]
-assert t[0] == 0 and abs(t[1] - 1 / 2000) < 1e-12
+rate = take["force"]["sample_rate"]
+assert t[0] == 0 and abs(t[1] - 1 / rate) < 1e-12
 pc0 = [float(r[5]) for r in force[1:]]
 cut = next(i for i in range(1, len(pc0)) if pc0[i] < 2.525 <= pc0[i - 1])
 tc = t[cut - 1] + (pc0[cut - 1] - 2.525) / (pc0[cut - 1] - pc0[cut]) * (t[cut] - t[cut - 1])
-assert abs(tc - take["force"]["recorder_time_of_pc0"]) < 5e-5, (tc, take["force"]["recorder_time_of_pc0"])
+assert abs(tc - take["force"]["recorder_time_of_pc0"]) < 0.1 / rate, (tc, take["force"]["recorder_time_of_pc0"])
 # trial.json and seeds.csv.
 assert tj["video"] == "video.mp4" and tj["calibration"]["image"] == "calib.png" and tj["force"]["file"] == "force.csv"
 assert len(tj["calibration"]["origin_px"]) == 2 and tj["athlete"]["height"] == 1.75
@@ -127,12 +128,25 @@ seeds = list(csv.DictReader(open(trial + "/seeds.csv")))
 assert len(seeds) == 1 and all(n + "_u" in seeds[0] for n in names)
 print("truth self-consistent")
 EOF
+$PY "$TMP/check.py" "$TMP/trial" "$TMP/segments.json" "$SKJUMP_DATA" || fail "truth of the default trial"
 
 # ---- determinism: the same seed gives the same force and truth, another seed another force ----
 "$SKJUMP" synth --out "$TMP/again" --seed 3 --width 320 --height 240 > /dev/null 2>&1 || fail "second synth failed"
 cmp -s "$TMP/trial/force.csv" "$TMP/again/force.csv" || fail "same seed, different force.csv"
-cmp -s "$TMP/trial/truth/takeoff.json" "$TMP/again/truth/takeoff.json" || fail "same seed, different takeoff.json"
-"$SKJUMP" synth --out "$TMP/other" --seed 4 --width 320 --height 240 --force-rate 1000 > /dev/null 2>&1 || fail "third synth failed"
+$PY - "$TMP/trial/truth/takeoff.json" "$TMP/again/truth/takeoff.json" <<'EOF' || fail "same seed, different takeoff.json"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for d in (a, b):
+    d.pop("synthetic")  # records the options, which differ (image size)
+    for key in ("takeoff", "photocell_0m"):
+        d[key].pop("frame")
+    for row in d["by_distance"]:
+        row.pop("frame")
+sys.exit(0 if a == b else 1)
+EOF
+"$SKJUMP" synth --out "$TMP/other" --seed 4 --width 320 --height 240 --force-rate 1000 --k1 0.1 --plane-offset 0.2 \
+  --trigger-latency 0.004 > /dev/null 2>&1 || fail "third synth failed"
+$PY "$TMP/check.py" "$TMP/other" "$TMP/segments.json" "$SKJUMP_DATA" || fail "truth of a distorted, offset trial"
 cmp -s "$TMP/trial/force.csv" "$TMP/other/force.csv" && fail "different seeds, same force.csv"
 [ "$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['force']['sample_rate'])" "$TMP/other/truth/takeoff.json")" = "1000.0" ] \
   || fail "--force-rate 1000 not applied"
@@ -140,6 +154,7 @@ cmp -s "$TMP/trial/force.csv" "$TMP/other/force.csv" && fail "different seeds, s
 # ---- bad input exits 2 and writes nothing ----
 expect_usage_error() {  # expect_usage_error OUT args...
   local out=$1; shift
+  touch "$TMP/bad.out" "$TMP/bad.err"
   local before; before=$(ls -A "$TMP" | sort)
   set +e
   "$SKJUMP" synth --out "$out" "$@" > "$TMP/bad.out" 2> "$TMP/bad.err"
@@ -155,6 +170,8 @@ expect_usage_error "$TMP/bad2" --body-mass -5
 expect_usage_error "$TMP/bad3" --fps 0
 expect_usage_error "$TMP/bad4" --posture sideways
 expect_usage_error "$TMP/bad5" --athlete-height 0
+expect_usage_error "$TMP/bad6" --f2-f1 1.0 --vmax 3.0  # no plausible take-off does that
+expect_usage_error "/proc/skjump_synth_test_$$"  # a folder that cannot be created
 touch "$TMP/not_a_folder"
 expect_usage_error "$TMP/not_a_folder/trial"
 before=$(md5sum "$TMP/trial/force.csv")

@@ -306,10 +306,8 @@ def method(columns, rate):
         while f[k + 1] < w:
             k += 1
     out["takeoff_start_t"] = crossing(t, f, k, w)
-    j = k + 1
-    while not f[j + 1] < w:
-        j += 1
-    out["takeoff_end_t"] = crossing(t, f, j, w)
+    falls = [j for j in range(k + 1, t.size - 1) if t[j] <= 0.5 and f[j] >= w > f[j + 1]]
+    out["takeoff_end_t"] = crossing(t, f, falls[-1], w)
     out["centrifugal_reference"] = track.speed(track.time_at(0.5 * (curve_from + curve_to))) ** 2 / radius(
         0.5 * (curve_from + curve_to))
     return out
