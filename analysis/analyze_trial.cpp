@@ -7,8 +7,8 @@
 #include "core/error.h"
 #include "core/inrun_profile.h"
 #include "kinematics/kinematics_output.h"
-#include "kinematics/world_landmarks.h"
-#include "study/sha256.h"
+#include "calib/world_landmarks.h"
+#include "core/sha256.h"
 #include "sync/force_report.h"
 #include "vision/landmark_file.h"
 #include "vision/landmark_import.h"
@@ -89,7 +89,7 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
 
 Json InputEntry(const std::optional<fs::path>& path) {
   if (!path) return nullptr;
-  return {{"path", path->string()}, {"sha256", study::Sha256OfFile(*path)}};
+  return {{"path", path->string()}, {"sha256", Sha256OfFile(*path)}};
 }
 
 Json Sample(const EventSample& sample) {

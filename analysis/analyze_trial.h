@@ -67,8 +67,8 @@ Json ResultsDocument(const TrialAnalysis& analysis);
 // Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):
 // results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
 // landmarks.csv, calib.json, force.json and force_curve.csv (with a force file), overlay.mp4,
-// report.html. Stage times are appended to `analysis.times`.
-void WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
+// report.html. Stage times are appended to `analysis.times`. Returns results.json's document.
+Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
                        const AnalyzeProgress& progress = {});
 
 }  // namespace skjump

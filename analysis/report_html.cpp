@@ -135,22 +135,6 @@ Json StickChart() {
 
 }  // namespace
 
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 fs::path JavaScriptLibraryDirectory() {
   if (const char* env = std::getenv("SKJUMP_JS"); env && *env) return env;
   return SKJUMP_JS_DIR;

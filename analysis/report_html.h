@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/html_escape.h"
 #include "core/json_file.h"
 
 namespace skjump {
@@ -26,9 +27,6 @@ struct TrialReportInput {
 // The page as text. Throws InputError when the plotting libraries are missing (run
 // scripts/install-deps.sh).
 std::string RenderTrialReport(const TrialReportInput& input);
-
-// Escapes text for HTML element content and attribute values.
-std::string EscapeHtml(const std::string& text);
 
 // The folder of the inlined JavaScript libraries ($SKJUMP_JS or the build's default).
 std::filesystem::path JavaScriptLibraryDirectory();

@@ -65,7 +65,7 @@ Json ReportSeries(const TrialAnalysis& analysis) {
 
 }  // namespace
 
-void WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const fs::path& dir, const AnalyzeProgress& progress) {
+Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const fs::path& dir, const AnalyzeProgress& progress) {
   const KinematicsResult& k = analysis.kinematics;
   auto write = [&dir](const std::string& name, const std::string& text) { WriteFileAtomically(dir / name, text, true); };
   write("kinematics.csv", KinematicsCsvText(k));
@@ -93,14 +93,19 @@ void WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     analysis.times.push_back({"overlay", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     if (options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
   }
-  const Json results = ResultsDocument(analysis);
+  // The checksums in the results read every input once: build the document once, then add the
+  // report's own stage time.
+  Json results = ResultsDocument(analysis);
   if (options.report) {
     const auto start = std::chrono::steady_clock::now();
     if (progress) progress("report", "writing report.html");
     write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64}));
-    analysis.times.push_back({"report", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    analysis.times.push_back({"report", seconds});
+    results["stage_seconds"]["report"] = seconds;
   }
-  write("results.json", DumpJson(ResultsDocument(analysis)));
+  write("results.json", DumpJson(results));
+  return results;
 }
 
 }  // namespace skjump

@@ -45,20 +45,6 @@ Json TrialFromFiles(const AnalyzeCommandOptions& o) {
   return trial;
 }
 
-void ApplyCutoff(const std::string& text, KinematicsOptions& options) {
-  if (text == "auto") {
-    options.cutoff_mode = CutoffMode::kAuto;
-  } else if (text == "none") {
-    options.cutoff_mode = CutoffMode::kNone;
-  } else {
-    try {
-      options.cutoff_hz = std::stod(text);
-    } catch (const std::exception&) {
-      throw UsageError("--cutoff must be a frequency in Hz, 'auto' or 'none', not '" + text + "'");
-    }
-  }
-}
-
 void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   std::printf("\nTake-off posture at the edge (%s)\n", analysis.landmark_source.c_str());
   const Json& posture = results["takeoff_posture"];
@@ -88,7 +74,7 @@ void Run(const AnalyzeCommandOptions& o) {
   if (o.out.empty()) throw UsageError("give the results folder with --out DIR");
   if (o.slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
   AnalyzeOptions options;
-  ApplyCutoff(o.cutoff, options.kinematics);
+  ParseCutoffOption(o.cutoff, options.kinematics);
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
@@ -112,8 +98,7 @@ void Run(const AnalyzeCommandOptions& o) {
     if (!o.quiet) std::cerr << "analyze: " << stage << ": " << message << "\n";
   };
   TrialAnalysis analysis = AnalyzeTrial(trial, options, progress);
-  WriteTrialOutputs(analysis, options, out.staging(), progress);
-  const Json results = ReadJsonFile(out.staging() / "results.json");
+  const Json results = WriteTrialOutputs(analysis, options, out.staging(), progress);
   if (!o.db.empty()) {
     if (!o.quiet) std::cerr << "analyze: storing the results in " << o.db << "\n";
     study::Database db(o.db, study::Database::Mode::kReadWrite);
@@ -147,7 +132,7 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--origin", o->origin, "New recording: U,V pixel of the take-off edge in the calibration image");
   cmd->add_option("--fps", o->fps, "New recording: camera frame rate")->capture_default_str();
   cmd->add_option("--latency", o->latency, "New recording: trigger latency (s)")->capture_default_str();
-  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates in Hz, 'auto' or 'none'")->capture_default_str();
+  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates in Hz, 'auto', 'auto-pooled' or 'none'")->capture_default_str();
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");

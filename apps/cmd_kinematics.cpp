@@ -18,7 +18,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/kinematics_output.h"
 #include "kinematics/landmark_mapping.h"
-#include "kinematics/world_landmarks.h"
+#include "calib/world_landmarks.h"
 #include "vision/video_reader.h"
 
 namespace skjump::apps {
@@ -45,27 +45,6 @@ Athlete LoadAthleteOrTrialAthlete(const std::string& path) {
     return ParseAthlete(athlete, dir, path + " (athlete)");
   }
   return ParseAthlete(json, dir, path);
-}
-
-void ParseCutoff(const std::string& text, KinematicsOptions& k) {
-  if (text == "auto") {
-    k.cutoff_mode = CutoffMode::kAuto;
-  } else if (text == "auto-pooled") {
-    k.cutoff_mode = CutoffMode::kAutoPooled;
-  } else if (text == "none") {
-    k.cutoff_mode = CutoffMode::kNone;
-  } else {
-    size_t used = 0;
-    double hz = 0;
-    try {
-      hz = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || !(hz > 0)) throw UsageError("--cutoff must be a frequency in Hz, 'auto', 'auto-pooled' or 'none', not '" + text + "'");
-    k.cutoff_mode = CutoffMode::kFixed;
-    k.cutoff_hz = hz;
-  }
 }
 
 EdgeHandling ParseEdge(const std::string& text) {
@@ -119,7 +98,7 @@ void Run(const KinematicsCommandOptions& o) {
   if (o.photocell_time && o.photocell_frame) throw UsageError("give --photocell-time or --photocell-frame, not both");
   if (!(o.fps > 0)) throw UsageError("--fps must be positive");
   KinematicsOptions k;
-  ParseCutoff(o.cutoff, k);
+  ParseCutoffOption(o.cutoff, k);
   if (o.dual_pass && k.cutoff_mode == CutoffMode::kNone) throw UsageError("--dual-pass-correction needs a cutoff");
   k.dual_pass_correction = o.dual_pass;
   k.order = o.order;

@@ -13,6 +13,7 @@
 #include "vision/landmark_file.h"
 #include "vision/landmark_tracker.h"
 #include "vision/marker_detector.h"
+#include "vision/seed_points.h"
 #include "vision/video_reader.h"
 
 namespace skjump::apps {
@@ -70,34 +71,10 @@ void Run(const TrackOptions& o) {
     names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
     seeds = *assigned;
   } else {
-    const LandmarkSeries seed_file = ReadLandmarkCsv(o.seeds, LandmarkUnit::kPixels);
-    int row = -1;
-    for (size_t r = 0; r < seed_file.rows(); ++r) {
-      if (seed_frame >= 0 && seed_file.frames[r] != seed_frame) continue;
-      bool any = false;
-      for (size_t i = 0; i < seed_file.names.size(); ++i) any = any || seed_file.points[i][r].allFinite();
-      if (any) {
-        row = static_cast<int>(r);
-        break;
-      }
-    }
-    if (row < 0)
-      throw InputError(o.seeds, seed_frame >= 0 ? "frame " + std::to_string(seed_frame) : "", "no seed point in the file",
-                       "give at least one landmark's u,v on the seed frame");
-    seed_frame = seed_file.frames[row];
-    if (seed_frame < 0 || seed_frame >= frames)
-      throw InputError(o.seeds, "frame " + std::to_string(seed_frame),
-                       "the seed frame is not in the video (" + std::to_string(frames) + " frames)");
-    names = seed_file.names;
-    for (size_t i = 0; i < names.size(); ++i) {
-      const Eigen::Vector2d p = seed_file.points[i][row];
-      if (p.allFinite() && (p.x() < -0.5 || p.y() < -0.5 || p.x() > reader.info().width - 0.5 || p.y() > reader.info().height - 0.5))
-        throw InputError(o.seeds, "frame " + std::to_string(seed_frame) + ", landmark '" + names[i] + "'",
-                         "seed (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") is outside the " +
-                             std::to_string(reader.info().width) + "x" + std::to_string(reader.info().height) + " image",
-                         "seeds are pixels (u right, v down) of the video's frames");
-      seeds.push_back(p);
-    }
+    const SeedPoints seed_points = ReadSeedPoints(o.seeds, seed_frame, reader.info().width, reader.info().height, frames);
+    seed_frame = seed_points.frame;
+    names = seed_points.names;
+    seeds = seed_points.points;
   }
   TrackerOptions tracker;
   tracker.direction = o.direction == "forward" ? TrackDirection::kForward

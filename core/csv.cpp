@@ -8,9 +8,8 @@
 #include "core/error.h"
 
 namespace skjump {
-namespace {
 
-std::vector<std::string> SplitLine(const std::string& line) {
+std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
   bool quoted = false;
@@ -33,7 +32,18 @@ std::vector<std::string> SplitLine(const std::string& line) {
   return cells;
 }
 
-}  // namespace
+double ParseCsvNumber(const std::string& text, const std::string& file, const std::string& where) {
+  if (text.empty() || text == "nan" || text == "NaN" || text == "NAN") return std::nan("");
+  double value = 0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (*begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value))
+    throw InputError(file, where, "'" + text + "' is not a number",
+                     "use a plain decimal number, or leave the cell empty for a missing value");
+  return value;
+}
 
 CsvTable CsvTable::Read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -54,7 +64,7 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& name) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    auto cells = SplitLine(line);
+    auto cells = SplitCsvLine(line);
     if (!have_header) {
       table.header_ = cells;
       for (size_t i = 0; i < cells.size(); ++i) {
@@ -93,17 +103,7 @@ size_t CsvTable::Column(const std::string& column) const {
 }
 
 double CsvTable::Number(size_t row, size_t column) const {
-  const std::string& text = cells_[row][column];
-  if (text.empty() || text == "nan" || text == "NaN" || text == "NAN") return std::nan("");
-  double value = 0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (*begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw InputError(name_, "line " + std::to_string(lines_[row]) + ", column '" + header_[column] + "'",
-                     "'" + text + "' is not a number", "use a plain decimal number, or leave the cell empty for a missing value");
-  return value;
+  return ParseCsvNumber(cells_[row][column], name_, "line " + std::to_string(lines_[row]) + ", column '" + header_[column] + "'");
 }
 
 std::vector<double> CsvTable::Numbers(const std::string& column) const {

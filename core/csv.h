@@ -54,6 +54,13 @@ class CsvWriter {
   std::string body_;
 };
 
+// One CSV line split into trimmed cells (commas inside double quotes do not split).
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
+// A cell as a number: NaN for an empty cell or "nan"; InputError naming `file` and `where`
+// (e.g. "line 4, column 'x'") for anything else that is not a finite number.
+double ParseCsvNumber(const std::string& text, const std::string& file, const std::string& where);
+
 // Formats a number for CSV/JSON output: shortest text that reads back to the same double.
 std::string FormatNumber(double value);
 

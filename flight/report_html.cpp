@@ -46,7 +46,7 @@ void Polyline(std::ostringstream& out, const Frame& f, const std::vector<Point2>
 }
 
 void Text(std::ostringstream& out, double x, double y, const std::string& text, const char* extra = "") {
-  out << "<text x='" << Num(x, 1) << "' y='" << Num(y, 1) << "' font-size='11' " << extra << ">" << HtmlEscape(text)
+  out << "<text x='" << Num(x, 1) << "' y='" << Num(y, 1) << "' font-size='11' " << extra << ">" << EscapeHtml(text)
       << "</text>";
 }
 
@@ -74,7 +74,7 @@ void Table(std::ostringstream& out, const std::vector<std::vector<std::string>>&
     out << "<tr>";
     for (size_t c = 0; c < rows[r].size(); ++c) {
       const char* tag = r == 0 ? "th" : "td";
-      out << "<" << tag << (c == 0 && r > 0 ? " class='l'" : "") << ">" << HtmlEscape(rows[r][c]) << "</" << tag << ">";
+      out << "<" << tag << (c == 0 && r > 0 ? " class='l'" : "") << ">" << EscapeHtml(rows[r][c]) << "</" << tag << ">";
     }
     out << "</tr>";
   }
@@ -83,29 +83,13 @@ void Table(std::ostringstream& out, const std::vector<std::vector<std::string>>&
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string SimulationReportHtml(const SimulationReport& report) {
   std::ostringstream out;
-  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << HtmlEscape(report.title) << "</title>" << kStyle
-      << "</head><body><h1>" << HtmlEscape(report.title) << "</h1>";
+  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << EscapeHtml(report.title) << "</title>" << kStyle
+      << "</head><body><h1>" << EscapeHtml(report.title) << "</h1>";
   out << "<table>";
   for (const auto& [label, value] : report.summary)
-    out << "<tr><td class='l'>" << HtmlEscape(label) << "</td><td class='l'>" << HtmlEscape(value) << "</td></tr>";
+    out << "<tr><td class='l'>" << EscapeHtml(label) << "</td><td class='l'>" << EscapeHtml(value) << "</td></tr>";
   out << "</table>";
   Table(out, report.comparison);
   const Trajectory& tr = *report.trajectory;
@@ -165,7 +149,7 @@ std::string SimulationReportHtml(const SimulationReport& report) {
   out << "</svg>";
   if (!report.notes.empty()) {
     out << "<ul class='note'>";
-    for (const auto& note : report.notes) out << "<li>" << HtmlEscape(note) << "</li>";
+    for (const auto& note : report.notes) out << "<li>" << EscapeHtml(note) << "</li>";
     out << "</ul>";
   }
   out << "</body></html>\n";
@@ -174,8 +158,8 @@ std::string SimulationReportHtml(const SimulationReport& report) {
 
 std::string FitResidualsHtml(const std::string& title, const WindTunnelTable& table, const AeroFitResult& fit) {
   std::ostringstream out;
-  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << HtmlEscape(title) << "</title>" << kStyle
-      << "</head><body><h1>" << HtmlEscape(title) << "</h1>";
+  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << EscapeHtml(title) << "</title>" << kStyle
+      << "</head><body><h1>" << EscapeHtml(title) << "</h1>";
   std::vector<std::vector<std::string>> rows{{"output", "n", "terms", "R^2", "standard error", "RMSE", "max |residual|", "slope"}};
   for (const auto& s : fit.stats)
     rows.push_back({s.output, std::to_string(s.n), std::to_string(s.p), Num(s.R2, 5), Num(s.standard_error, 5),
@@ -193,7 +177,7 @@ std::string FitResidualsHtml(const std::string& title, const WindTunnelTable& ta
     double worst = 1e-12;
     for (size_t r = 0; r < measured.size(); ++r) worst = std::max(worst, std::abs(measured[r] - fitted[r]));
     const std::string unit = o == 2 ? "m^3" : "m^2";
-    out << "<h2>" << HtmlEscape(fit.stats[o].output) << "</h2>";
+    out << "<h2>" << EscapeHtml(fit.stats[o].output) << "</h2>";
     // Residual against fitted value; measured against fitted value (with the 1:1 line).
     for (int plot = 0; plot < 2; ++plot) {
       const double W = 520, H = 360, M = 50;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/html_escape.h"
 #include "flight/aero_fit.h"
 #include "flight/flight_simulator.h"
 #include "flight/hill_profile.h"
@@ -15,8 +16,6 @@
 #include "flight/wind_tunnel_table.h"
 
 namespace skjump::flight {
-
-std::string HtmlEscape(const std::string& text);
 
 struct SimulationReport {
   std::string title;

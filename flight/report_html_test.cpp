@@ -46,7 +46,7 @@ TEST(StickFigure, SegmentsFollowThePostureAndTheCentreOfMassIsTheCoG) {
 }
 
 TEST(ReportHtml, EscapesTextAndDrawsElevenStickPictures) {
-  EXPECT_EQ(HtmlEscape("<a href=\"x\">&'"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;");
+  EXPECT_EQ(EscapeHtml("<a href=\"x\">&'"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;");
   const HillProfile hill = LoadHillProfile("okurayama_k120");
   const FlightModelSpec spec = LoadFlightModel("hip_small");
   const Trajectory tr = SimulateFlight(

@@ -47,6 +47,10 @@ struct KinematicsOptions {
   std::string source = "landmarks";   // named in messages (the landmark file)
 };
 
+// The --cutoff option of the commands: a frequency in Hz, "auto", "auto-pooled" or "none".
+// Throws UsageError for anything else (or a frequency that is not positive).
+void ParseCutoffOption(const std::string& text, KinematicsOptions& options);
+
 // A gap in one landmark's track.
 struct LandmarkGap {
   std::string landmark;

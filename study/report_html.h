@@ -3,12 +3,10 @@
 // inline SVG; every text from the database is escaped.
 #include <string>
 
+#include "core/html_escape.h"
 #include "study/study_report.h"
 
 namespace skjump::study {
-
-// Escapes &, <, >, " and ' for HTML text and attribute values.
-std::string EscapeHtml(const std::string& text);
 
 // One SVG figure (axes with ticks, scatter points or lines, +-error bars, a legend).
 std::string FigureSvg(const Figure& figure);

@@ -13,7 +13,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "study/quantities.h"
-#include "study/sha256.h"
+#include "core/sha256.h"
 
 namespace fs = std::filesystem;
 

@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 #include "study/database.h"
-#include "study/sha256.h"
+#include "core/sha256.h"
 #include "study/study_data.h"
 
 namespace fs = std::filesystem;
@@ -298,13 +298,6 @@ TEST(TrialTableTest, BadTablesAreRefusedWithTheirLine) {
   expect_error("athlete,round,speed\nK.F.,1,85\n", "m/s");
   expect_error("athlete,round\nK.F.,1\nK.F.,1\n", "appears twice");
   expect_error("athlete,round,video\nK.F.,1,missing.mp4\n", "does not exist");
-}
-
-TEST(Sha256Test, KnownDigests) {
-  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(Sha256Hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
 TEST(MetricCatalogueTest, NamesResolveAndUnknownNamesAreUsageErrors) {

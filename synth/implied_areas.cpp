@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "flight/time_function_aero_io.h"
 
 namespace skjump {
 
@@ -21,25 +21,14 @@ std::vector<double> ImpliedAreas::Boundaries(double until) const {
 }
 
 ImpliedAreas ImpliedAreas::Load(const std::filesystem::path& path, const std::string& model) {
-  const Json json = ReadJsonFile(path);
-  const std::string file = path.string();
-  if (!json.contains("models") || !json.at("models").contains(model))
-    throw InputError(file, "field 'models'", "has no model '" + model + "'", "use Hip_Large, Hip_Small or MH");
   ImpliedAreas areas;
   areas.model = model;
-  double previous_end = 0;
-  for (const Json& entry : json.at("models").at(model)) {
-    AreaPhase phase;
-    phase.t_from = RequireNumber(entry, "t_from", file);
-    phase.t_to = RequireNumber(entry, "t_to", file);
-    phase.S_L = RequireNumber(entry, "S_L", file);
-    phase.S_D = RequireNumber(entry, "S_D", file);
-    if (std::abs(phase.t_from - previous_end) > 1e-9 || phase.t_to <= phase.t_from || phase.S_L < 0 || phase.S_D <= 0)
-      throw InputError(file, "model '" + model + "'", "phases must be contiguous from t = 0 with positive areas");
-    previous_end = phase.t_to;
-    areas.phases.push_back(phase);
-  }
-  if (areas.phases.empty()) throw InputError(file, "model '" + model + "'", "has no phases");
+  areas.phases = flight::ReadImpliedAreaPhases(path, model);
+  for (const AreaPhase& phase : areas.phases)
+    if (phase.S_L < 0 || phase.S_D <= 0)
+      throw InputError(path.string(), "model '" + model + "'", "phases must have positive areas");
+  if (std::abs(areas.phases.front().t_from) > 1e-9)
+    throw InputError(path.string(), "model '" + model + "'", "phases must start at t = 0 (the take-off)");
   return areas;
 }
 

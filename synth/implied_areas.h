@@ -7,12 +7,13 @@
 #include <utility>
 #include <vector>
 
+#include "flight/time_function_aero.h"
+
 namespace skjump {
 
-struct AreaPhase {
-  double t_from = 0, t_to = 0;  // s after take-off
-  double S_L = 0, S_D = 0;      // m^2
-};
+// The synthetic flight reads the phases literally (constant areas per phase); the file is read
+// by the flight module's reader.
+using AreaPhase = flight::AreaPhase;
 
 struct ImpliedAreas {
   std::string model;
@@ -24,7 +25,8 @@ struct ImpliedAreas {
   // Phase boundaries inside (0, until), for integrators that must not step across them.
   std::vector<double> Boundaries(double until) const;
 
-  // Reads `model` (e.g. "Hip_Large") from the file; InputError naming the file otherwise.
+  // Reads `model` (e.g. "Hip_Large") with flight::ReadImpliedAreaPhases; the phases must start
+  // at t = 0 with positive areas. InputError naming the file otherwise.
   static ImpliedAreas Load(const std::filesystem::path& path, const std::string& model);
 };
 

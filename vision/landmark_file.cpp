@@ -3,24 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "calib/world_landmarks.h"
 #include "core/csv.h"
 
 namespace skjump {
 
-LandmarkSeries ToWorldSeries(const LandmarkSeries& pixels, const PlaneCalibration& calibration) {
-  if (pixels.unit != LandmarkUnit::kPixels) throw std::invalid_argument("ToWorldSeries: series is not in pixels");
-  LandmarkSeries world = pixels;
-  world.unit = LandmarkUnit::kMetres;
-  for (auto& column : world.points)
-    for (auto& point : column)
-      if (point.allFinite()) point = calibration.ToWorld(point);
-  return world;
-}
-
 std::string LandmarkFileText(const LandmarkSeries& pixels, const PlaneCalibration* calibration) {
   if (pixels.unit != LandmarkUnit::kPixels) throw std::invalid_argument("LandmarkFileText: series is not in pixels");
   if (!calibration) return LandmarkCsvText(pixels);
-  const LandmarkSeries world = ToWorldSeries(pixels, *calibration);
+  const LandmarkSeries world = WorldLandmarks(pixels, *calibration);
   std::vector<std::string> header = {"frame"};
   for (const auto& name : pixels.names)
     for (const char* suffix : {"_u", "_v", "_q", "_x", "_y"}) header.push_back(name + suffix);

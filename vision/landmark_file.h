@@ -1,7 +1,7 @@
 #pragma once
 // Writing landmark files (SPEC 11): `frame,<name>_u,<name>_v,<name>_q` in pixels and, when a
 // calibration is given, `<name>_x,<name>_y` in metres in the athlete's plane (through
-// PlaneCalibration::ToWorld), in one file that core/landmarks.h reads in either unit.
+// WorldLandmarks of calib/world_landmarks.h), in one file that core/landmarks.h reads in either unit.
 #include <string>
 
 #include "calib/plane_calibration.h"
@@ -11,8 +11,5 @@ namespace skjump {
 
 // CSV text of a pixel series, with metre columns when `calibration` is not null.
 std::string LandmarkFileText(const LandmarkSeries& pixels, const PlaneCalibration* calibration);
-
-// The series in metres (quality kept), for callers that want the numbers.
-LandmarkSeries ToWorldSeries(const LandmarkSeries& pixels, const PlaneCalibration& calibration);
 
 }  // namespace skjump

@@ -12,36 +12,8 @@
 namespace skjump {
 namespace {
 
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (c != '\r') cell += c;
-  }
-  cells.push_back(cell);
-  for (auto& text : cells) {
-    const auto first = text.find_first_not_of(" \t");
-    const auto last = text.find_last_not_of(" \t");
-    text = first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
-  }
-  return cells;
-}
-
 double ToNumber(const std::string& text, const std::string& path, size_t line, size_t column) {
-  if (text.empty() || text == "nan" || text == "NaN") return std::nan("");
-  try {
-    size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(column + 1),
-                   "'" + text + "' is not a number");
+  return ParseCsvNumber(text, path, "line " + std::to_string(line) + ", column " + std::to_string(column + 1));
 }
 
 // Frame number from the first cell: an integer, or the last run of digits of an image path.
@@ -102,7 +74,7 @@ ImportedLandmarks ReadDeepLabCutCsv(const std::string& path, const std::map<std:
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    auto cells = Split(line);
+    auto cells = SplitCsvLine(line);
     if (coords.empty()) {
       const std::string& label = cells[0];
       if (label == "scorer") continue;

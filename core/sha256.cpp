@@ -1,4 +1,4 @@
-#include "study/sha256.h"
+#include "core/sha256.h"
 
 #include <array>
 #include <cstdint>
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace skjump::study {
+namespace skjump {
 namespace {
 
 constexpr std::array<uint32_t, 64> kRoundConstants = {
@@ -107,4 +107,4 @@ std::string Sha256OfFile(const std::filesystem::path& path) {
   return hash.HexDigest();
 }
 
-}  // namespace skjump::study
+}  // namespace skjump

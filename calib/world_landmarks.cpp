@@ -1,4 +1,4 @@
-#include "kinematics/world_landmarks.h"
+#include "calib/world_landmarks.h"
 
 #include <cmath>
 #include <cstdio>
