@@ -102,7 +102,9 @@ void Run(const AnalyzeCommandOptions& o) {
   if (!o.db.empty()) {
     if (!o.quiet) std::cerr << "analyze: storing the results in " << o.db << "\n";
     study::Database db(o.db, study::Database::Mode::kReadWrite);
-    study::StoreResults(db, results, (fs::path(o.out) / "results.json").string());
+    study::StoreResults(db, results, (fs::path(o.out) / "results.json").string(), [&o](size_t, size_t) {
+      if (!o.quiet) std::cerr << "analyze: database: results written, committing\n";
+    });
   }
   out.Commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

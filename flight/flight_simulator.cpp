@@ -10,15 +10,10 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/string_printf.h"
 
 namespace skjump::flight {
 namespace {
-
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 TrajectoryPoint MakePoint(double t, const FlightState& s, const FlightState& initial, const AeroSample& a,
                           const SimulationOptions& o) {
@@ -68,7 +63,7 @@ AeroAtTime PostureAeroAt(PostureAeroModel model, PostureSeries series) {
     AeroSample s;
     s.posture = series.At(t);
     s.has_posture = true;
-    const AeroCoefficients c = model.Evaluate(s.posture, "posture at t = " + Fmt("%.4g", t) + " s");
+    const AeroCoefficients c = model.Evaluate(s.posture, "posture at t = " + StringPrintf("%.4g", t) + " s");
     s.S_L = c.S_L;
     s.S_D = c.S_D;
     s.Q_M = c.Q_M;
@@ -90,7 +85,7 @@ Trajectory SimulateFlight(const FlightState& initial, const AeroAtTime& aero, co
     return y - hill.HeightAt(x);
   };
   if (initial.x >= hill.x_min() && initial.x <= hill.x_max() && above(initial.x, initial.y) <= 0)
-    throw InputError(hill.name(), "start", "the take-off CoG (" + Fmt("%.3f", initial.x) + ", " + Fmt("%.3f", initial.y) +
+    throw InputError(hill.name(), "start", "the take-off CoG (" + StringPrintf("%.3f", initial.x) + ", " + StringPrintf("%.3f", initial.y) +
                                                ") m is on or below the landing-hill profile",
                      "check the initial state and the hill");
   Trajectory trajectory;
@@ -132,8 +127,8 @@ Trajectory SimulateFlight(const FlightState& initial, const AeroAtTime& aero, co
     step_start = t;
     const FlightState next = Rk4Step(state, t, h, areas_at, o.mass, o.rho, o.g);
     if (next.x > hill.x_max())
-      throw InputError(hill.name(), "profile", "the CoG path leaves the profile at x = " + Fmt("%.2f", hill.x_max()) +
-                                                    " m without meeting it (t = " + Fmt("%.2f", t) + " s)",
+      throw InputError(hill.name(), "profile", "the CoG path leaves the profile at x = " + StringPrintf("%.2f", hill.x_max()) +
+                                                    " m without meeting it (t = " + StringPrintf("%.2f", t) + " s)",
                        "use a hill whose profile reaches the landing, or check the aerodynamics");
     const bool inside_next = next.x >= hill.x_min();
     if (inside_next && above(next.x, next.y) <= 0) {
@@ -163,7 +158,7 @@ Trajectory SimulateFlight(const FlightState& initial, const AeroAtTime& aero, co
     }
     state = next;
   }
-  throw InputError(hill.name(), "profile", "the CoG path has not met the profile after " + Fmt("%.1f", o.max_time) + " s",
+  throw InputError(hill.name(), "profile", "the CoG path has not met the profile after " + StringPrintf("%.1f", o.max_time) + " s",
                    "check the aerodynamics (lift may exceed weight) and the hill");
 }
 

@@ -5,14 +5,10 @@
 #include <cstdio>
 #include <map>
 
+#include "core/string_printf.h"
+
 namespace skjump::flight {
 namespace {
-
-std::string Fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 // Collects findings of one criterion, keeping the worst few per scope.
 class Collector {
@@ -66,7 +62,7 @@ std::vector<NamedPosture> TypicalFlightPostures() {
       {"M.H._case_study", {29.6, 29.6, 29.6}}};
   for (const auto& [model, s] : sigma)
     for (int n = 0; n < 3; ++n)
-      postures.push_back({model + " t " + Fmt("%.2f", t_knots[n]) + " s (5.4.3.a)", {alpha[n], theta[n], s[n], lambda[n], 170.0}});
+      postures.push_back({model + " t " + StringPrintf("%.2f", t_knots[n]) + " s (5.4.3.a)", {alpha[n], theta[n], s[n], lambda[n], 170.0}});
   postures.push_back({"M.H. t 0.30 s (5.4.3.a)", {15.8, 45.6, 36.2, 9.0, 170.0}});
   postures.push_back({"M.H._case_study t 0.30 s (5.4.3.a)", {15.8, 45.6, 29.4, 9.0, 170.0}});
   // Stable flight (Schmoelzer 2005 as quoted in 4.4.1.a: eps 160, theta 20, alpha 40), V-style.
@@ -74,8 +70,8 @@ std::vector<NamedPosture> TypicalFlightPostures() {
   postures.push_back({"stable flight, arms at 185 deg", {35.0, 20.0, 20.0, 15.0, 185.0}});
   // Fig. 49's wind-tunnel conditions (theta 70 and 50, lambda 0).
   for (double s : {30.0, 40.0, 60.0}) {
-    postures.push_back({"Fig. 49a theta 70 sigma " + Fmt("%.0f", s), {5.0, 70.0, s, 0.0, 170.0}});
-    postures.push_back({"Fig. 49b theta 50 sigma " + Fmt("%.0f", s), {10.0, 50.0, s, 0.0, 170.0}});
+    postures.push_back({"Fig. 49a theta 70 sigma " + StringPrintf("%.0f", s), {5.0, 70.0, s, 0.0, 170.0}});
+    postures.push_back({"Fig. 49b theta 50 sigma " + StringPrintf("%.0f", s), {10.0, 50.0, s, 0.0, 170.0}});
   }
   // Fig. 37's posture.
   postures.push_back({"Fig. 37 (theta 75, sigma 70, lambda 0, phi 170)", {10.0, 75.0, 70.0, 0.0, 170.0}});
@@ -106,28 +102,28 @@ std::string IntegrityReport::Summary() const {
   for (const auto& entry : figure37)
     if (!lowest || entry.second.S_D < lowest->second.S_D) lowest = &entry;
   if (lowest && lowest->second.S_D < 0)
-    text += "; at Fig. 37's posture (theta 75, sigma 70, lambda 0, phi 170) S_D = " + Fmt("%.3f", lowest->second.S_D) +
-            " m^2 at alpha " + Fmt("%g", lowest->first.alpha);
+    text += "; at Fig. 37's posture (theta 75, sigma 70, lambda 0, phi 170) S_D = " + StringPrintf("%.3f", lowest->second.S_D) +
+            " m^2 at alpha " + StringPrintf("%g", lowest->first.alpha);
   for (const auto& entry : figure37)
     if (entry.first.alpha == 10.0 && lowest && lowest->first.alpha != 10.0 && entry.second.S_D < 0)
-      text += " (" + Fmt("%.3f", entry.second.S_D) + " m^2 at alpha 10)";
+      text += " (" + StringPrintf("%.3f", entry.second.S_D) + " m^2 at alpha 10)";
   return text;
 }
 
 IntegrityReport CheckIntegrity(const PostureAeroModel& model, const IntegrityLimits& limits) {
   const int keep = limits.worst_listed;
-  Collector negative("negative_drag", "drag area S_D below " + Fmt("%g", limits.min_drag) + " m^2", keep);
-  Collector area("area_bound", "|S_L| or |S_D| above " + Fmt("%g", limits.max_abs_area) + " m^2", keep);
-  Collector moment("moment_bound", "|Q_M| above " + Fmt("%g", limits.max_abs_moment) + " m^3", keep);
+  Collector negative("negative_drag", "drag area S_D below " + StringPrintf("%g", limits.min_drag) + " m^2", keep);
+  Collector area("area_bound", "|S_L| or |S_D| above " + StringPrintf("%g", limits.max_abs_area) + " m^2", keep);
+  Collector moment("moment_bound", "|Q_M| above " + StringPrintf("%g", limits.max_abs_moment) + " m^3", keep);
   Collector typical_range("typical_range",
-                          "at a typical posture S_D outside " + Fmt("%g", limits.typical_drag_min) + ".." +
-                              Fmt("%g", limits.typical_drag_max) + " m^2 or S_L outside " +
-                              Fmt("%g", limits.typical_lift_min) + ".." + Fmt("%g", limits.typical_lift_max) + " m^2",
+                          "at a typical posture S_D outside " + StringPrintf("%g", limits.typical_drag_min) + ".." +
+                              StringPrintf("%g", limits.typical_drag_max) + " m^2 or S_L outside " +
+                              StringPrintf("%g", limits.typical_lift_min) + ".." + StringPrintf("%g", limits.typical_lift_max) + " m^2",
                           keep);
   Collector falling("drag_falls_with_alpha",
-                    "at a typical posture S_D drops by more than " + Fmt("%g", limits.max_drag_drop) +
-                        " m^2 over a " + Fmt("%g", limits.alpha_sweep_step) + " deg increase of alpha (" +
-                        Fmt("%g", limits.alpha_sweep_from) + ".." + Fmt("%g", limits.alpha_sweep_to) + " deg)",
+                    "at a typical posture S_D drops by more than " + StringPrintf("%g", limits.max_drag_drop) +
+                        " m^2 over a " + StringPrintf("%g", limits.alpha_sweep_step) + " deg increase of alpha (" +
+                        StringPrintf("%g", limits.alpha_sweep_from) + ".." + StringPrintf("%g", limits.alpha_sweep_to) + " deg)",
                     keep);
   Collector finite("not_finite", "a value is not finite", keep);
 
@@ -141,15 +137,15 @@ IntegrityReport CheckIntegrity(const PostureAeroModel& model, const IntegrityLim
       return;
     }
     if (v.S_D < limits.min_drag)
-      negative.Fail(grid, {where, p, v, limits.min_drag - v.S_D, "S_D = " + Fmt("%.4g", v.S_D) + " m^2"});
+      negative.Fail(grid, {where, p, v, limits.min_drag - v.S_D, "S_D = " + StringPrintf("%.4g", v.S_D) + " m^2"});
     const double worst_area = std::max(std::abs(v.S_L), std::abs(v.S_D));
     if (worst_area > limits.max_abs_area)
       area.Fail(grid, {where, p, v, worst_area - limits.max_abs_area,
-                       "S_L = " + Fmt("%.4g", v.S_L) + " m^2, S_D = " + Fmt("%.4g", v.S_D) + " m^2"});
+                       "S_L = " + StringPrintf("%.4g", v.S_L) + " m^2, S_D = " + StringPrintf("%.4g", v.S_D) + " m^2"});
     if (model.has_moment()) {
       moment.Checked();
       if (std::abs(v.Q_M) > limits.max_abs_moment)
-        moment.Fail(grid, {where, p, v, std::abs(v.Q_M) - limits.max_abs_moment, "Q_M = " + Fmt("%.4g", v.Q_M) + " m^3"});
+        moment.Fail(grid, {where, p, v, std::abs(v.Q_M) - limits.max_abs_moment, "Q_M = " + StringPrintf("%.4g", v.Q_M) + " m^3"});
     }
   };
 
@@ -184,7 +180,7 @@ IntegrityReport CheckIntegrity(const PostureAeroModel& model, const IntegrityLim
       const double severity = std::max({limits.typical_drag_min - v.S_D, v.S_D - limits.typical_drag_max,
                                         limits.typical_lift_min - v.S_L, v.S_L - limits.typical_lift_max});
       typical_range.Fail(false, {named.name, named.posture, v, severity,
-                                 "S_L = " + Fmt("%.4g", v.S_L) + " m^2, S_D = " + Fmt("%.4g", v.S_D) + " m^2"});
+                                 "S_L = " + StringPrintf("%.4g", v.S_L) + " m^2, S_D = " + StringPrintf("%.4g", v.S_D) + " m^2"});
     }
     // Drag along alpha at this posture's other angles.
     Posture previous = named.posture;
@@ -196,7 +192,7 @@ IntegrityReport CheckIntegrity(const PostureAeroModel& model, const IntegrityLim
       if (!Inside(p, d)) continue;
       const AeroCoefficients value = model.EvaluateInsideDomain(p);
       if (!(a == named.posture.alpha)) {
-        check_point(p, value, false, named.name + ", alpha " + Fmt("%g", a));
+        check_point(p, value, false, named.name + ", alpha " + StringPrintf("%g", a));
         ++report.typical_points;
       }
       if (have_previous) {
@@ -204,9 +200,9 @@ IntegrityReport CheckIntegrity(const PostureAeroModel& model, const IntegrityLim
         const double drop = previous_value.S_D - value.S_D;
         if (std::isfinite(drop) && drop > limits.max_drag_drop)
           falling.Fail(false, {named.name, p, value, drop - limits.max_drag_drop,
-                               "S_D falls from " + Fmt("%.4g", previous_value.S_D) + " m^2 at alpha " +
-                                   Fmt("%g", previous.alpha) + " to " + Fmt("%.4g", value.S_D) + " m^2 at alpha " +
-                                   Fmt("%g", a)});
+                               "S_D falls from " + StringPrintf("%.4g", previous_value.S_D) + " m^2 at alpha " +
+                                   StringPrintf("%g", previous.alpha) + " to " + StringPrintf("%.4g", value.S_D) + " m^2 at alpha " +
+                                   StringPrintf("%g", a)});
       }
       previous = p;
       previous_value = value;

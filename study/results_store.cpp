@@ -394,33 +394,33 @@ int64_t ResultsStore::Store(const Json& results, const std::string& source) {
   return trial_id;
 }
 
-int64_t StoreResults(Database& db, const Json& results, const std::string& source) {
+void StoreDocuments(Database& db, const std::vector<Json>& documents, const std::vector<std::string>& sources,
+                    const std::function<void(size_t, size_t)>& progress) {
+  const char* delay = std::getenv("SKJUMP_TEST_STORE_DELAY_MS");
+  const int delay_ms = delay ? std::atoi(delay) : 0;
+  if (delay_ms > 0) db.Execute("PRAGMA cache_size = 8");
   Database::Transaction transaction(db);
   ResultsStore store(db);
-  const int64_t id = store.Store(results, source);
+  for (size_t i = 0; i < documents.size(); ++i) {
+    store.Store(documents[i], sources.at(i));
+    if (progress) progress(i + 1, documents.size());
+    if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  }
   transaction.Commit();
-  return id;
+}
+
+void StoreResults(Database& db, const Json& results, const std::string& source,
+                  const std::function<void(size_t, size_t)>& progress) {
+  StoreDocuments(db, {results}, {source}, progress);
 }
 
 void StoreResultsBatch(Database& db, const std::vector<fs::path>& files,
                        const std::function<void(size_t, size_t)>& progress) {
   // Parse every file first: a bad document is reported before the transaction starts.
   std::vector<Json> documents;
-  documents.reserve(files.size());
-  for (const auto& file : files) documents.push_back(ReadJsonFile(file));
-  const char* delay = std::getenv("SKJUMP_TEST_STORE_DELAY_MS");
-  const int delay_ms = delay ? std::atoi(delay) : 0;
-  // Under the test hook, a tiny page cache makes SQLite spill uncommitted pages to the WAL file
-  // during the transaction, so a test that kills the process finds them on disk.
-  if (delay_ms > 0) db.Execute("PRAGMA cache_size = 8");
-  Database::Transaction transaction(db);
-  ResultsStore store(db);
-  for (size_t i = 0; i < documents.size(); ++i) {
-    store.Store(documents[i], files[i].string());
-    if (progress) progress(i + 1, documents.size());
-    if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-  }
-  transaction.Commit();
+  std::vector<std::string> sources;
+  for (const auto& file : files) documents.push_back(ReadJsonFile(file)), sources.push_back(file.string());
+  StoreDocuments(db, documents, sources, progress);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -49,13 +49,19 @@ class ResultsStore {
   std::unique_ptr<Statements> statements_;
 };
 
-// One results document in its own transaction.
-int64_t StoreResults(Database& db, const Json& results, const std::string& source = "results.json");
-
-// Many documents in ONE transaction (all or nothing). `progress(i, n)` is called after each.
+// Documents and the names they are reported under (`sources[i]` for `documents[i]`) in ONE
+// transaction (all or nothing). `progress(i, n)` is called after each, inside the transaction.
 // Test hook: with the environment variable SKJUMP_TEST_STORE_DELAY_MS set, waits that long after
 // each document inside the transaction, with a page cache so small that uncommitted pages are
 // spilled to the WAL file (so a test can kill the process mid-write with them on disk).
+void StoreDocuments(Database& db, const std::vector<Json>& documents, const std::vector<std::string>& sources,
+                    const std::function<void(size_t, size_t)>& progress = {});
+
+// One results document in its own transaction (StoreDocuments of one).
+void StoreResults(Database& db, const Json& results, const std::string& source = "results.json",
+                  const std::function<void(size_t, size_t)>& progress = {});
+
+// results.json files, all parsed before the transaction starts, in one transaction.
 void StoreResultsBatch(Database& db, const std::vector<std::filesystem::path>& files,
                        const std::function<void(size_t, size_t)>& progress = {});
 

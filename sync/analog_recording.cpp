@@ -8,15 +8,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/string_printf.h"
 
 namespace skjump {
 namespace {
-
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 // "pc<number>" -> number; false for other names.
 bool ParsePhotocellName(const std::string& name, double& s) {
@@ -266,7 +261,7 @@ AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& 
     const std::string summary = std::to_string(recording.rate.gaps.size()) + " gap(s) in t; the first: t jumps from " +
                                 FormatNumber(gap.t_before) + " to " + FormatNumber(gap.t_after) + " s (" +
                                 std::to_string(gap.missing) + " samples missing at " +
-                                Format("%.6g", recording.sample_rate) + " Hz)";
+                                StringPrintf("%.6g", recording.sample_rate) + " Hz)";
     if (!import.fill_gaps)
       throw InputError(table.name(), "line " + std::to_string(gap.line), summary,
                        "the analysis needs a constant rate: re-export the recording, or use --fill-gaps to interpolate across gaps");
@@ -276,16 +271,16 @@ AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& 
   if (import.declared_rate > 0) {
     if (std::abs(recording.sample_rate - import.declared_rate) > 0.01 * import.declared_rate)
       throw InputError(import.settings_source, "force.sample_rate",
-                       "says " + Format("%g", import.declared_rate) + " Hz but " + table.name() + "'s t column advances at " +
-                           Format("%.6g", recording.sample_rate) + " Hz",
+                       "says " + StringPrintf("%g", import.declared_rate) + " Hz but " + table.name() + "'s t column advances at " +
+                           StringPrintf("%.6g", recording.sample_rate) + " Hz",
                        "correct force.sample_rate (or leave it out to use the file's t), or check that the right file is named");
     recording.sample_rate = import.declared_rate;
   }
   if (recording.rate.filled) ResampleUniform(recording);
   const double step = 1.0 / recording.sample_rate;
   if (recording.rate.max_jitter > 0.05 * step)
-    recording.warnings.push_back("t jitters by up to " + Format("%.3g", recording.rate.max_jitter * 1e6) + " us (" +
-                                 Format("%.1f", 100 * recording.rate.max_jitter / step) +
+    recording.warnings.push_back("t jitters by up to " + StringPrintf("%.3g", recording.rate.max_jitter * 1e6) + " us (" +
+                                 StringPrintf("%.1f", 100 * recording.rate.max_jitter / step) +
                                  " % of the sample interval); the filters assume the nominal rate");
   return recording;
 }

@@ -314,24 +314,5 @@ TEST(RenderVideo, OtherCodecsDecodeWithExactFramesAndFps) {
   }
 }
 
-TEST(RenderVideo, TimingOf200Frames) {
-  // Reported, not asserted (speed belongs in bench/): synth's budget is < 20 s for a whole trial.
-  TempDir dir;
-  RenderOptions o;
-  const CameraModel camera = DefaultSyntheticCamera(o.width, o.height);
-  const PoseFunction pose = render_test::MovingPose(Hill(), 24);
-  std::vector<double> times;
-  for (int n = 0; n < 200; ++n) times.push_back(-0.6 + n / o.fps);
-  const std::clock_t cpu0 = std::clock();
-  const VideoReport report = RenderVideo(pose, times, camera, Hill(), o, dir.path / "video.mp4");
-  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  std::printf("[ timing ] 200 frames 640x480 (%s): wall clock: drawing %.2f s (%.1f ms/frame), total with encoding "
-              "%.2f s; CPU time of all threads %.2f s\n",
-              report.codec.c_str(), report.render_seconds, 1e3 * report.render_seconds / 200, report.total_seconds, cpu);
-  RecordProperty("render_ms_per_frame", std::to_string(1e3 * report.render_seconds / 200));
-  RecordProperty("total_seconds_200_frames", std::to_string(report.total_seconds));
-  EXPECT_EQ(report.frames, 200);
-}
-
 }  // namespace
 }  // namespace skjump

@@ -6,6 +6,11 @@
     check_against_truth.py same KIN_A KIN_B TOL         take-off postures of two runs agree within TOL deg
     check_against_truth.py noisy FRAMES OUT SIGMA SEED  truth world landmarks plus Gaussian noise (m)
     check_against_truth.py cutoffs KIN_DIR TARGET TOL   the residual analysis' median cutoff within TOL Hz
+    check_against_truth.py tracked KIN_DIR TRUTH_DIR [--report]
+                                                        take-off posture and the by-distance rows 0..5 m of
+                                                        tracked landmarks within the issue's bounds (1.0 deg
+                                                        epsilon, theta, tau, kappa, gamma; 1.5 deg alpha,
+                                                        knee, hip; 0.05 m/s Vx, Vy); --report only prints
 """
 import csv
 import json
@@ -113,5 +118,34 @@ def cutoffs(kin_dir, target, tol):
     assert abs(f["median_cutoff"] - float(target)) <= float(tol), f["median_cutoff"]
 
 
+TRACKED_BOUNDS = {"epsilon": 1.0, "theta": 1.0, "tau": 1.0, "kappa": 1.0, "gamma": 1.0, "alpha": 1.5, "knee": 1.5,
+                  "hip": 1.5, "Vx": 0.05, "Vy": 0.05}
+
+
+def tracked(kin_dir, truth_dir, mode="--check"):
+    k, t, _, _ = load(kin_dir, truth_dir)
+    rows = [("take-off", k["takeoff"], t["takeoff"])]
+    truth_rows = {b["distance"]: b for b in t["by_distance"]}
+    # SPEC 1's view ends 5 m after the edge: the ski tip leaves it when the ankle is at about 3.3 m,
+    # so rows past 3 m carry a problem instead of numbers; rows 0..3 m must be there.
+    measured = [a for a in k["by_distance"] if not a.get("problem")]
+    rows += [("%d m" % a["distance"], a, truth_rows[a["distance"]]) for a in measured]
+    assert {a["distance"] for a in measured} >= {0, 1, 2, 3}, "a by-distance row 0..3 m is missing: %s" % [
+        (a["distance"], a.get("problem")) for a in k["by_distance"]]
+    worst = {q: 0.0 for q in TRACKED_BOUNDS}
+    failures = []
+    for label, a, b in rows:
+        for q, bound in TRACKED_BOUNDS.items():
+            d = a[q] - b[q] if q in ("Vx", "Vy") else wrap(a[q] - b[q])
+            worst[q] = max(worst[q], abs(d))
+            if abs(d) > bound:
+                failures.append("%s %s %+.3f (bound %g)" % (label, q, d, bound))
+    print("worst over take-off and %s m (%s): %s" % (
+        ",".join(str(a["distance"]) for a in measured), k["filter"]["mode"], ", ".join("%s %.2f" % kv for kv in worst.items())))
+    if mode != "--report":
+        assert not failures, "; ".join(failures)
+
+
 if __name__ == "__main__":
-    {"truth": truth, "bias": bias, "same": same, "noisy": noisy, "cutoffs": cutoffs}[sys.argv[1]](*sys.argv[2:])
+    {"truth": truth, "bias": bias, "same": same, "noisy": noisy, "cutoffs": cutoffs,
+     "tracked": tracked}[sys.argv[1]](*sys.argv[2:])
