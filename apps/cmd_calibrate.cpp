@@ -45,7 +45,7 @@ void AddCalibrateCommand(CLI::App& app) {
       "bottom edge, y up; placed in the world by --origin and --rotation). Extra points (photocell posts, the edge) extend the\n"
       "calibration across the field of view.");
   struct Options {
-    std::string input, trial, points, image_size, origin, intrinsics, out, debug_image, distortion;
+    std::string input, trial, points, image_size, origin, intrinsics, out, debug_image, distortion, perspective = "auto";
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
     bool json = false, force = false;
@@ -60,6 +60,9 @@ void AddCalibrateCommand(CLI::App& app) {
   auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
   auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
   cmd->add_option("--distortion", o->distortion, "Radial lens distortion to fit: none, k1 or k1k2 (default none)");
+  cmd->add_option("--perspective", o->perspective,
+                  "Perspective terms of the mapping: auto (kept when an F-test finds them significant), on or off")
+      ->capture_default_str();
   cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics (OpenCV calibrateCamera FileStorage YAML/JSON): camera model path");
   cmd->add_option("--intrinsics-views", o->views, "Images of the frame in several tilted poses: estimate the intrinsics from them");
   auto* plane_offset = cmd->add_option("--plane-offset", o->plane_offset,
@@ -79,6 +82,7 @@ void AddCalibrateCommand(CLI::App& app) {
     if (plane_offset->count()) options.plane_offset = o->plane_offset;
     if (camera_distance->count()) options.camera_distance = o->camera_distance;
     if (!o->distortion.empty()) options.distortion = ParseDistortionModel(o->distortion);
+    options.perspective = ParsePerspectiveMode(o->perspective);
     if (!o->intrinsics.empty()) options.intrinsics = o->intrinsics;
     for (const auto& v : o->views) options.intrinsics_views.emplace_back(v);
     if (options.intrinsics && !options.intrinsics_views.empty())

@@ -130,6 +130,7 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   PlaneFitOptions fit_options;
   fit_options.distortion = options.distortion.value_or(DistortionModel::kNone);
   fit_options.centre = options.centre;
+  fit_options.perspective = options.perspective;
   fit_options.robust_px = options.robust_px;
   fit_options.width = width;
   fit_options.height = height;
@@ -221,6 +222,8 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   report.k1 = fit.distortion.k1;
   report.k2 = fit.distortion.k2;
   report.centre_fitted = fit.centre_fitted;
+  report.perspective_fitted = fit.perspective_fitted;
+  report.perspective_p = fit.perspective_p;
   report.sigma_px = fit.sigma_px;
   report.plane_offset_m = plane_offset;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();

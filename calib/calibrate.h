@@ -39,6 +39,7 @@ struct CalibrateOptions {
   std::vector<std::filesystem::path> intrinsics_views;  // images of the frame in several poses
   std::optional<DistortionModel> distortion;  // default none (a trial may say "distortion")
   CentreMode centre = CentreMode::kAuto;
+  PerspectiveMode perspective = PerspectiveMode::kAuto;
   // Perpendicular camera distance (m) assumed for the scale-error estimate when neither
   // intrinsics nor an oblique view measure it; default 10 m (the study's set-up, SPEC 1).
   std::optional<double> camera_distance;

@@ -165,6 +165,8 @@ Json CalibrationReport::ToJson() const {
       {"camera_model", camera_model},
       {"camera_source", camera_source},
       {"distortion", {{"model", distortion}, {"k1", k1}, {"k2", k2}, {"centre_fitted", centre_fitted}}},
+      {"perspective", {{"fitted", perspective_fitted},
+                       {"p_value", std::isfinite(perspective_p) ? Json(perspective_p) : Json(nullptr)}}},
       {"coverage", {{"control_x_m", {coverage.control_world(0), coverage.control_world(1)}},
                     {"control_y_m", {coverage.control_world(2), coverage.control_world(3)}},
                     {"field_x_m", {coverage.field_world(0), coverage.field_world(1)}},
@@ -194,6 +196,8 @@ std::string CalibrationReport::ToText() const {
   text += "distortion: " + distortion;
   if (distortion != "none") text += Format(" (k1 %.5f, k2 %.5f%s)", k1, k2) + (centre_fitted ? ", centre fitted" : "");
   text += "\n";
+  text += perspective_fitted ? "mapping: homography (perspective terms fitted" : "mapping: affine (perspective terms not significant";
+  text += std::isfinite(perspective_p) ? Format(", F-test p = %.3g)\n", perspective_p) : std::string(")\n");
   text += Format("reprojection: RMS %.3f px, max %.3f px; in the plane: RMS %.2f mm, max %.2f mm\n", rms_px, max_px, rms_mm, max_mm);
   text += "  point              u         v         x (m)     y (m)    du (px)  dv (px)  dx (mm)  dy (mm)\n";
   for (const auto& r : residuals) {

@@ -59,6 +59,8 @@ struct CalibrationReport {
   std::string distortion;             // model fitted: none, k1, k1k2
   double k1 = 0, k2 = 0;
   bool centre_fitted = false;
+  bool perspective_fitted = true;  // false: affine mapping (perspective terms not significant)
+  double perspective_p = NAN;      // F-test p-value of the perspective terms (NaN: not tested)
   double sigma_px = 0;
   int clip_frames_read = 0, clip_frames_used = 0;
   std::vector<std::string> clip_skipped;  // "frame N: reason"

@@ -1,10 +1,12 @@
 #include "calib/plane_fit.h"
 
 #include <cmath>
+#include <memory>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <boost/math/distributions/fisher_f.hpp>
 #include <ceres/ceres.h>
 
 #include "core/error.h"
@@ -85,7 +87,64 @@ Eigen::Matrix3d HomographyFromState(const FitState& s) {
   return h / h(2, 2);
 }
 
+struct Refinement {
+  std::unique_ptr<ceres::Problem> problem;
+  ceres::Solver::Summary summary;
+};
+
+// Refines `s` on the control points with Ceres; with `affine` the perspective terms stay 0
+// (the normalisers are similarities, so h6 = h7 = 0 is an affine map in metres and pixels too).
+Refinement Refine(FitState& s, const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                  const PlaneFitOptions& options, int n_distortion, bool free_centre, bool affine) {
+  Refinement r;
+  r.problem = std::make_unique<ceres::Problem>();
+  ceres::Problem& problem = *r.problem;
+  for (size_t i = 0; i < plane.size(); ++i) {
+    auto* functor = new PointResidual{Apply(s.tw, plane[i]), pixels[i], s.tp_inv, s.scale};
+    auto* cost = new ceres::AutoDiffCostFunction<PointResidual, 2, 8, 2, 2>(functor);
+    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.robust_px), s.h, s.k, s.c);
+  }
+  if (affine) s.h[6] = s.h[7] = 0, problem.SetManifold(s.h, new ceres::SubsetManifold(8, {6, 7}));
+  if (n_distortion == 0) problem.SetParameterBlockConstant(s.k);
+  if (n_distortion == 1) problem.SetManifold(s.k, new ceres::SubsetManifold(2, {1}));
+  if (!free_centre) problem.SetParameterBlockConstant(s.c);
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = 200;
+  solver_options.function_tolerance = 1e-14;
+  solver_options.parameter_tolerance = 1e-14;
+  solver_options.gradient_tolerance = 1e-16;
+  solver_options.num_threads = 1;
+  ceres::Solve(solver_options, &problem, &r.summary);
+  return r;
+}
+
+// Plain squared pixel residuals of a state (the robust loss only guards the fit).
+double SumOfSquares(const FitState& s, const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels) {
+  const Eigen::Matrix3d h = HomographyFromState(s);
+  const PixelDistortion distortion{s.k[0], s.k[1], {s.c[0], s.c[1]}, s.scale};
+  double sum2 = 0;
+  for (size_t i = 0; i < plane.size(); ++i) sum2 += (distortion.Distort(Apply(h, plane[i])) - pixels[i]).squaredNorm();
+  return sum2;
+}
+
 }  // namespace
+
+const char* PerspectiveModeName(PerspectiveMode mode) {
+  switch (mode) {
+    case PerspectiveMode::kAuto: return "auto";
+    case PerspectiveMode::kOn: return "on";
+    case PerspectiveMode::kOff: return "off";
+  }
+  return "?";
+}
+
+PerspectiveMode ParsePerspectiveMode(const std::string& text) {
+  if (text == "auto") return PerspectiveMode::kAuto;
+  if (text == "on") return PerspectiveMode::kOn;
+  if (text == "off") return PerspectiveMode::kOff;
+  throw UsageError("--perspective must be auto, on or off, not '" + text + "'");
+}
 
 const char* DistortionModelName(DistortionModel model) {
   switch (model) {
@@ -169,47 +228,52 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
   s.c[1] = options.height > 0 ? (options.height - 1) / 2.0 : 0;
   s.scale = options.width > 0 ? options.width : 1;
 
-  ceres::Problem problem;
-  for (size_t i = 0; i < n; ++i) {
-    auto* functor = new PointResidual{Apply(s.tw, plane[i]), pixels[i], s.tp_inv, s.scale};
-    auto* cost = new ceres::AutoDiffCostFunction<PointResidual, 2, 8, 2, 2>(functor);
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.robust_px), s.h, s.k, s.c);
+  FitState affine_state = s;  // the problems refer to their state's arrays: keep both in place
+  Refinement refinement = Refine(s, plane, pixels, options, n_distortion, free_centre, false);
+  const int projective_dof = static_cast<int>(2 * n) - n_params;
+  bool affine = options.perspective == PerspectiveMode::kOff;
+  double p_value = NAN;
+  if (options.perspective != PerspectiveMode::kOn && (affine || projective_dof > 0)) {
+    Refinement affine_refinement = Refine(affine_state, plane, pixels, options, n_distortion, free_centre, true);
+    if (!affine) {
+      // F-test of the two extra parameters against the projective fit's residual variance.
+      const double ss_projective = SumOfSquares(s, plane, pixels);
+      const double ss_affine = SumOfSquares(affine_state, plane, pixels);
+      const double gain = ss_affine - ss_projective;
+      if (gain <= 1e-9 * ss_affine + 1e-18) {
+        p_value = 1;
+      } else if (ss_projective > 0) {
+        const double f = (gain / 2) / (ss_projective / projective_dof);
+        p_value = boost::math::cdf(boost::math::complement(boost::math::fisher_f(2, projective_dof), f));
+      } else {
+        p_value = 0;
+      }
+      affine = p_value >= 0.01;
+    }
+    if (affine) refinement = std::move(affine_refinement);
   }
-  if (n_distortion == 0) problem.SetParameterBlockConstant(s.k);
-  if (n_distortion == 1) problem.SetManifold(s.k, new ceres::SubsetManifold(2, {1}));
-  if (!free_centre) problem.SetParameterBlockConstant(s.c);
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = 200;
-  solver_options.function_tolerance = 1e-14;
-  solver_options.parameter_tolerance = 1e-14;
-  solver_options.gradient_tolerance = 1e-16;
-  solver_options.num_threads = 1;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
+  const FitState& fitted = affine ? affine_state : s;
+  ceres::Problem& problem = *refinement.problem;
+  const ceres::Solver::Summary& summary = refinement.summary;
 
   PlaneFit fit;
-  fit.world_to_pixel = HomographyFromState(s);
-  fit.distortion.k1 = s.k[0];
-  fit.distortion.k2 = s.k[1];
-  fit.distortion.centre = {s.c[0], s.c[1]};
-  fit.distortion.scale = s.scale;
+  fit.world_to_pixel = HomographyFromState(fitted);
+  fit.distortion.k1 = fitted.k[0];
+  fit.distortion.k2 = fitted.k[1];
+  fit.distortion.centre = {fitted.c[0], fitted.c[1]};
+  fit.distortion.scale = fitted.scale;
   fit.centre_fitted = free_centre;
+  fit.perspective_fitted = !affine;
+  fit.perspective_p = p_value;
   fit.iterations = static_cast<int>(summary.iterations.size());
   fit.converged = summary.termination_type == ceres::CONVERGENCE;
 
-  // Residual variance from the plain squared residuals (the robust loss only guards the fit).
-  double sum2 = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d p = fit.distortion.Distort(Apply(fit.world_to_pixel, plane[i]));
-    sum2 += (p - pixels[i]).squaredNorm();
-  }
-  const int dof = static_cast<int>(2 * n) - n_params;
-  fit.sigma_px = dof > 0 ? std::sqrt(sum2 / dof) : 0;
+  const int dof = projective_dof + (affine ? 2 : 0);
+  fit.sigma_px = dof > 0 ? std::sqrt(SumOfSquares(fitted, plane, pixels) / dof) : 0;
 
   // Parameter covariance (in the layout h0..h7, k1, k2, cx, cy of the fitted ones).
   fit.fitted.clear();
-  for (int i = 0; i < 8; ++i) fit.fitted.push_back(i);
+  for (int i = 0; i < (affine ? 6 : 8); ++i) fit.fitted.push_back(i);
   for (int i = 0; i < n_distortion; ++i) fit.fitted.push_back(8 + i);
   if (free_centre) fit.fitted.push_back(10), fit.fitted.push_back(11);
   if (dof > 0) {
@@ -217,9 +281,9 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
     covariance_options.algorithm_type = ceres::DENSE_SVD;
     covariance_options.null_space_rank = -1;
     ceres::Covariance covariance(covariance_options);
-    std::vector<const double*> blocks = {s.h};
-    if (n_distortion > 0) blocks.push_back(s.k);
-    if (free_centre) blocks.push_back(s.c);
+    std::vector<const double*> blocks = {fitted.h};
+    if (n_distortion > 0) blocks.push_back(fitted.k);
+    if (free_centre) blocks.push_back(fitted.c);
     if (covariance.Compute(blocks, &problem)) {
       // GetCovarianceMatrixInTangentSpace gives the fitted (tangent) parameters only.
       const int size = static_cast<int>(fit.fitted.size());
@@ -231,9 +295,9 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
     }
   }
   // Keep what the perturbation helper needs to rebuild the normalised parameters.
-  fit.normalised_plane = s.tw;
-  fit.pixel_denormaliser = s.tp_inv;
-  for (int i = 0; i < 8; ++i) fit.normalised_h[i] = s.h[i];
+  fit.normalised_plane = fitted.tw;
+  fit.pixel_denormaliser = fitted.tp_inv;
+  for (int i = 0; i < 8; ++i) fit.normalised_h[i] = fitted.h[i];
   return fit;
 }
 

@@ -2,6 +2,7 @@
 // Fitting the image <-> plane mapping to control points: a normalised DLT homography (Hartley),
 // then a Ceres refinement of the homography together with optional radial distortion
 // (PixelDistortion of plane_calibration.h) under a robust (Huber) loss on the pixel residuals.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,22 @@ DistortionModel ParseDistortionModel(const std::string& text);
 
 enum class CentreMode { kAuto, kFixed, kFree };
 
+// The perspective terms of the homography (h31, h32). A camera whose optical axis is
+// perpendicular to the plane images it affinely; fitting perspective terms the points do not
+// support turns corner noise into errors that grow quadratically away from the frame (about 1 px
+// 5 m beyond a 2 m frame). kAuto keeps them only when an F-test on the residuals says they are
+// significant (p < 0.01); with 4 points (no residual to test) the homography is exact.
+enum class PerspectiveMode { kAuto, kOn, kOff };
+const char* PerspectiveModeName(PerspectiveMode mode);
+// "auto", "on", "off"; throws UsageError otherwise.
+PerspectiveMode ParsePerspectiveMode(const std::string& text);
+
 struct PlaneFitOptions {
   DistortionModel distortion = DistortionModel::kNone;
   // Distortion centre: fixed at the image centre unless kFree, or kAuto and there are at least
   // 30 points covering 60 % of the image in both directions (else it is not identifiable).
   CentreMode centre = CentreMode::kAuto;
+  PerspectiveMode perspective = PerspectiveMode::kAuto;
   double robust_px = 1.0;  // Huber scale: residuals beyond it count linearly (a misclicked point)
   int width = 0, height = 0;  // image size (px)
 };
@@ -31,6 +43,8 @@ struct PlaneFit {
   Eigen::Matrix3d world_to_pixel = Eigen::Matrix3d::Identity();  // plane (m) -> undistorted px
   PixelDistortion distortion;
   bool centre_fitted = false;
+  bool perspective_fitted = true;  // false: an affine mapping (h31 = h32 = 0)
+  double perspective_p = NAN;      // kAuto's F-test p-value (NaN when not tested)
   int iterations = 0;
   bool converged = false;
   // 1-sigma uncertainty model for the report: covariance of the parameters [h (8), k1, k2, cx, cy]

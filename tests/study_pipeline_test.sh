@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# A synthetic season through the whole pipeline: `skjump synth` for 12 athletes x 3 rounds with
+# varied take-off postures and force-production styles (tests/data/study/season_plan.py), each
+# analysed with `skjump analyze --db` into one database, then `skjump study`; the statistics are
+# recomputed from the study's CSV export with scipy (check_study.py) to 1e-6, and the season's
+# design is visible in them (Hip_Large/Hip_Small split, F2/F1 range, measured vs generated F2/F1).
+# Extra synth options (e.g. --barrier off) can be given after the skjump path.
+set -euo pipefail
+SKJUMP=$1; shift
+DATA="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}/tests/data/study"
+PY=/usr/bin/python3
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+DB="$TMP/season.db"
+$PY "$DATA/season_plan.py" > "$TMP/plan.csv"
+n=0
+while IFS=, read -r folder id athlete round date seed posture f2_f1 vmax speed height body_mass distance; do
+  n=$((n + 1))
+  T="$TMP/$folder"
+  "$SKJUMP" synth --out "$T" --seed "$seed" --posture "$posture" --f2-f1 "$f2_f1" --vmax "$vmax" --speed "$speed" \
+    --athlete-height "$height" --body-mass "$body_mass" "$@" > /dev/null 2> "$TMP/synth.err" \
+    || fail "synth $folder: $(cat "$TMP/synth.err")"
+  jq --arg id "$id" --arg name "$athlete" --argjson round "$round" --arg date "$date" --argjson distance "$distance" \
+     --argjson speed "$speed" \
+     '.id = $id | .athlete.name = $name | .round = $round | .distance = $distance | .speed = $speed
+      | .session = {date: $date, hill: "hakuba_k90", conditions: "synthetic, calm"}' \
+     "$T/trial.json" > "$T/trial.tmp" && mv "$T/trial.tmp" "$T/trial.json"
+  "$SKJUMP" analyze "$T/trial.json" --out "$T/results" --db "$DB" --no-overlay --no-report --quiet \
+    > /dev/null 2> "$TMP/analyze.err" || fail "analyze $folder: $(cat "$TMP/analyze.err")"
+  echo "analysed $n/36: $folder ($athlete, $posture, F2/F1 $f2_f1)"
+done < <(tail -n +2 "$TMP/plan.csv")
+
+"$SKJUMP" db info --db "$DB" --json > "$TMP/info.json"
+$PY - "$TMP/info.json" <<'PYEOF'
+import json, sys
+info = json.load(open(sys.argv[1]))
+rows = info["rows"]
+assert info["integrity_check"] == "ok", info
+assert rows["trials"] == 36 and rows["athletes"] == 12 and rows["takeoff_posture"] == 36, rows
+# by-distance rows 0..3 m: at 4 and 5 m the skis are out of SPEC 1's field of view (-7..5 m)
+assert rows["by_distance"] == 36 * 4 and rows["sessions"] == 3, rows
+PYEOF
+
+# re-analysing a trial replaces its results, never duplicates them
+T="$TMP/04_r2"
+"$SKJUMP" analyze "$T/trial.json" --out "$T/results" --force --db "$DB" --no-overlay --no-report --quiet > /dev/null
+"$SKJUMP" db info --db "$DB" --json > "$TMP/info2.json"
+cmp <(jq -c .rows "$TMP/info.json") <(jq -c .rows "$TMP/info2.json") || fail "re-analysing changed the row counts"
+
+"$SKJUMP" study --db "$DB" --out "$TMP/study" --json > "$TMP/summary.json"
+$PY "$DATA/check_study.py" "$TMP/study" --tolerance 1e-6 || fail "statistics differ from scipy"
+$PY - "$TMP/study" "$TMP/summary.json" "$TMP/plan.csv" <<'PYEOF'
+import csv, json, sys
+out, summary, plan = sys.argv[1], json.load(open(sys.argv[2])), list(csv.DictReader(open(sys.argv[3])))
+groups = summary["split_groups"]
+large, small = set(groups["Hip_Large"]["athletes"]), set(groups["Hip_Small"]["athletes"])
+assert len(large) == 6 and len(small) == 6, groups
+style = {r["athlete"]: r["posture"] for r in plan}
+assert all(style[a] != "hip_small" for a in large) and all(style[a] != "hip_large" for a in small), (large, small)
+trials = {r["trial"]: r for r in csv.DictReader(open(out + "/trials.csv"))}
+worst = 0
+for r in plan:
+    measured = float(trials[r["id"]]["F2_F1"])
+    worst = max(worst, abs(measured - float(r["f2_f1"])))
+assert worst < 0.03, f"measured F2/F1 differs from the generated style by {worst:.3f}"
+t5 = list(csv.DictReader(open(out + "/athlete_means.csv")))
+f21 = [float(r["F2_F1_mean"]) for r in t5[:-1]]
+assert min(f21) < 1.1 and max(f21) > 1.45, f21
+print(f"season through the pipeline: Hip_Large {sorted(large)}; measured F2/F1 within {worst:.4f} of the "
+      f"generated styles; athlete means {min(f21):.3f}..{max(f21):.3f}")
+PYEOF
+echo "study pipeline test passed"
