@@ -1,8 +1,11 @@
 // skjump import-landmarks: landmarks digitised elsewhere (DeepLabCut CSV, or one frame,x,y CSV
 // per point) written as a skjump landmark file (SPEC 11), optionally with metres.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 
 #include "apps/commands.h"
 #include "calib/plane_calibration.h"
@@ -22,6 +25,39 @@ struct ImportOptions {
   bool json = false, force = false;
 };
 
+// --point items: NAME=FILE, or FILE alone, named by its stem through the name map (or the stem
+// itself when it is a landmark name), e.g. RKnee.csv with --map RKnee=knee.
+std::map<std::string, std::string> PointFiles(const std::vector<std::string>& items,
+                                              const std::map<std::string, std::string>& name_map) {
+  std::map<std::string, std::string> files;
+  for (const auto& item : items) {
+    std::stringstream stream(item);
+    std::string one;
+    while (std::getline(stream, one, ',')) {
+      if (one.empty()) continue;
+      std::string name, file;
+      const auto eq = one.find('=');
+      if (eq != std::string::npos) {
+        name = one.substr(0, eq);
+        file = one.substr(eq + 1);
+        if (name.empty() || file.empty()) throw UsageError("--point item '" + one + "' is not of the form NAME=FILE or FILE");
+      } else {
+        file = one;
+        const std::string stem = std::filesystem::path(file).stem().string();
+        const auto it = name_map.find(stem);
+        name = it != name_map.end() ? it->second : stem;
+        if (!IsStandardLandmark(name))
+          throw InputError(file, "", "'" + stem + "' (the file's name) is not a landmark name",
+                           "map it, e.g. --map " + stem + "=knee, or name it with --point knee=" + file);
+      }
+      if (files.count(name))
+        throw UsageError("two point files for " + name + ": " + files[name] + " and " + file);
+      files[name] = file;
+    }
+  }
+  return files;
+}
+
 void Run(const ImportOptions& o) {
   if (o.dlc.empty() == o.points.empty())
     throw UsageError("give either a DeepLabCut CSV (--dlc FILE) or per-point files (--point NAME=FILE ...), not both");
@@ -37,8 +73,7 @@ void Run(const ImportOptions& o) {
     skipped = imported.skipped;
     source = o.dlc;
   } else {
-    if (!o.map.empty()) throw UsageError("--map applies to --dlc; per-point files are named by --point NAME=FILE");
-    series = ReadPointCsvs(ParseNameMap(o.points));
+    series = ReadPointCsvs(PointFiles(o.points, ParseNameMap(o.map)));
     source = "point files";
   }
   for (int& frame : series.frames) frame += o.frame_offset;
@@ -73,10 +108,11 @@ void AddImportLandmarksCommand(CLI::App& app) {
                                  "Convert DeepLabCut CSV or per-point frame,x,y CSVs into a skjump landmark file");
   auto o = std::make_shared<ImportOptions>();
   cmd->add_option("--dlc", o->dlc, "DeepLabCut CSV (header rows scorer, [individuals,] bodyparts, coords)");
-  cmd->add_option("--map", o->map, "Body part to landmark names, e.g. RShoulder=shoulder,RHip=hip (parts already "
-                                   "named like a landmark need none)");
+  cmd->add_option("--map", o->map, "Body part (or point file name) to landmark names, e.g. RShoulder=shoulder,RHip=hip "
+                                   "(parts already named like a landmark need none)");
   cmd->add_option("--individual", o->individual, "Multi-animal DeepLabCut: which individual (default: the first)");
-  cmd->add_option("--point", o->points, "Per-point CSV with columns frame,x,y[,likelihood|q]: NAME=FILE (repeatable)");
+  cmd->add_option("--point", o->points, "Per-point CSV with columns frame,x,y[,likelihood|q]: NAME=FILE, or FILE named by its stem "
+                                       "through --map (repeatable)");
   cmd->add_option("--frame-offset", o->frame_offset, "Added to every frame number (e.g. when the clip was cut)");
   cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
   cmd->add_option("--out", o->out, "Output landmark file")->required();

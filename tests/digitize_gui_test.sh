@@ -1,10 +1,19 @@
 #!/usr/bin/env bash
 # skjump digitize under Xvfb, driven by real X mouse and key events (xdotool): places, drags,
-# deletes points, steps frames, undoes, saves, quits, resumes; the saved pixel coordinates must
-# equal the clicked ones (canvas -> image mapping u = (X + 0.5) / scale - 0.5) to 0.5 px.
+# deletes (x and right click) points, steps 1/10 frames and jumps, selects landmarks, zooms
+# around the cursor, undoes, saves, quits (Esc and SIGTERM) and resumes, tracks forward and
+# backward from the current frame, toggles the help overlay and the trajectories. The saved
+# pixel coordinates must equal the clicked ones (canvas -> image: u = (X + 0.5) / S + origin - 0.5)
+# to 0.5 px.
+#
+# Synchronisation: with SKJUMP_DIGITIZE_LOG=1 the digitiser acknowledges every handled event on
+# stderr ("digitize: event N: ..."); each action below sends ONE X event and waits for its
+# acknowledgement (the work it triggers, autosave included, is done before the line is
+# printed). No sleep stands in for a condition, so a loaded machine only makes the test slower.
 set -euo pipefail
 SKJUMP=${1:?usage: digitize_gui_test.sh path/to/skjump}
-for tool in Xvfb xdotool ffmpeg; do command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed"; exit 1; }; done
+PY=/usr/bin/python3
+for tool in Xvfb xdotool ffmpeg $PY; do command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed"; exit 1; }; done
 tmp=$(mktemp -d)
 XVFB_PID=""
 APP_PID=""
@@ -14,105 +23,266 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
+fail() { echo "FAIL: $*"; echo "--- digitize log (tail)"; tail -n 40 "$tmp/app.log" 2>/dev/null || true; exit 1; }
+TIMEOUT=${DIGITIZE_TEST_TIMEOUT:-90}  # s to wait for any one acknowledgement (generous: loaded machines)
 
-ffmpeg -v error -f lavfi -i testsrc=size=640x480:rate=240 -frames:v 30 -pix_fmt yuv420p "$tmp/clip.mp4"
+# A smooth random texture (the "athlete") sliding 2 px per frame to the left over a plain
+# background: a feature at u in frame n is at u - 2 (m - n) in frame m, which checks the
+# tracking keys against truth.
+$PY - "$tmp/object.png" <<'PY'
+import sys, numpy as np, cv2
+rng = np.random.default_rng(4)
+tex = cv2.GaussianBlur(rng.random((240, 260)).astype(np.float32), (0, 0), 3.0)
+tex = (tex - tex.mean()) / tex.std() * 45 + 150
+cv2.imwrite(sys.argv[1], np.clip(tex, 0, 255).astype(np.uint8))
+PY
+ffmpeg -v error -f lavfi -i color=c=0x505050:s=640x480:r=240 -framerate 240 -loop 1 -i "$tmp/object.png" \
+  -filter_complex "[0][1]overlay=x='310-2*n':y=120,format=yuv420p" -frames:v 60 -c:v libx264 -crf 10 "$tmp/clip.mp4"
+
+# The help text lists the keys.
+"$SKJUMP" digitize --help >"$tmp/help.txt"
+for k in "1-7" "drag" "delete" "next / previous frame" "10 frames" "jump to a frame" "track forward / backward" \
+         "undo" "save" "zoom around the cursor" "trajectories" "quit"; do
+  grep -q -- "$k" "$tmp/help.txt" || fail "digitize --help does not list '$k'"
+done
 
 # A display of our own (-displayfd picks a free number, so parallel tests do not collide).
 Xvfb -displayfd 3 -screen 0 1800x1100x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/xvfb.log" &
 XVFB_PID=$!
-for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.1; done
+for _ in $(seq 600); do [ -s "$tmp/display" ] && break; kill -0 "$XVFB_PID" || fail "Xvfb died"; sleep 0.1; done
+[ -s "$tmp/display" ] || fail "Xvfb gave no display"
 export DISPLAY=":$(head -n1 "$tmp/display")"
 export SKJUMP_DIGITIZE_LOG=1
 export QT_QPA_PLATFORM=xcb
+: >"$tmp/app.log"
+exec {LOGFD}<"$tmp/app.log"
 
-OUT="$tmp/landmarks.csv"
 WID=""
-start_app() {
-  "$SKJUMP" digitize "$tmp/clip.mp4" --out "$OUT" --scale 2 >>"$tmp/app.log" 2>&1 &
-  APP_PID=$!
-  WID=""
-  for _ in $(seq 200); do
-    WID=$(xdotool search --onlyvisible --name '^skjump digitize$' 2>/dev/null | head -n1 || true)
-    [ -n "$WID" ] && break
-    kill -0 "$APP_PID" 2>/dev/null || { echo "FAIL: digitize exited early"; cat "$tmp/app.log"; exit 1; }
-    sleep 0.1
+PX=-1
+PY_=-1
+PARTIAL=""
+LAST_LINE=""
+# wait_ack REGEX: reads the log on from where the last wait stopped until a line matches REGEX
+# (bash builtins only, so polling a loaded machine costs little).
+wait_ack() {
+  local regex=$1 waited=0 line
+  while :; do
+    while IFS= read -r line <&"$LOGFD"; do
+      line="$PARTIAL$line"
+      PARTIAL=""
+      if [[ $line =~ $regex ]]; then LAST_LINE=$line; return 0; fi
+    done
+    PARTIAL+=$line  # a line still being written
+    [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null && fail "digitize exited while waiting for '$regex'"
+    [ "$waited" -ge $((TIMEOUT * 20)) ] && fail "no acknowledgement '$regex' within ${TIMEOUT}s"
+    sleep 0.05
+    waited=$((waited + 1))
   done
-  [ -n "$WID" ] || { echo "FAIL: no digitize window"; cat "$tmp/app.log"; exit 1; }
-  sleep 1
-  xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
-  sleep 0.3
 }
-key() { xdotool key --delay 60 "$@"; sleep 0.35; }
-click() { xdotool mousemove --window "$WID" "$1" "$2"; sleep 0.15; xdotool click 1; sleep 0.35; }
+start_app() {  # start_app OUT [options...]
+  "$SKJUMP" digitize "$tmp/clip.mp4" --out "$@" --scale 2 >>"$tmp/app.log" 2>&1 &
+  APP_PID=$!
+  wait_ack "event [0-9]+: ready"
+  WID=$(timeout "$TIMEOUT" xdotool search --sync --onlyvisible --name '^skjump digitize$' | head -n1) || true
+  [ -n "$WID" ] || fail "no digitize window"
+  # The pointer into the window (the side panel): without a window manager, keys go there. Two
+  # moves, so the acknowledged one is a real motion even if the pointer was already at 1400,900.
+  xdotool mousemove --window "$WID" 1400 900
+  PX=-1
+  move 1401 901
+  xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID" || true
+}
+key() {  # one key per call and acknowledgement
+  local k
+  for k in "$@"; do
+    xdotool key "$k"
+    wait_ack "event [0-9]+: key "
+  done
+}
+move() {
+  [ "$1" = "$PX" ] && [ "$2" = "$PY_" ] && return 0
+  xdotool mousemove --window "$WID" "$1" "$2"
+  wait_ack "event [0-9]+: move $1,$2\$"
+  PX=$1
+  PY_=$2
+}
+click() {
+  move "$1" "$2"
+  xdotool click 1
+  wait_ack "event [0-9]+: click $1,$2 "
+}
+rclick() {
+  move "$1" "$2"
+  xdotool click 3
+  wait_ack "event [0-9]+: right click $1,$2 "
+}
 drag() {
-  xdotool mousemove --window "$WID" "$1" "$2"; sleep 0.15
-  xdotool mousedown 1; sleep 0.15
-  xdotool mousemove --window "$WID" $(( ($1 + $3) / 2 )) $(( ($2 + $4) / 2 )); sleep 0.15
-  xdotool mousemove --window "$WID" "$3" "$4"; sleep 0.15
-  xdotool mouseup 1; sleep 0.35
+  move "$1" "$2"
+  xdotool mousedown 1
+  wait_ack "event [0-9]+: click $1,$2 "
+  move "$3" "$4"
+  xdotool mouseup 1
+  wait_ack "event [0-9]+: drop $3,$4 "
+}
+# The state the digitiser reported after the last key.
+expect_state() { [[ $LAST_LINE == *"$1"* ]] || fail "after the last key expected '$1', got: $LAST_LINE"; }
+finish_app() {  # waits for the process to end after Esc or a signal
+  local code=0
+  wait "$APP_PID" || code=$?
+  APP_PID=""
+  [ "$code" -eq 0 ] || fail "digitize exited with code $code"
 }
 quit_app() {
-  key Escape
-  for _ in $(seq 100); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
-  if kill -0 "$APP_PID" 2>/dev/null; then echo "FAIL: digitize did not quit on Esc"; cat "$tmp/app.log"; exit 1; fi
-  wait "$APP_PID" || { echo "FAIL: digitize exited with an error"; cat "$tmp/app.log"; exit 1; }
-  APP_PID=""
+  xdotool key Escape
+  wait_ack "event [0-9]+: quit \(Esc\)"
+  finish_app
 }
+# check FILE "FRAME NAME U V" | "FRAME NAME none" ...: points of a landmark file (0.5 px).
+check() {
+  $PY - "$@" <<'PY' || fail "check $*"
+import csv, math, sys
+path = sys.argv[1]
+rows = {int(float(r["frame"])): r for r in csv.DictReader(open(path))}
+bad = []
+for spec in sys.argv[2:]:
+    frame, name, *want = spec.split()
+    row = rows.get(int(frame), {})
+    u, v = row.get(name + "_u", ""), row.get(name + "_v", "")
+    if want == ["none"]:
+        if u not in ("", None): bad.append(f"{name} in frame {frame} should be empty, is {u},{v}")
+        continue
+    want = tuple(map(float, want))
+    if u in ("", None):
+        bad.append(f"{name} in frame {frame} missing"); continue
+    err = math.hypot(float(u) - want[0], float(v) - want[1])
+    print(f"  {path.split('/')[-1]:26s} frame {int(frame):2d} {name:9s} saved ({float(u):.3f}, {float(v):.3f}) "
+          f"clicked {want} error {err:.3f} px")
+    if err > 0.5: bad.append(f"{name} in frame {frame}: error {err:.3f} px > 0.5 px")
+for b in bad: print(f"  {path}: {b}")
+sys.exit(1 if bad else 0)
+PY
+}
+count_points() { $PY -c "
+import csv, sys
+print(sum(1 for r in csv.DictReader(open(sys.argv[1])) for k, v in r.items() if k.endswith('_u') and v != ''))" "$1"; }
 
-# Session 1 -------------------------------------------------------------------------------
-start_app
-key h                      # hide the help overlay
-key 1; click 101 81        # shoulder, frame 0 -> (50.25, 40.25)
-key 2; click 201 161       # hip -> (100.25, 80.25)
-key 3; click 301 241       # knee -> (150.25, 120.25)
-drag 201 161 221 175       # move the hip -> (110.25, 87.25)
-key 3; key x               # delete the knee
-key d; key d               # frame 2
-key 4; click 401 301       # ankle -> (200.25, 150.25)
-key e; key a               # frame 11
-key 5; click 51 401        # toe -> (25.25, 200.25)
-key 6; click 600 300       # ski_tip, then undone
+OUT="$tmp/landmarks.csv"
+AUTO="$OUT.autosave.csv"
+
+echo "session 1: place, drag, delete, step, zoom, undo, save, Esc"
+start_app "$OUT"
+key p; cp "$OUT.screenshot-0.png" "$tmp/help_on.png"
+key h; key p; cp "$OUT.screenshot-0.png" "$tmp/help_off.png"
+grep -q "help hidden" "$tmp/app.log" || fail "help overlay not toggled"
+$PY - "$tmp/help_on.png" "$tmp/help_off.png" <<'PY' || fail "help overlay not drawn"
+import sys, cv2
+import numpy as np
+on, off = (cv2.imread(p, cv2.IMREAD_GRAYSCALE)[12:270, 12:470] for p in sys.argv[1:3])
+# Shown: the frame darkened behind white lines of text; hidden: the plain frame.
+text_on, text_off = int((on > 200).sum()), int((off > 200).sum())
+print(f"  help overlay: median grey {np.median(on):.0f} shown, {np.median(off):.0f} hidden; "
+      f"{text_on} vs {text_off} text pixels")
+sys.exit(0 if np.median(on) < 0.7 * np.median(off) and text_on > 2000 and text_off < 100 else 1)
+PY
+key 1; expect_state "landmark shoulder"
+click 101 81                 # shoulder, frame 0 -> (50.25, 40.25)
+check "$AUTO" "0 shoulder 50.25 40.25"   # autosaved by the time the click is acknowledged
+key 2; click 201 161         # hip -> (100.25, 80.25)
+key 3; click 301 241         # knee -> (150.25, 120.25)
+check "$AUTO" "0 knee 150.25 120.25"
+drag 201 161 221 175         # move the hip -> (110.25, 87.25)
+check "$AUTO" "0 hip 110.25 87.25"
+key 3; key x                 # delete the knee with x
+check "$AUTO" "0 knee none"
+click 301 241; rclick 301 241   # place it again, delete it with a right click
+check "$AUTO" "0 knee none"
+key d; key d; expect_state "frame 2 "
+key 4; click 401 301         # ankle, frame 2 -> (200.25, 150.25)
+key e; expect_state "frame 12 "
+key a; expect_state "frame 11 "
+key 5; click 51 401          # toe -> (25.25, 200.25)
+key 6; click 600 300         # ski_tip, then undone
+check "$AUTO" "11 ski_tip 299.75 149.75"
 key u
-key s                      # save
-key p                      # screenshot of the canvas
+check "$AUTO" "11 ski_tip none"
+# Zoom 2x around the cursor at canvas (401, 301), i.e. image (200.25, 150.25): that point stays
+# under the cursor, so S = 4 and origin = (200.75, 150.75) - (401.5, 301.5) / 4 = (100.375, 75.375).
+move 401 301; key equal; expect_state "zoom 2"
+key 1; click 601 401         # shoulder, frame 11 -> (601.5 / 4 + 99.875, 401.5 / 4 + 74.875) = (250.25, 175.25)
+key 0; expect_state "zoom 1"
+key 6                        # ski_tip selected when quitting
+key s; key p
+[ -s "$OUT.screenshot-11.png" ] || fail "no screenshot"
 quit_app
+check "$OUT" "0 shoulder 50.25 40.25" "0 hip 110.25 87.25" "0 knee none" "2 ankle 200.25 150.25" \
+  "11 toe 25.25 200.25" "11 shoulder 250.25 175.25" "11 ski_tip none"
+[ "$(count_points "$OUT")" -eq 5 ] || fail "session 1 saved $(count_points "$OUT") points, expected 5"
 
-# Session 2: resumes at frame 11 with ski_tip selected -------------------------------------
-start_app
-grep -q "resuming at frame 11" "$tmp/app.log" || { echo "FAIL: did not resume at frame 11"; cat "$tmp/app.log"; exit 1; }
-click 701 501              # ski_tip (still selected) at frame 11 -> (350.25, 250.25)
-key g 2 0 Return           # jump to frame 20
-key 7; click 1001 601      # ski_tail -> (500.25, 300.25)
+echo "session 2: resume at frame 11 with ski_tip, jump, place, end by SIGTERM without saving"
+start_app "$OUT"
+grep -q "resuming at frame 11 (ski_tip)" "$tmp/app.log" || fail "did not resume at frame 11 with ski_tip"
+click 701 501                # ski_tip, frame 11 -> (350.25, 250.25)
+key g 2 0 Return; expect_state "frame 20 "
+key q; expect_state "frame 10 "
+key e; expect_state "frame 20 "
+key 7; click 1001 601        # ski_tail, frame 20 -> (500.25, 300.25)
+kill -TERM "$APP_PID"
+wait_ack "event [0-9]+: quit \(signal\)"
+finish_app
+check "$AUTO" "20 ski_tail 500.25 300.25" "11 ski_tip 350.25 250.25"  # autosaved, not yet in OUT
+check "$OUT" "20 ski_tail none"
+
+echo "session 3: resume at frame 20, save, Esc"
+start_app "$OUT"
+grep -q "resuming at frame 20 (ski_tail)" "$tmp/app.log" || fail "did not resume at frame 20 with ski_tail"
 key s
 quit_app
+check "$OUT" "11 ski_tip 350.25 250.25" "20 ski_tail 500.25 300.25" "11 shoulder 250.25 175.25" "0 hip 110.25 87.25"
+[ "$(count_points "$OUT")" -eq 7 ] || fail "saved $(count_points "$OUT") points, expected 7"
 
-ls "$OUT".screenshot-11.png >/dev/null || { echo "FAIL: no screenshot"; exit 1; }
-/usr/bin/python3 - "$OUT" <<'PY'
+echo "session 4: track forward and backward from frame 30, trajectories, undo"
+TRK="$tmp/tracked.csv"
+start_app "$TRK"
+key h
+key g 3 0 Return; expect_state "frame 30 "
+key 1; click 601 401         # shoulder, frame 30 -> (300.25, 200.25)
+key 2; click 801 521         # hip -> (400.25, 260.25)
+key f
+key b
+$PY - "$TRK.autosave.csv" <<'PY' || fail "tracking forward/backward from frame 30"
 import csv, math, sys
 rows = {int(float(r["frame"])): r for r in csv.DictReader(open(sys.argv[1]))}
-expected = {
-    (0, "shoulder"): (50.25, 40.25), (0, "hip"): (110.25, 87.25), (0, "knee"): None,
-    (2, "ankle"): (200.25, 150.25), (11, "toe"): (25.25, 200.25),
-    (11, "ski_tip"): (350.25, 250.25), (20, "ski_tail"): (500.25, 300.25),
-}
-failures = []
-for (frame, name), want in expected.items():
-    row = rows.get(frame)
-    if row is None:
-        failures.append(f"frame {frame} missing"); continue
-    u, v = row[name + "_u"], row[name + "_v"]
-    if want is None:
-        if u != "" or v != "": failures.append(f"{name} in frame {frame} should be deleted, is {u},{v}")
-        continue
-    if u == "":
-        failures.append(f"{name} in frame {frame} missing"); continue
-    err = math.hypot(float(u) - want[0], float(v) - want[1])
-    print(f"frame {frame:2d} {name:9s} saved ({float(u):.2f}, {float(v):.2f}) clicked {want} error {err:.3f} px")
-    if err > 0.5: failures.append(f"{name} in frame {frame}: error {err:.3f} px")
-# Nothing else was placed.
-placed = sum(1 for r in rows.values() for k, v in r.items() if k.endswith("_u") and v != "")
-if placed != 6: failures.append(f"{placed} points saved, expected 6")
-for f in failures: print("FAIL:", f)
-sys.exit(1 if failures else 0)
+errors, missing = [], 0
+for f in range(60):
+    for name, (u0, v0) in (("shoulder", (300.25, 200.25)), ("hip", (400.25, 260.25))):
+        r = rows.get(f, {})
+        if r.get(name + "_u", "") == "": missing += 1; continue
+        errors.append(math.hypot(float(r[name + "_u"]) - (u0 - 2 * (f - 30)), float(r[name + "_v"]) - v0))
+rms = math.sqrt(sum(e * e for e in errors) / len(errors)) if errors else float("nan")
+print(f"  tracked {len(errors)} of 120 points, {missing} missing, RMS {rms:.3f} px, max {max(errors):.3f} px vs truth")
+sys.exit(0 if missing <= 4 and rms < 0.5 and max(errors) < 1.0 else 1)
 PY
+key p; cp "$TRK.screenshot-30.png" "$tmp/traj_on.png"
+key t; key p; cp "$TRK.screenshot-30.png" "$tmp/traj_off.png"
+# The shoulder's trajectory is the row Y = 401 from X = 2 * 360.75 - 0.5 down to 2 * 242.75 - 0.5.
+$PY - "$tmp/traj_on.png" "$tmp/traj_off.png" <<'PY' || fail "trajectories not drawn"
+import sys, cv2, numpy as np
+on, off = (cv2.imread(p).astype(int) for p in sys.argv[1:3])
+band = (slice(399, 404), slice(500, 585))  # left of the point's circle, clear of its label
+changed = (np.abs(on[band] - off[band]).sum(axis=2) > 60).any(axis=0).mean()
+print(f"  trajectory: {changed:.0%} of the columns along the shoulder's path changed")
+sys.exit(0 if changed > 0.9 else 1)
+PY
+key u                        # undo the backward tracking
+key s
+quit_app
+$PY - "$TRK" <<'PY' || fail "undo of tracking"
+import csv, sys
+rows = {int(float(r["frame"])): r for r in csv.DictReader(open(sys.argv[1]))}
+before = [f for f in rows if f < 30]
+after = [f for f in rows if f > 30 and rows[f]["shoulder_u"] != ""]
+print(f"  after undo: {len(before)} frames before 30, {len(after)} tracked after 30")
+sys.exit(0 if not before and len(after) >= 27 else 1)
+PY
+check "$TRK" "30 shoulder 300.25 200.25" "30 hip 400.25 260.25"
 echo "digitize GUI test passed"

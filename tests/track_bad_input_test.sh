@@ -40,13 +40,19 @@ head -c $((size / 2)) "$tmp/faststart.mp4" >"$tmp/cut_faststart.mp4"
 expect_exit2 "truncated video" "truncated" "$SKJUMP" track "$tmp/cut_faststart.mp4" --seeds "$tmp/seeds.csv" --out "$tmp/lm.csv"
 "$SKJUMP" track "$tmp/cut_faststart.mp4" --seeds "$tmp/seeds.csv" --out "$tmp/partial.csv" --allow-truncated --json \
   >"$tmp/partial.json" 2>"$tmp/partial.err" || fail "--allow-truncated did not track the readable frames"
-grep -qi "truncated" "$tmp/partial.err" || fail "no truncation warning"
-/usr/bin/python3 - "$tmp/partial.json" <<'PY'
-import json, sys
+grep -qi "truncated" "$tmp/partial.err" || { cat "$tmp/partial.err"; fail "no truncation warning"; }
+/usr/bin/python3 - "$tmp/partial.json" "$tmp/partial.err" <<'PY'
+import json, re, sys
 d = json.load(open(sys.argv[1]))
 v = d["video"]
 assert v["truncated"] and 2 < v["frames"] < 60 and d["rows"] == v["frames"], v
-print(f"ok: truncated video, {v['frames']} of {v['container_frames']} frames tracked with --allow-truncated")
+# The warning names the file and says how many frames were read of how many the container states.
+warning = [l for l in open(sys.argv[2]) if "truncated" in l]
+assert warning and "cut_faststart.mp4" in warning[0], warning
+numbers = [int(n) for n in re.findall(r"\b\d+\b", warning[0].split("cut_faststart.mp4", 1)[1])]
+assert v["frames"] in numbers and 60 in numbers, (warning[0], numbers)
+print(f"ok: truncated video, {v['frames']} of {v['container_frames']} frames tracked with --allow-truncated; "
+      f"warning: {warning[0].strip()}")
 PY
 
 cat >"$tmp/unknown.csv" <<'CSV'
@@ -76,6 +82,17 @@ code=$?
 set -e
 [ "$code" -eq 2 ] && grep -q "keep me" "$tmp/existing.csv" || fail "existing output overwritten or wrong exit ($code)"
 echo "ok: existing output kept"
+
+# --fps overrides the container's rate (high-speed cameras often write a wrong one).
+"$SKJUMP" track "$tmp/clip.mp4" --seeds "$tmp/seeds.csv" --out "$tmp/f.csv" --fps 1000 --json 2>/dev/null >"$tmp/f.json"
+/usr/bin/python3 - "$tmp/f.json" <<'PY'
+import json, sys
+v = json.load(open(sys.argv[1]))["video"]
+assert abs(v["fps"] - 1000) < 1e-9 and abs(v["container_fps"] - 240) < 1e-6 and v["frames"] == 60, v
+assert not [i for i in v["issues"] if i["kind"] in ("dropped", "duplicate_timestamp")], v["issues"]
+print(f"ok: --fps 1000 used, container states {v['container_fps']:g} fps; no frame issues reported")
+PY
+expect_exit2 "--fps not positive" "fps" "$SKJUMP" track "$tmp/clip.mp4" --seeds "$tmp/seeds.csv" --out "$tmp/lm.csv" --fps -5
 
 # Dropped frames: frame 20 removed with the timestamps kept.
 ffmpeg -v error -i "$tmp/clip.mp4" -vf "select='not(eq(n\,20))'" -fps_mode passthrough -c:v libx264 -pix_fmt yuv420p "$tmp/dropped.mp4"

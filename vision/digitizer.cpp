@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -34,6 +35,10 @@ const std::array<cv::Scalar, 7> kColours = {cv::Scalar(255, 80, 80),  cv::Scalar
                                             cv::Scalar(255, 80, 255), cv::Scalar(40, 230, 230), cv::Scalar(255, 255, 80),
                                             cv::Scalar(150, 150, 255)};
 
+// Set by SIGTERM / SIGINT: the loop ends and the work is flushed as on Esc.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void RequestStop(int) { g_stop_requested = 1; }
+
 bool IsKey(int key, std::initializer_list<int> codes) {
   return std::find(codes.begin(), codes.end(), key) != codes.end();
 }
@@ -53,7 +58,8 @@ class Digitizer {
     log_ = std::getenv("SKJUMP_DIGITIZE_LOG") != nullptr;
     std::cerr << "digitize: reading " << options.video.string() << " ...\n";
     frame_count_ = reader_.CountFrames();
-    for (const auto& issue : reader_.issues()) std::cerr << "digitize: warning: " << issue.detail << "\n";
+    for (const auto& issue : reader_.issues())
+      std::cerr << "digitize: warning: " << options.video.string() << ": " << issue.detail << "\n";
     const int w = reader_.info().width, h = reader_.info().height;
     scale_ = options.scale > 0 ? options.scale : std::min({2.0, 1280.0 / w, 960.0 / h});
     view_w_ = static_cast<int>(std::lround(w * scale_));
@@ -66,26 +72,59 @@ class Digitizer {
   }
 
   void Run() {
+    g_stop_requested = 0;
+    auto previous_term = std::signal(SIGTERM, RequestStop);
+    auto previous_int = std::signal(SIGINT, RequestStop);
     cv::namedWindow(options_.window_name, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
     cv::setMouseCallback(options_.window_name, &Digitizer::MouseThunk, this);
     Redraw();
+    cv::waitKey(1);
+    Log("ready frame " + std::to_string(frame_) + " landmark " + data_.names[selected_]);
     bool running = true;
+    std::string why = "Esc";
     while (running) {
       const int key = cv::waitKeyEx(15);
       if (key != -1) {
-        if (log_) std::cerr << "digitize: key " << key << "\n";
         running = HandleKey(key);
         dirty_ = true;
+        Log("key " + std::to_string(key) + " frame " + std::to_string(frame_) + " landmark " + data_.names[selected_] +
+            " zoom " + std::to_string(zoom_));
       }
       if (dirty_) Redraw();
-      if (running && cv::getWindowProperty(options_.window_name, cv::WND_PROP_VISIBLE) < 1) running = false;
+      if (g_stop_requested) {
+        running = false;
+        why = "signal";
+      } else if (running && cv::getWindowProperty(options_.window_name, cv::WND_PROP_VISIBLE) < 1) {
+        running = false;
+        why = "window closed";
+      }
     }
-    WriteSession();
+    // Whatever ended the session, the points and the place the user stopped at are on disk
+    // before the window goes (a drag in progress is kept where it was).
+    dragging_ = -1;
+    Autosave();
+    Log("quit (" + why + "), autosaved " + std::to_string(PointCount()) + " points, frame " + std::to_string(frame_));
     cv::destroyWindow(options_.window_name);
     cv::waitKey(1);
+    std::signal(SIGTERM, previous_term);
+    std::signal(SIGINT, previous_int);
   }
 
  private:
+  // With SKJUMP_DIGITIZE_LOG set, every handled event is acknowledged on stderr with a
+  // running number, so a script driving the window can wait for each one instead of sleeping.
+  void Log(const std::string& text) {
+    if (!log_) return;
+    std::cerr << "digitize: event " << ++events_ << ": " << text << std::endl;
+  }
+
+  int PointCount() const {
+    int n = 0;
+    for (int l = 0; l < 7; ++l)
+      for (int f = 0; f < frame_count_; ++f) n += data_.points[l][f].allFinite();
+    return n;
+  }
+
   // ---- coordinates -------------------------------------------------------------------------
   double S() const { return scale_ * zoom_; }
   Eigen::Vector2d ToImage(double x, double y) const {
@@ -315,6 +354,8 @@ class Digitizer {
 
   // ---- input -------------------------------------------------------------------------------
   bool HandleKey(int key) {
+    // Arrow, Home and End codes of the GTK and Win32 backends; OpenCV's Qt window keeps the
+    // arrows for itself, hence the letter keys in the help.
     const bool left = IsKey(key, {0xff51, 0x1000012, 2424832, 65361});
     const bool right = IsKey(key, {0xff53, 0x1000014, 2555904, 65363});
     const bool up = IsKey(key, {0xff52, 0x1000013, 2490368, 65362});
@@ -356,6 +397,7 @@ class Digitizer {
         }
     } else if (c >= '1' && c <= '7') {
       selected_ = c - '1';
+      Status("landmark " + std::to_string(selected_ + 1) + ": " + data_.names[selected_]);
       WriteSession();
     } else if (c == 'x' || del) {
       Delete(selected_);
@@ -371,6 +413,7 @@ class Digitizer {
       trajectories_ = !trajectories_;
     } else if (c == 'h') {
       help_ = !help_;
+      Log(std::string("help ") + (help_ ? "shown" : "hidden"));
     } else if (c == '+' || c == '=') {
       Zoom(2);
     } else if (c == '-') {
@@ -399,7 +442,11 @@ class Digitizer {
       if (!in_view) {
         // The landmark list in the panel selects.
         const int row = (y - list_top_) / 24;
-        if (x >= view_w_ && row >= 0 && row < 7) selected_ = row;
+        if (x >= view_w_ && row >= 0 && row < 7) {
+          selected_ = row;
+          WriteSession();
+        }
+        Log("click " + std::to_string(x) + "," + std::to_string(y) + " panel landmark " + data_.names[selected_]);
         return;
       }
       const Eigen::Vector2d p = ToImage(x, y);
@@ -413,18 +460,20 @@ class Digitizer {
         Autosave();
         Status("placed " + data_.names[selected_] + " at " + Text(p));
       }
-      if (log_) std::cerr << "digitize: click " << x << "," << y << " -> " << Text(p) << "\n";
-    } else if (event == cv::EVENT_MOUSEMOVE && dragging_ >= 0 && in_view) {
-      Place(dragging_, ToImage(x, y));
+      Log("click " + std::to_string(x) + "," + std::to_string(y) + " -> " + Text(p) + " frame " + std::to_string(frame_));
+    } else if (event == cv::EVENT_MOUSEMOVE) {
+      if (dragging_ >= 0 && in_view) Place(dragging_, ToImage(x, y));
+      Log("move " + std::to_string(x) + "," + std::to_string(y));
     } else if (event == cv::EVENT_LBUTTONUP && dragging_ >= 0) {
       if (in_view) Place(dragging_, ToImage(x, y));
       Autosave();
       Status("moved " + data_.names[dragging_] + " to " + Text(data_.points[dragging_][frame_]));
-      if (log_) std::cerr << "digitize: drop " << x << "," << y << " -> " << Text(data_.points[dragging_][frame_]) << "\n";
+      Log("drop " + std::to_string(x) + "," + std::to_string(y) + " -> " + Text(data_.points[dragging_][frame_]));
       dragging_ = -1;
     } else if (event == cv::EVENT_RBUTTONDOWN && in_view) {
       const int near = Nearest(x, y, 10);
       if (near >= 0) Delete(near);
+      Log("right click " + std::to_string(x) + "," + std::to_string(y) + (near >= 0 ? " deleted " + data_.names[near] : " nothing"));
     }
   }
 
@@ -568,6 +617,7 @@ class Digitizer {
   VideoReader reader_;
   fs::path autosave_, session_;
   bool log_ = false;
+  long events_ = 0;
   int frame_count_ = 0, frame_ = 0, selected_ = 0;
   double scale_ = 1, zoom_ = 1;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
@@ -589,8 +639,8 @@ std::vector<std::string> DigitizerKeyHelp() {
           "1-7        select landmark (list on the right)",
           "left click place it / drag a point to move it",
           "right click or x   delete a point",
-          "d a  or  -> <-     next / previous frame",
-          "e q  or  up down   10 frames on / back",
+          "d a        next / previous frame",
+          "e q        10 frames on / back",
           "g <number> Enter   jump to a frame; [ ] first / last",
           "n          next frame missing the selected landmark",
           "f b        track forward / backward from this frame",

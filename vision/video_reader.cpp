@@ -74,6 +74,11 @@ bool VideoReader::ReadNext(cv::Mat& frame) {
 void VideoReader::NoteTimestamp(int n, double pts_ms, const cv::Mat& frame) {
   if (n <= checked_up_to_) return;
   checked_up_to_ = n;
+  // A timestamp running backwards is the backend's, not the file's: OpenCV reports 0 for the
+  // frames drained from the decoder after the last packet (B-frame streams). Unknown, then.
+  if (n > 0 && info_.container_fps > 0 && std::isfinite(pts_ms) && std::isfinite(pts_ms_[n - 1]) &&
+      pts_ms < pts_ms_[n - 1] - 0.5 * 1000.0 / info_.container_fps)
+    pts_ms = std::nan("");
   pts_ms_.push_back(pts_ms);
   cv::Mat gray;
   if (frame.channels() == 3)
