@@ -34,6 +34,8 @@ for e in csv.DictReader(open(expected_path)):
         problems.append(f"frame {frame} missing"); continue
     u, v, q = r.get(name + "_u", ""), r.get(name + "_v", ""), r.get(name + "_q", "")
     if e["u"] == "":
+        if which == "points":
+            continue  # unlabelled in the DeepLabCut file only; the point files have every frame
         if u != "": problems.append(f"{name} frame {frame}: unlabelled in the source, imported as {u},{v}")
         missing_ok += 1
         continue
@@ -72,7 +74,7 @@ assert set(d["points"]) == {"shoulder", "hip", "knee", "ankle", "toe", "ski_tip"
 assert d["points"]["hip"] == frames and d["points"]["knee"] == frames - len(range(0, frames, 17)), d["points"]
 print(f"  summary: {frames} frames, skipped {d['skipped']}")
 PY
-# The imported file is a landmark file the other commands read: track takes it as seeds.
+# The imported file is a landmark file (SPEC 11) with the landmarks in the standard order.
 head -n 2 "$tmp/dlc_imported.csv" >"$tmp/seed_row.csv"
 grep -q "^frame,shoulder_u,shoulder_v,shoulder_q,hip_u" "$tmp/seed_row.csv" || fail "imported header: $(head -n1 "$tmp/seed_row.csv")"
 
