@@ -7,7 +7,14 @@
 // cursor with a cross-hair at the exact sub-pixel position, and the landmark list. Every edit
 // is autosaved to a sidecar next to the output (`OUT.autosave.csv` with the points and
 // `OUT.session.json` with the frame and landmark in use), so quitting and starting again
-// resumes where the user stopped. `s` writes OUT itself.
+// resumes where the user stopped. `s` writes OUT itself. Esc, closing the window, SIGTERM and
+// SIGINT all end the session the same way: the autosave and the session are flushed first.
+//
+// Keys: OpenCV's Qt window keeps the arrow keys for itself, so stepping uses letters (d a, e q).
+// Qt also keeps only the last key pressed between two polls, so a script must not type ahead:
+// with SKJUMP_DIGITIZE_LOG=1 every handled event (key, click, move, drop, quit) is acknowledged
+// on stderr as "digitize: event N: ...", after its work (autosave included) is done, so a
+// script can send one event, wait for its acknowledgement, and send the next.
 //
 // Coordinates: the view maps image pixel centres (integers) to canvas pixel centres by
 // X = (u - origin_u + 0.5) * S - 0.5 with S = display scale x zoom; clicks are mapped back
