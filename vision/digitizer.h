@@ -11,7 +11,7 @@
 // SIGINT all end the session the same way: the autosave and the session are flushed first.
 //
 // Keys: OpenCV's Qt window keeps the arrow keys for itself, so stepping uses letters (d a, e q).
-// Qt also keeps only the last key pressed between two polls, so a script must not type ahead:
+// Its key queue can also lose keys typed ahead while the program is busy, so a script must not:
 // with SKJUMP_DIGITIZE_LOG=1 every handled event (key, click, move, drop, quit) is acknowledged
 // on stderr as "digitize: event N: ...", after its work (autosave included) is done, so a
 // script can send one event, wait for its acknowledgement, and send the next.
