@@ -1,41 +1,10 @@
 #include "analysis/report_html.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
-
-#include "core/error.h"
-
-namespace fs = std::filesystem;
 
 namespace skjump {
 namespace {
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path.string(), "", "the report's plotting library is missing",
-                     "run scripts/install-deps.sh (it installs vega, vega-lite and vega-embed into third_party/node_modules)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-// JSON for a <script> block: "</" must not appear inside.
-std::string ScriptSafe(const Json& value) {
-  std::string text = value.dump();
-  std::string out;
-  out.reserve(text.size());
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '<') {
-      out += "\\u003c";
-    } else {
-      out += text[i];
-    }
-  }
-  return out;
-}
 
 std::string Number(const Json& value, int decimals) {
   if (!value.is_number()) return "&ndash;";
@@ -135,70 +104,18 @@ Json StickChart() {
 
 }  // namespace
 
-fs::path JavaScriptLibraryDirectory() {
-  if (const char* env = std::getenv("SKJUMP_JS"); env && *env) return env;
-  return SKJUMP_JS_DIR;
-}
-
-std::string Base64OfFile(const fs::path& path) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const std::string bytes = ReadText(path);
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const unsigned b0 = static_cast<unsigned char>(bytes[i]);
-    const unsigned b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
-    const unsigned b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
-    const unsigned triple = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(triple >> 18) & 63];
-    out += kAlphabet[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
-  }
-  return out;
-}
-
 std::string RenderTrialReport(const TrialReportInput& input) {
-  const fs::path js = JavaScriptLibraryDirectory();
-  const std::string vega = ReadText(js / "vega" / "build" / "vega.min.js");
-  const std::string vega_lite = ReadText(js / "vega-lite" / "build" / "vega-lite.min.js");
-  const std::string vega_embed = ReadText(js / "vega-embed" / "build" / "vega-embed.min.js");
-
   const Json& results = input.results;
   const Json trial = results.value("trial", Json::object());
   const Json athlete = trial.value("athlete", Json::object());
   const std::string athlete_name = athlete.value("name", "unnamed");
 
-  Json charts = Json::array();
-  auto add_chart = [&](const std::string& id, const Json& spec) { charts.push_back({{"id", id}, {"spec", spec}}); };
-  add_chart("plot-joint-angles", LineChart("Hip and knee angles (Fig. 15d)", "t", "t (s)", {"hip", "knee"}, "angle (deg)", "frames"));
-  add_chart("plot-posture", LineChart("Posture vs distance (Figs. 18-19)", "distance", "ankle X (m)",
-                                      {"epsilon", "theta", "alpha", "gamma", "tau", "kappa"}, "angle (deg)", "frames"));
-  add_chart("plot-vx", LineChart("Horizontal CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vx"}, "Vx (m/s)", "frames"));
-  add_chart("plot-vy", LineChart("Vertical CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vy"}, "Vy (m/s)", "frames"));
-  add_chart("plot-beta", LineChart("Flight-path angle (Fig. 23)", "distance", "ankle X (m)", {"beta"}, "beta (deg)", "frames"));
-  add_chart("plot-dcgy", LineChart("CoG drop since take-off (Fig. 24)", "distance", "ankle X (m)", {"DCGy"}, "DCGy (m)", "frames"));
-  const bool has_force = input.series.contains("force_curve") && !input.series.at("force_curve").empty();
-  if (has_force) {
-    add_chart("plot-force", ForceChart(input.series.value("photocells", Json::array())));
-    add_chart("plot-cog-normal", LineChart("CoG normal velocity and displacement (Fig. 15)", "t", "t (s)", {"v", "DCG"},
-                                           "m/s, m", "force"));
-  }
-  if (input.series.contains("sticks") && !input.series.at("sticks").empty()) add_chart("plot-sticks", StickChart());
-
-  Json datasets = {{"frames", input.series.value("frames", Json::array())},
-                   {"force", input.series.value("force_curve", Json::array())},
-                   {"sticks", input.series.value("sticks", Json::array())}};
+  ReportPage page("skjump report: " + athlete_name, "Take-off report: " + athlete_name);
+  page.AddDataset("frames", input.series.value("frames", Json::array()));
+  page.AddDataset("force", input.series.value("force_curve", Json::array()));
+  page.AddDataset("sticks", input.series.value("sticks", Json::array()));
 
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>skjump report: "
-       << EscapeHtml(athlete_name) << "</title>\n<style>\n"
-       << "body{font-family:sans-serif;margin:1.5em;color:#222;max-width:1000px}h1{font-size:1.5em}h2{font-size:1.15em;margin-top:1.6em;border-bottom:1px solid #ccc}"
-          "table{border-collapse:collapse;font-size:0.9em}td,th{padding:2px 8px;border-bottom:1px solid #eee;text-align:right}"
-          "th{text-align:left;font-weight:600}.kv{display:inline-table;margin-right:2em;vertical-align:top}.plots{display:flex;flex-wrap:wrap;gap:12px}"
-          ".flag{color:#b00;font-weight:600}.ok{color:#070}.note{color:#666;font-size:0.85em}\n</style>\n"
-       << "<script>" << vega << "</script>\n<script>" << vega_lite << "</script>\n<script>" << vega_embed << "</script>\n</head><body>\n";
-  html << "<h1>Take-off report: " << EscapeHtml(athlete_name) << "</h1>\n";
   html << "<p class=\"note\">skjump " << EscapeHtml(results.value("software_version", "")) << " &middot; trial "
        << EscapeHtml(trial.value("file", "")) << "</p>\n";
   html << "<h2>Athlete and trial</h2>\n"
@@ -223,7 +140,24 @@ std::string RenderTrialReport(const TrialReportInput& input) {
                                                 "F_mean_6_0", "Fz_peak", "I_6_0"});
   }
   html << "<h2>Plots</h2>\n<div class=\"plots\">";
-  for (const Json& chart : charts) html << "<div id=\"" << chart["id"].get<std::string>() << "\" class=\"plot\"></div>";
+  page.AddHtml(html.str());
+  html.str("");
+
+  page.AddChart("plot-joint-angles", LineChart("Hip and knee angles (Fig. 15d)", "t", "t (s)", {"hip", "knee"}, "angle (deg)", "frames"));
+  page.AddChart("plot-posture", LineChart("Posture vs distance (Figs. 18-19)", "distance", "ankle X (m)",
+                                          {"epsilon", "theta", "alpha", "gamma", "tau", "kappa"}, "angle (deg)", "frames"));
+  page.AddChart("plot-vx", LineChart("Horizontal CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vx"}, "Vx (m/s)", "frames"));
+  page.AddChart("plot-vy", LineChart("Vertical CoG velocity (Fig. 22)", "distance", "ankle X (m)", {"Vy"}, "Vy (m/s)", "frames"));
+  page.AddChart("plot-beta", LineChart("Flight-path angle (Fig. 23)", "distance", "ankle X (m)", {"beta"}, "beta (deg)", "frames"));
+  page.AddChart("plot-dcgy", LineChart("CoG drop since take-off (Fig. 24)", "distance", "ankle X (m)", {"DCGy"}, "DCGy (m)", "frames"));
+  const bool has_force = input.series.contains("force_curve") && !input.series.at("force_curve").empty();
+  if (has_force) {
+    page.AddChart("plot-force", ForceChart(input.series.value("photocells", Json::array())));
+    page.AddChart("plot-cog-normal", LineChart("CoG normal velocity and displacement (Fig. 15)", "t", "t (s)", {"v", "DCG"},
+                                               "m/s, m", "force"));
+  }
+  if (input.series.contains("sticks") && !input.series.at("sticks").empty()) page.AddChart("plot-sticks", StickChart());
+
   html << "</div>\n";
   html << "<h2>Calibration and synchronisation</h2>\n";
   if (results.contains("calibration") && results.at("calibration").is_object())
@@ -238,28 +172,10 @@ std::string RenderTrialReport(const TrialReportInput& input) {
   } else {
     html << "<p class=\"note\">No force recording: times are on the video's clock (t = 0 at take-off).</p>";
   }
-  if (!input.overlay_video_base64.empty())
-    html << "<h2>Annotated video</h2>\n<video id=\"overlay\" controls muted playsinline width=\"640\" src=\"data:video/mp4;base64,"
-         << input.overlay_video_base64 << "\"></video>\n";
-  // The status line lets a headless browser test (and a curious user) see that every plot
-  // rendered and that the video loaded.
-  html << "<p id=\"skjump-status\" class=\"note\">rendering&hellip;</p>\n";
-  html << "<script>\nconst skjumpData = " << ScriptSafe(datasets) << ";\nconst skjumpCharts = " << ScriptSafe(charts)
-       << ";\nlet rendered = 0, failed = [], video = 'none';\n"
-          "function showStatus() {\n"
-          "  document.getElementById('skjump-status').textContent =\n"
-          "    'charts rendered ' + rendered + '/' + skjumpCharts.length + '; video ' + video + (failed.length ? '; failed: ' + failed.join(', ') : '');\n"
-          "}\n"
-          "const player = document.getElementById('overlay');\n"
-          "if (player) { video = 'loading'; player.addEventListener('loadeddata', () => { video = 'loaded ' + player.videoWidth + 'x' + player.videoHeight; showStatus(); });\n"
-          "              player.addEventListener('error', () => { video = 'error'; showStatus(); }); }\n"
-          "for (const chart of skjumpCharts) {\n"
-          "  const spec = Object.assign({datasets: skjumpData}, chart.spec);\n"
-          "  vegaEmbed('#' + chart.id, spec, {actions: false, renderer: 'svg'})\n"
-          "    .then(() => { rendered += 1; showStatus(); })\n"
-          "    .catch(error => { failed.push(chart.id + ': ' + error); showStatus(); });\n"
-          "}\nshowStatus();\n</script>\n</body></html>\n";
-  return html.str();
+  if (!input.overlay_video_base64.empty()) html << "<h2>Annotated video</h2>\n";
+  page.AddHtml(html.str());
+  if (!input.overlay_video_base64.empty()) page.AddVideo("overlay", input.overlay_video_base64, 640);
+  return page.Render();
 }
 
 }  // namespace skjump

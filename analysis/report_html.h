@@ -1,13 +1,13 @@
 #pragma once
 // The per-trial HTML report (report.html): one self-contained page (plotting libraries and the
 // overlay video inlined) that a coach opens offline. Plots are Vega-Lite specifications rendered
-// by the vega libraries installed from npm (third_party/node_modules); this file only arranges
-// data and text, all of it HTML-escaped.
-#include <filesystem>
+// by the vega libraries (core/report_page.h builds the page); this file only arranges data and
+// text, all of it HTML-escaped.
 #include <string>
 
 #include "core/html_escape.h"
 #include "core/json_file.h"
+#include "core/report_page.h"  // the page builder; also Base64OfFile for the video
 
 namespace skjump {
 
@@ -27,11 +27,5 @@ struct TrialReportInput {
 // The page as text. Throws InputError when the plotting libraries are missing (run
 // scripts/install-deps.sh).
 std::string RenderTrialReport(const TrialReportInput& input);
-
-// The folder of the inlined JavaScript libraries ($SKJUMP_JS or the build's default).
-std::filesystem::path JavaScriptLibraryDirectory();
-
-// Base64 of a file's bytes (for inlining the overlay video).
-std::string Base64OfFile(const std::filesystem::path& path);
 
 }  // namespace skjump
