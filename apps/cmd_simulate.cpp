@@ -233,7 +233,7 @@ void AddSimulateCommand(CLI::App& app) {
                                  {"lambda", measured->lambda_source}, {"phi", measured->phi_source}};
 
     const std::optional<PostureSeries> drawn = series;
-    WriteFileAtomically(o->out, TrajectoryCsv(tr, drawn), o->force);
+    std::string report_html;  // built before anything is written (it needs the plotting libraries)
     if (!o->report.empty()) {
       SimulationReport report;
       report.title = "Flight simulation: " + (spec ? spec->name : o->posture);
@@ -265,8 +265,10 @@ void AddSimulateCommand(CLI::App& app) {
                                "the areas reached at 1.0 s).");
       if (spec)
         for (const auto& line : spec->reconstruction) report.notes.push_back("Posture reconstruction: " + line);
-      WriteFileAtomically(o->report, SimulationReportHtml(report), o->force);
+      report_html = SimulationReportHtml(report);
     }
+    WriteFileAtomically(o->out, TrajectoryCsv(tr, drawn), o->force);
+    if (!o->report.empty()) WriteFileAtomically(o->report, report_html, o->force);
 
     if (o->json) {
       std::cout << DumpJson(summary);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
+#include "core/report_page.h"
 #include "flight/stick_figure.h"
 
 namespace skjump::flight {
@@ -14,40 +14,6 @@ std::string Num(double v, int digits = 3) {
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
   return buffer;
-}
-
-// The same look as the analyze report (analysis/report_html.cpp).
-const char* kStyle =
-    "<style>body{font-family:sans-serif;margin:1.5em;color:#222;max-width:1150px}h1{font-size:1.5em}"
-    "h2{font-size:1.15em;margin-top:1.6em;border-bottom:1px solid #ccc}"
-    "table{border-collapse:collapse;font-size:0.9em;margin:0.5em 0}td,th{padding:2px 8px;border-bottom:1px solid #eee;"
-    "text-align:right}th{text-align:left;font-weight:600}td.l{text-align:left}svg{background:#fff;margin:0.5em 0}"
-    ".note{color:#666;font-size:0.85em}</style>";
-
-// Maps world coordinates into an SVG viewport (y up in the world, down in SVG).
-struct Frame {
-  double x0, x1, y0, y1;  // world ranges
-  double width, height;   // px
-  double margin = 40;
-  double scale() const { return std::min((width - 2 * margin) / (x1 - x0), (height - 2 * margin) / (y1 - y0)); }
-  double X(double x) const { return margin + (x - x0) * scale(); }
-  double Y(double y) const { return height - margin - (y - y0) * scale(); }
-};
-
-void Line(std::ostringstream& out, const Frame& f, Point2 a, Point2 b, const char* style) {
-  out << "<line x1='" << Num(f.X(a.x), 2) << "' y1='" << Num(f.Y(a.y), 2) << "' x2='" << Num(f.X(b.x), 2) << "' y2='"
-      << Num(f.Y(b.y), 2) << "' style='" << style << "'/>";
-}
-
-void Polyline(std::ostringstream& out, const Frame& f, const std::vector<Point2>& points, const char* style) {
-  out << "<polyline fill='none' style='" << style << "' points='";
-  for (const auto& p : points) out << Num(f.X(p.x), 2) << "," << Num(f.Y(p.y), 2) << " ";
-  out << "'/>";
-}
-
-void Text(std::ostringstream& out, double x, double y, const std::string& text, const char* extra = "") {
-  out << "<text x='" << Num(x, 1) << "' y='" << Num(y, 1) << "' font-size='11' " << extra << ">" << EscapeHtml(text)
-      << "</text>";
 }
 
 // Interpolated CoG and velocity angle at time t from the step rows.
@@ -67,142 +33,219 @@ TrajectoryPoint PointAt(const Trajectory& tr, double t) {
   return p.back();
 }
 
-void Table(std::ostringstream& out, const std::vector<std::vector<std::string>>& rows) {
-  if (rows.empty()) return;
-  out << "<table>";
+std::string Table(const std::vector<std::vector<std::string>>& rows) {
+  if (rows.empty()) return "";
+  std::string out = "<table>";
   for (size_t r = 0; r < rows.size(); ++r) {
-    out << "<tr>";
+    out += "<tr>";
     for (size_t c = 0; c < rows[r].size(); ++c) {
-      const char* tag = r == 0 ? "th" : "td";
-      out << "<" << tag << (c == 0 && r > 0 ? " class='l'" : "") << ">" << EscapeHtml(rows[r][c]) << "</" << tag << ">";
+      const std::string tag = r == 0 ? "th" : "td";
+      out += "<" + tag + (c == 0 && r > 0 ? " class=\"l\"" : "") + ">" + EscapeHtml(rows[r][c]) + "</" + tag + ">";
     }
-    out << "</tr>";
+    out += "</tr>";
   }
-  out << "</table>";
+  return out + "</table>\n";
+}
+
+// The picture times: 0, interval, ... up to min(until, landing).
+std::vector<double> PictureTimes(const SimulationReport& report) {
+  const double until = std::min(report.stick_until, report.trajectory->landing.t);
+  const int pictures = static_cast<int>(std::floor(until / report.stick_interval + 1e-9));
+  std::vector<double> times;
+  for (int n = 0; n <= pictures; ++n) times.push_back(std::round(n * report.stick_interval * 1e9) / 1e9);
+  return times;
+}
+
+// Quantitative x/y encodings on fixed domains (no "nice" rounding, no zero), for equal scales.
+Json Axis(const std::string& field, const std::string& title, double lo, double hi) {
+  return {{"field", field}, {"type", "quantitative"}, {"title", title},
+          {"scale", {{"domain", {lo, hi}}, {"nice", false}, {"zero", false}}}};
+}
+
+// A layered chart whose x and y scales have the same metres per pixel: the plot area's sides are
+// in the ratio of the domains' spans, so the stick figures and the hill are not distorted.
+Json EqualScaleChart(const std::string& title, double x0, double x1, double y0, double y1, double width, Json layers) {
+  const double height = std::round(width * (y1 - y0) / (x1 - x0));
+  return {{"$schema", kVegaLiteSchema}, {"title", title}, {"width", width}, {"height", height}, {"layer", std::move(layers)},
+          {"resolve", {{"scale", {{"color", "independent"}}}}}};
+}
+
+Json LineLayer(const std::string& data, const Json& x, const Json& y, const Json& mark) {
+  return {{"data", {{"name", data}}}, {"mark", mark}, {"encoding", {{"x", x}, {"y", y}, {"order", {{"field", "x"}}}}}};
 }
 
 }  // namespace
 
+Json StickPictureRows(const SimulationReport& report) {
+  Json rows = Json::array();
+  if (!report.posture) return rows;
+  for (const double t : PictureTimes(report)) {
+    const TrajectoryPoint p = PointAt(*report.trajectory, t);
+    const StickFigure s = MakeStickFigure(report.posture->At(t), p.beta, {p.CGx, p.CGy});
+    const std::pair<const char*, std::pair<Point2, Point2>> segments[] = {{"skis", {s.ski_tail, s.ski_tip}},
+                                                                          {"leg", {s.ankle, s.hip}},
+                                                                          {"trunk", {s.hip, s.shoulder}},
+                                                                          {"head", {s.shoulder, s.head}},
+                                                                          {"arms", {s.shoulder, s.hand}}};
+    for (const auto& [name, ends] : segments)
+      rows.push_back({{"t", t}, {"segment", name}, {"x", ends.first.x}, {"y", ends.first.y}, {"x2", ends.second.x}, {"y2", ends.second.y}});
+  }
+  return rows;
+}
+
 std::string SimulationReportHtml(const SimulationReport& report) {
-  std::ostringstream out;
-  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << EscapeHtml(report.title) << "</title>" << kStyle
-      << "</head><body><h1>" << EscapeHtml(report.title) << "</h1>";
-  out << "<table>";
-  for (const auto& [label, value] : report.summary)
-    out << "<tr><td class='l'>" << EscapeHtml(label) << "</td><td class='l'>" << EscapeHtml(value) << "</td></tr>";
-  out << "</table>";
-  Table(out, report.comparison);
   const Trajectory& tr = *report.trajectory;
   const HillProfile& hill = *report.hill;
+  ReportPage page(report.title);
 
-  // 1. Stick pictures of the first second (Fig. 47).
-  const double until = std::min(report.stick_until, tr.landing.t);
+  std::string html = "<table>";
+  for (const auto& [label, value] : report.summary)
+    html += "<tr><td class=\"l\">" + EscapeHtml(label) + "</td><td class=\"l\">" + EscapeHtml(value) + "</td></tr>";
+  html += "</table>\n" + Table(report.comparison);
+  page.AddHtml(html);
+
+  // Data: the hill (the take-off table's level before the edge, then the landing hill), the CoG
+  // path, the CoG and the figure at each picture time, the landing.
+  const double path_x1 = std::max(tr.landing.x + 10.0, 20.0);
+  Json hill_rows = Json::array();
+  for (double x = std::min(-5.0, hill.x_min()); x < 0.0; x += 0.5) hill_rows.push_back({{"part", "take-off table"}, {"x", x}, {"y", 0.0}});
+  hill_rows.push_back({{"part", "take-off table"}, {"x", 0.0}, {"y", 0.0}});
+  const double hill_x1 = std::min(hill.x_max(), path_x1);
+  for (double x = hill.x_min(); x <= hill_x1 + 1e-9; x += 0.25)
+    hill_rows.push_back({{"part", "landing hill"}, {"x", x}, {"y", hill.HeightAt(std::min(x, hill_x1))}});
+  Json path = Json::array();
+  for (const auto& p : tr.points) path.push_back({{"t", p.t}, {"x", p.CGx}, {"y", p.CGy}});
+  path.push_back({{"t", tr.landing.t}, {"x", tr.landing.x}, {"y", tr.landing.y}});
+  const std::vector<double> times = PictureTimes(report);
+  const double until = times.back();
+  Json early_path = Json::array(), marks = Json::array();
+  for (const auto& p : tr.points)
+    if (p.t <= until + 1e-9) early_path.push_back({{"t", p.t}, {"x", p.CGx}, {"y", p.CGy}});
+  for (const double t : times) {
+    const TrajectoryPoint p = PointAt(tr, t);
+    marks.push_back({{"t", t}, {"x", p.CGx}, {"y", p.CGy}, {"label", Num(t, 1) + " s"}});
+  }
+  page.AddDataset("hill", hill_rows);
+  page.AddDataset("path", path);
+  page.AddDataset("early_path", early_path);
+  page.AddDataset("cog_marks", marks);
+  page.AddDataset("sticks", StickPictureRows(report));
+  page.AddDataset("landing", Json::array({{{"x", tr.landing.x}, {"y", tr.landing.y},
+                                           {"label", "landing: " + Num(tr.landing.distance, 2) + " m along the profile (" +
+                                                         Num(tr.landing.distance_rounded, 1) + " m)"}}}));
+
+  // 1. Stick pictures of the first second (Fig. 47), equal scales.
   const TrajectoryPoint first = tr.points.front(), last = PointAt(tr, until);
-  Frame f{first.CGx - 2.0, last.CGx + 2.5, last.CGy - 2.0, first.CGy + 1.5, 1100, 360};
-  out << "<h2>Stick pictures every " << Num(report.stick_interval, 2) << " s (CoG path dotted)</h2>";
-  out << "<svg width='" << f.width << "' height='" << f.height << "' xmlns='http://www.w3.org/2000/svg'>";
-  {
-    std::vector<Point2> profile;
-    for (double x = std::max(hill.x_min(), f.x0); x <= std::min(hill.x_max(), f.x1); x += 0.25)
-      profile.push_back({x, hill.HeightAt(x)});
-    if (profile.size() > 1) Polyline(out, f, profile, "stroke:#7a5;stroke-width:2");
-    Line(out, f, {f.x0, 0}, {0, 0}, "stroke:#7a5;stroke-width:2");  // the take-off table's edge level
-    std::vector<Point2> path;
-    for (const auto& p : tr.points)
-      if (p.t <= until + 1e-9) path.push_back({p.CGx, p.CGy});
-    Polyline(out, f, path, "stroke:#888;stroke-dasharray:3,3");
-    const int pictures = static_cast<int>(std::floor(until / report.stick_interval + 1e-9));
-    for (int n = 0; n <= pictures; ++n) {
-      const double t = n * report.stick_interval;
-      const TrajectoryPoint p = PointAt(tr, t);
-      if (report.posture) {
-        const StickFigure s = MakeStickFigure(report.posture->At(t), p.beta, {p.CGx, p.CGy});
-        Line(out, f, s.ski_tail, s.ski_tip, "stroke:#235;stroke-width:2");
-        Line(out, f, s.ankle, s.hip, "stroke:#c33;stroke-width:2");
-        Line(out, f, s.hip, s.shoulder, "stroke:#333;stroke-width:2.5");
-        Line(out, f, s.shoulder, s.head, "stroke:#333;stroke-width:3");
-        Line(out, f, s.shoulder, s.hand, "stroke:#36c;stroke-width:1.5");
-      }
-      out << "<circle cx='" << Num(f.X(p.CGx), 2) << "' cy='" << Num(f.Y(p.CGy), 2) << "' r='3' fill='#000'/>";
-      Text(out, f.X(p.CGx) - 10, f.height - 8, Num(t, 1) + " s");
-    }
-  }
-  out << "</svg>";
+  const double x0 = std::floor(first.CGx - 2.0), x1 = std::ceil(last.CGx + 2.5);
+  const double y0 = std::floor(last.CGy - 2.0), y1 = std::ceil(first.CGy + 1.5);
+  const Json hill_mark = {{"type", "line"}, {"color", "#7a5"}, {"strokeWidth", 2}, {"clip", true}};
+  Json hill_layer = LineLayer("hill", Axis("x", "X (m)", x0, x1), Axis("y", "Y (m)", y0, y1), hill_mark);
+  hill_layer["encoding"]["detail"] = {{"field", "part"}};
+  Json stick_layers = Json::array();
+  stick_layers.push_back(hill_layer);
+  stick_layers.push_back(LineLayer("early_path", {{"field", "x"}, {"type", "quantitative"}}, {{"field", "y"}, {"type", "quantitative"}},
+                                   {{"type", "line"}, {"color", "#888"}, {"strokeDash", {3, 3}}}));
+  stick_layers.push_back(
+      {{"data", {{"name", "sticks"}}},
+       {"mark", {{"type", "rule"}, {"strokeWidth", 2}, {"strokeCap", "round"}}},
+       {"encoding",
+        {{"x", {{"field", "x"}, {"type", "quantitative"}}},
+         {"y", {{"field", "y"}, {"type", "quantitative"}}},
+         {"x2", {{"field", "x2"}}},
+         {"y2", {{"field", "y2"}}},
+         {"color", {{"field", "segment"}, {"type", "nominal"}, {"title", "segment"},
+                    {"scale", {{"domain", {"skis", "leg", "trunk", "head", "arms"}}, {"range", {"#235", "#c33", "#333", "#777", "#36c"}}}}}},
+         {"detail", {{"field", "t"}}},
+         {"tooltip", Json::array({{{"field", "t"}, {"title", "t (s)"}}, {{"field", "segment"}}})}}}});
+  stick_layers.push_back({{"data", {{"name", "cog_marks"}}},
+                          {"mark", {{"type", "point"}, {"filled", true}, {"color", "#000"}, {"size", 20}}},
+                          {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"field", "y"}, {"type", "quantitative"}}}}}});
+  stick_layers.push_back({{"data", {{"name", "cog_marks"}}},
+                          {"mark", {{"type", "text"}, {"fontSize", 10}, {"dy", -4}, {"baseline", "bottom"}}},
+                          {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"datum", y0}, {"type", "quantitative"}}},
+                                        {"text", {{"field", "label"}}}}}});
+  page.AddHtml("<h2>Stick pictures every " + Num(report.stick_interval, 2) +
+               " s (Fig. 47; CoG dotted, the dots are the CoG at the picture times)</h2>\n");
+  page.AddChart("flight-sticks", EqualScaleChart("Stick pictures of the simulated flight, 0 to " + Num(until, 1) + " s", x0, x1, y0,
+                                                 y1, 880, stick_layers));
 
-  // 2. The whole flight to the landing.
-  Frame g{std::min(-5.0, hill.x_min()), std::max(tr.landing.x + 10.0, 20.0), std::min(tr.landing.y, hill.HeightAt(std::min(hill.x_max(), tr.landing.x + 10.0))) - 5.0, 5.0, 1100, 520};
-  out << "<h2>Flight path and landing-hill profile</h2><svg width='" << g.width << "' height='" << g.height
-      << "' xmlns='http://www.w3.org/2000/svg'>";
-  {
-    std::vector<Point2> profile;
-    for (double x = hill.x_min(); x <= std::min(hill.x_max(), g.x1); x += 0.5) profile.push_back({x, hill.HeightAt(x)});
-    Polyline(out, g, profile, "stroke:#7a5;stroke-width:2");
-    std::vector<Point2> path;
-    for (const auto& p : tr.points) path.push_back({p.CGx, p.CGy});
-    Polyline(out, g, path, "stroke:#c33;stroke-width:1.5");
-    out << "<circle cx='" << Num(g.X(tr.landing.x), 2) << "' cy='" << Num(g.Y(tr.landing.y), 2)
-        << "' r='4' fill='none' stroke='#000'/>";
-    Text(out, g.X(tr.landing.x) + 8, g.Y(tr.landing.y) - 6,
-         "landing: " + Num(tr.landing.distance, 2) + " m along the profile (" + Num(tr.landing.distance_rounded, 1) + " m)");
-    for (int x = 0; x <= g.x1; x += 20) Text(out, g.X(x) - 6, g.height - 8, std::to_string(x) + " m");
-  }
-  out << "</svg>";
+  // 2. The whole flight to the landing over the hill profile, equal scales.
+  const double gx0 = std::min(-5.0, hill.x_min()), gx1 = std::ceil(path_x1);
+  const double gy0 = std::floor(std::min(tr.landing.y, hill.HeightAt(hill_x1)) - 5.0), gy1 = 5.0;
+  Json path_layers = Json::array();
+  Json full_hill = LineLayer("hill", Axis("x", "X (m)", gx0, gx1), Axis("y", "Y (m)", gy0, gy1), hill_mark);
+  full_hill["encoding"]["detail"] = {{"field", "part"}};
+  path_layers.push_back(full_hill);
+  path_layers.push_back(LineLayer("path", {{"field", "x"}, {"type", "quantitative"}}, {{"field", "y"}, {"type", "quantitative"}},
+                                  {{"type", "line"}, {"color", "#c33"}, {"strokeWidth", 1.5}}));
+  path_layers.push_back({{"data", {{"name", "landing"}}},
+                         {"mark", {{"type", "point"}, {"shape", "circle"}, {"size", 80}, {"color", "#000"}, {"filled", false}}},
+                         {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"field", "y"}, {"type", "quantitative"}}}}}});
+  path_layers.push_back({{"data", {{"name", "landing"}}},
+                         {"mark", {{"type", "text"}, {"align", "left"}, {"dx", 8}, {"dy", -8}, {"fontSize", 11}}},
+                         {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"field", "y"}, {"type", "quantitative"}}},
+                                       {"text", {{"field", "label"}}}}}});
+  page.AddHtml("<h2>Flight path and landing-hill profile (" + EscapeHtml(hill.name()) + ")</h2>\n");
+  page.AddChart("flight-path", EqualScaleChart("CoG path to the landing", gx0, gx1, gy0, gy1, 880, path_layers));
   if (!report.notes.empty()) {
-    out << "<ul class='note'>";
-    for (const auto& note : report.notes) out << "<li>" << EscapeHtml(note) << "</li>";
-    out << "</ul>";
+    std::string notes = "<ul class=\"note\">";
+    for (const auto& note : report.notes) notes += "<li>" + EscapeHtml(note) + "</li>";
+    page.AddHtml(notes + "</ul>\n");
   }
-  out << "</body></html>\n";
-  return out.str();
+  return page.Render();
 }
 
 std::string FitResidualsHtml(const std::string& title, const WindTunnelTable& table, const AeroFitResult& fit) {
-  std::ostringstream out;
-  out << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << EscapeHtml(title) << "</title>" << kStyle
-      << "</head><body><h1>" << EscapeHtml(title) << "</h1>";
+  ReportPage page(title);
   std::vector<std::vector<std::string>> rows{{"output", "n", "terms", "R^2", "standard error", "RMSE", "max |residual|", "slope"}};
   for (const auto& s : fit.stats)
     rows.push_back({s.output, std::to_string(s.n), std::to_string(s.p), Num(s.R2, 5), Num(s.standard_error, 5),
                     Num(s.rmse, 5), Num(s.max_abs_residual, 5), Num(s.slope, 4)});
-  Table(out, rows);
+  page.AddHtml(Table(rows));
+  const Json origin_color = {{"field", "origin"}, {"type", "nominal"}, {"title", "posture"},
+                             {"scale", {{"domain", {"measured", "interpolated"}}, {"range", {"#25a", "#e90"}}}}};
   for (size_t o = 0; o < fit.stats.size(); ++o) {
-    std::vector<double> measured, fitted;
+    const std::string output = fit.stats[o].output, unit = o == 2 ? "m^3" : "m^2", name = "fit" + std::to_string(o);
+    Json data = Json::array();
+    double lo = INFINITY, hi = -INFINITY;
     for (size_t r = 0; r < table.rows.size(); ++r) {
       const auto& row = table.rows[r];
-      measured.push_back(o == 0 ? row.S_L : o == 1 ? row.S_D : row.Q_M);
-      fitted.push_back(o == 0 ? fit.fitted[r].S_L : o == 1 ? fit.fitted[r].S_D : fit.fitted[r].Q_M);
+      const double measured = o == 0 ? row.S_L : o == 1 ? row.S_D : row.Q_M;
+      const double fitted = o == 0 ? fit.fitted[r].S_L : o == 1 ? fit.fitted[r].S_D : fit.fitted[r].Q_M;
+      if (!std::isfinite(measured) || !std::isfinite(fitted)) continue;
+      lo = std::min({lo, measured, fitted});
+      hi = std::max({hi, measured, fitted});
+      data.push_back({{"fitted", fitted}, {"measured", measured}, {"residual", measured - fitted},
+                      {"origin", row.origin == "measured" ? "measured" : "interpolated"}});
     }
-    const double lo = std::min(*std::min_element(measured.begin(), measured.end()), *std::min_element(fitted.begin(), fitted.end()));
-    const double hi = std::max(*std::max_element(measured.begin(), measured.end()), *std::max_element(fitted.begin(), fitted.end()));
-    double worst = 1e-12;
-    for (size_t r = 0; r < measured.size(); ++r) worst = std::max(worst, std::abs(measured[r] - fitted[r]));
-    const std::string unit = o == 2 ? "m^3" : "m^2";
-    out << "<h2>" << EscapeHtml(fit.stats[o].output) << "</h2>";
-    // Residual against fitted value; measured against fitted value (with the 1:1 line).
-    for (int plot = 0; plot < 2; ++plot) {
-      const double W = 520, H = 360, M = 50;
-      const double ylo = plot == 0 ? -worst : lo, yhi = plot == 0 ? worst : hi;
-      auto X = [&](double v) { return M + (v - lo) / (hi - lo + 1e-300) * (W - 2 * M); };
-      auto Y = [&](double v) { return H - M - (v - ylo) / (yhi - ylo + 1e-300) * (H - 2 * M); };
-      out << "<svg width='" << W << "' height='" << H << "' xmlns='http://www.w3.org/2000/svg'>";
-      if (plot == 0)
-        out << "<line x1='" << M << "' y1='" << Num(Y(0), 1) << "' x2='" << W - M << "' y2='" << Num(Y(0), 1) << "' stroke='#888'/>";
-      else
-        out << "<line x1='" << Num(X(lo), 1) << "' y1='" << Num(Y(lo), 1) << "' x2='" << Num(X(hi), 1) << "' y2='"
-            << Num(Y(hi), 1) << "' stroke='#888'/>";
-      for (size_t r = 0; r < measured.size(); ++r) {
-        const double y = plot == 0 ? measured[r] - fitted[r] : measured[r];
-        const bool interpolated = table.rows[r].origin != "measured";
-        out << "<circle cx='" << Num(X(fitted[r]), 1) << "' cy='" << Num(Y(y), 1) << "' r='1.6' fill='"
-            << (interpolated ? "#e90" : "#25a") << "' fill-opacity='0.6'/>";
-      }
-      Text(out, M, H - 12, "fitted " + fit.stats[o].output + " (" + unit + "), " + Num(lo, 3) + " .. " + Num(hi, 3));
-      Text(out, 4, 14, (plot == 0 ? "residual (" + unit + "), +/- " + Num(worst, 4) : "measured (" + unit + ")"));
-      out << "</svg>";
-    }
+    if (data.empty()) continue;
+    page.AddDataset(name, data);
+    page.AddDataset(name + "_diagonal", Json::array({{{"lo", lo}, {"hi", hi}}}));
+    const Json fitted_x = {{"field", "fitted"}, {"type", "quantitative"}, {"title", "fitted " + output + " (" + unit + ")"},
+                           {"scale", {{"domain", {lo, hi}}, {"nice", false}, {"zero", false}}}};
+    const Json points = {{"type", "point"}, {"filled", true}, {"size", 8}, {"opacity", 0.6}};
+    page.AddHtml("<h2>" + EscapeHtml(output) + "</h2>\n<div class=\"plots\">");
+    page.AddChart(name + "-residual",
+                  {{"$schema", kVegaLiteSchema}, {"title", "Residual against fitted " + output}, {"width", 400}, {"height", 300},
+                   {"layer", Json::array({{{"data", {{"name", name}}}, {"mark", points},
+                                           {"encoding", {{"x", fitted_x},
+                                                         {"y", {{"field", "residual"}, {"type", "quantitative"}, {"title", "residual (" + unit + ")"}}},
+                                                         {"color", origin_color}}}},
+                                          {{"mark", {{"type", "rule"}, {"color", "#888"}}}, {"encoding", {{"y", {{"datum", 0}}}}}}})}});
+    page.AddChart(name + "-measured",
+                  {{"$schema", kVegaLiteSchema}, {"title", "Measured against fitted " + output + " (line: 1:1)"}, {"width", 300}, {"height", 300},
+                   {"layer", Json::array({{{"data", {{"name", name}}}, {"mark", points},
+                                           {"encoding", {{"x", fitted_x},
+                                                         {"y", {{"field", "measured"}, {"type", "quantitative"}, {"title", "measured " + output + " (" + unit + ")"},
+                                                                {"scale", {{"domain", {lo, hi}}, {"nice", false}, {"zero", false}}}}},
+                                                         {"color", origin_color}}}},
+                                          {{"data", {{"name", name + "_diagonal"}}}, {"mark", {{"type", "rule"}, {"color", "#888"}}},
+                                           {"encoding", {{"x", {{"field", "lo"}, {"type", "quantitative"}}}, {"y", {{"field", "lo"}, {"type", "quantitative"}}},
+                                                         {"x2", {{"field", "hi"}}}, {"y2", {{"field", "hi"}}}}}}})}});
+    page.AddHtml("</div>\n");
   }
-  out << "<p class='note'>Blue: measured postures; orange: interpolated postures.</p></body></html>\n";
-  return out.str();
+  page.AddHtml("<p class=\"note\">Blue: measured postures; orange: interpolated postures.</p>\n");
+  return page.Render();
 }
 
 }  // namespace skjump::flight

@@ -12,12 +12,6 @@
 namespace skjump::flight {
 namespace {
 
-size_t Count(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 TEST(StickFigure, SegmentsFollowThePostureAndTheCentreOfMassIsTheCoG) {
   const Posture p{10, 60, 30, 5, 170};
   const StickFigure f = MakeStickFigure(p, -5.0, {3.0, -1.0});
@@ -45,7 +39,16 @@ TEST(StickFigure, SegmentsFollowThePostureAndTheCentreOfMassIsTheCoG) {
   EXPECT_NEAR(y / M, -1.0, 1e-12);
 }
 
-TEST(ReportHtml, EscapesTextAndDrawsElevenStickPictures) {
+// The JSON after "const <name> = " in the page's data script.
+Json ScriptValue(const std::string& html, const std::string& name) {
+  const std::string key = "const " + name + " = ";
+  const size_t at = html.rfind(key);
+  if (at == std::string::npos) return Json();
+  const size_t begin = at + key.size();
+  return Json::parse(html.substr(begin, html.find(";\n", begin) - begin));
+}
+
+TEST(ReportHtml, EscapesTextAndDrawsElevenStickPicturesWithVegaLite) {
   EXPECT_EQ(EscapeHtml("<a href=\"x\">&'"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;");
   const HillProfile hill = LoadHillProfile("okurayama_k120");
   const FlightModelSpec spec = LoadFlightModel("hip_small");
@@ -60,12 +63,59 @@ TEST(ReportHtml, EscapesTextAndDrawsElevenStickPictures) {
   report.hill = &hill;
   report.posture = spec.posture;
   report.notes = {"a & b"};
+  report.comparison = {{"t (s)", "DCGx"}, {"0.2 <x>", "1"}};
   const std::string html = SimulationReportHtml(report);
-  EXPECT_EQ(html.find("<script>"), std::string::npos);
-  EXPECT_NE(html.find("&lt;script&gt;"), std::string::npos);
+  EXPECT_EQ(html.find("<script>alert(1)"), std::string::npos);
+  EXPECT_NE(html.find("<h1>flight &lt;script&gt;alert(1)&lt;/script&gt;</h1>"), std::string::npos);
   EXPECT_NE(html.find("a &amp; b"), std::string::npos);
-  EXPECT_EQ(Count(html, "<circle"), 11u + 1u);  // 0.0 .. 1.0 s, and the landing mark
-  EXPECT_EQ(Count(html, "stroke:#c33;stroke-width:2'"), 11u);  // one leg per picture
+  EXPECT_NE(html.find("0.2 &lt;x&gt;"), std::string::npos);
+  // The page's own part (between the inlined libraries and its data script) draws no SVG: the
+  // charts are drawn by Vega-Lite in the browser.
+  const size_t body = html.find("</head><body>");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_EQ(html.substr(body, html.rfind("<script>") - body).find("<svg"), std::string::npos);
+
+  const Json charts = ScriptValue(html, "skjumpCharts");
+  ASSERT_EQ(charts.size(), 2u);
+  EXPECT_EQ(charts[0]["id"], "flight-sticks");
+  EXPECT_EQ(charts[1]["id"], "flight-path");
+  // Equal scales: metres per pixel the same on both axes.
+  for (const Json& chart : charts) {
+    const Json& spec_json = chart["spec"];
+    const Json& x = spec_json["layer"][0]["encoding"]["x"]["scale"]["domain"];
+    const Json& y = spec_json["layer"][0]["encoding"]["y"]["scale"]["domain"];
+    const double x_scale = spec_json["width"].get<double>() / (x[1].get<double>() - x[0].get<double>());
+    const double y_scale = spec_json["height"].get<double>() / (y[1].get<double>() - y[0].get<double>());
+    EXPECT_NEAR(x_scale / y_scale, 1.0, 0.01) << chart["id"];
+  }
+
+  // One picture of five segments every 0.1 s from 0 to 1 s, placed on the simulated CoG.
+  const Json data = ScriptValue(html, "skjumpData");
+  const Json& sticks = data["sticks"];
+  ASSERT_EQ(sticks.size(), 11u * 5u);
+  EXPECT_EQ(sticks, StickPictureRows(report));
+  for (int n = 0; n <= 10; ++n) {
+    const double t = n * 0.1;
+    int segments = 0;
+    for (const Json& row : sticks)
+      if (std::abs(row["t"].get<double>() - t) < 1e-9) ++segments;
+    EXPECT_EQ(segments, 5) << t;
+    const TrajectoryPoint& p = tr.At(t);
+    const StickFigure f = MakeStickFigure(spec.posture.At(t), p.beta, {p.CGx, p.CGy});
+    const Json& leg = sticks[static_cast<size_t>(5 * n + 1)];
+    EXPECT_EQ(leg["segment"], "leg");
+    EXPECT_NEAR(leg["x"].get<double>(), f.ankle.x, 1e-9);
+    EXPECT_NEAR(leg["y2"].get<double>(), f.hip.y, 1e-9);
+    EXPECT_NEAR(data["cog_marks"][static_cast<size_t>(n)]["x"].get<double>(), p.CGx, 1e-9);
+  }
+  ASSERT_EQ(data["landing"].size(), 1u);
+  EXPECT_NEAR(data["landing"][0]["x"].get<double>(), tr.landing.x, 1e-12);
+  EXPECT_NEAR(data["path"].back()["y"].get<double>(), tr.landing.y, 1e-12);
+
+  // Without a posture: the CoG marks only.
+  report.posture.reset();
+  EXPECT_TRUE(StickPictureRows(report).empty());
+  EXPECT_EQ(ScriptValue(SimulationReportHtml(report), "skjumpData")["cog_marks"].size(), 11u);
 }
 
 }  // namespace

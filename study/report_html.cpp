@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
+
+#include "core/report_page.h"
 
 namespace skjump::study {
 namespace {
-
-const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
-                                "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 std::string Num(double v, int digits = 4) {
   if (!std::isfinite(v)) return "";
@@ -18,125 +16,208 @@ std::string Num(double v, int digits = 4) {
   return buffer;
 }
 
-std::string Coord(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f", v);
-  return buffer;
-}
-
-// Round tick spacing covering [lo, hi] with about 5 ticks.
-std::vector<double> Ticks(double lo, double hi) {
-  const double span = hi - lo;
-  const double raw = span / 5;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
-  std::vector<double> ticks;
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step) ticks.push_back(std::fabs(t) < 1e-12 * step ? 0 : t);
-  return ticks;
-}
-
 bool IsLongTable(const std::string& name) { return name == "trials" || name == "force_curves"; }
+
+const Table* FindTable(const StudyReport& report, const std::string& name) {
+  for (const auto& t : report.tables)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+// Index of a column, or -1.
+int Column(const Table& table, const std::string& name) {
+  const auto it = std::find(table.header.begin(), table.header.end(), name);
+  return it == table.header.end() ? -1 : static_cast<int>(it - table.header.begin());
+}
+
+Json CellJson(const std::vector<Cell>& row, int column) {
+  if (column < 0 || static_cast<size_t>(column) >= row.size()) return Json();
+  const Cell& cell = row[static_cast<size_t>(column)];
+  if (const auto* text = std::get_if<std::string>(&cell)) return *text;
+  const double v = std::get<double>(cell);
+  return std::isfinite(v) ? Json(v) : Json();
+}
+
+double CellNumber(const std::vector<Cell>& row, int column) {
+  if (column < 0 || static_cast<size_t>(column) >= row.size()) return NAN;
+  const auto* v = std::get_if<double>(&row[static_cast<size_t>(column)]);
+  return v ? *v : NAN;
+}
+
+std::string CellText(const std::vector<Cell>& row, int column) {
+  if (column < 0 || static_cast<size_t>(column) >= row.size()) return "";
+  const auto* v = std::get_if<std::string>(&row[static_cast<size_t>(column)]);
+  return v ? *v : Num(std::get<double>(row[static_cast<size_t>(column)]));
+}
+
+// Metric names in the order the table first lists them (the y order of the heat maps).
+Json MetricOrder(const Json& rows) {
+  Json order = Json::array();
+  for (const Json& row : rows)
+    if (std::find(order.begin(), order.end(), row["metric"]) == order.end()) order.push_back(row["metric"]);
+  return order;
+}
+
+// A heat map of `value` (diverging colours on [-limit, limit]) by round (x) and metric (y), with
+// the significance marks written in the cells.
+Json HeatMap(const std::string& title, const std::string& dataset, const Json& metrics, const std::string& value,
+             const std::string& value_title, double limit) {
+  const Json x = {{"field", "round"}, {"type", "ordinal"}, {"title", "round"}, {"axis", {{"orient", "top"}, {"labelAngle", 0}}}};
+  const Json y = {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr}, {"sort", metrics}};
+  return {{"$schema", kVegaLiteSchema},
+          {"title", title},
+          {"data", {{"name", dataset}}},
+          {"width", {{"step", 44}}},
+          {"height", {{"step", 13}}},
+          {"encoding", {{"x", x}, {"y", y}}},
+          {"layer", Json::array({{{"mark", "rect"},
+                                  {"encoding", {{"color", {{"field", value}, {"type", "quantitative"}, {"title", value_title},
+                                                           {"scale", {{"scheme", "redblue"}, {"domain", {-limit, limit}}, {"clamp", true}}}}},
+                                                {"tooltip", Json::array({{{"field", "metric"}}, {{"field", "round"}},
+                                                                         {{"field", value}, {"format", ".3f"}}, {{"field", "p"}, {"format", ".4g"}}})}}}},
+                                 {{"mark", {{"type", "text"}, {"fontSize", 9}}}, {"encoding", {{"text", {{"field", "mark"}}}}}}})}};
+}
 
 }  // namespace
 
-std::string FigureSvg(const Figure& figure) {
-  const double width = 560, height = 340, left = 70, right = 150, top = 30, bottom = 50;
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-  for (const auto& s : figure.series)
-    for (size_t i = 0; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      const double e = i < s.error.size() && std::isfinite(s.error[i]) ? s.error[i] : 0;
-      x0 = std::min(x0, s.x[i]);
-      x1 = std::max(x1, s.x[i]);
-      y0 = std::min(y0, s.y[i] - e);
-      y1 = std::max(y1, s.y[i] + e);
-    }
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Coord(width) + "\" height=\"" + Coord(height) +
-                    "\" viewBox=\"0 0 " + Coord(width) + " " + Coord(height) + "\" role=\"img\">";
-  svg += "<title>" + EscapeHtml(figure.title) + "</title>";
-  svg += "<text x=\"" + Coord(left) + "\" y=\"18\" class=\"ft\">" + EscapeHtml(figure.title) + "</text>";
-  if (!std::isfinite(x0)) return svg + "<text x=\"80\" y=\"120\">no data</text></svg>";
-  if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
-  if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
-  const double px = (x1 - x0) * 0.05, py = (y1 - y0) * 0.08;
-  x0 -= px, x1 += px, y0 -= py, y1 += py;
-  const double plot_w = width - left - right, plot_h = height - top - bottom;
-  auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * plot_w; };
-  auto Y = [&](double y) { return top + (y1 - y) / (y1 - y0) * plot_h; };
-  svg += "<rect x=\"" + Coord(left) + "\" y=\"" + Coord(top) + "\" width=\"" + Coord(plot_w) + "\" height=\"" + Coord(plot_h) +
-         "\" fill=\"none\" stroke=\"#444\"/>";
-  for (double t : Ticks(x0, x1))
-    svg += "<line x1=\"" + Coord(X(t)) + "\" y1=\"" + Coord(top + plot_h) + "\" x2=\"" + Coord(X(t)) + "\" y2=\"" +
-           Coord(top + plot_h + 5) + "\" stroke=\"#444\"/><text x=\"" + Coord(X(t)) + "\" y=\"" + Coord(top + plot_h + 18) +
-           "\" text-anchor=\"middle\">" + Num(t) + "</text>";
-  for (double t : Ticks(y0, y1))
-    svg += "<line x1=\"" + Coord(left - 5) + "\" y1=\"" + Coord(Y(t)) + "\" x2=\"" + Coord(left) + "\" y2=\"" + Coord(Y(t)) +
-           "\" stroke=\"#444\"/><text x=\"" + Coord(left - 8) + "\" y=\"" + Coord(Y(t) + 4) + "\" text-anchor=\"end\">" +
-           Num(t) + "</text>";
-  svg += "<text x=\"" + Coord(left + plot_w / 2) + "\" y=\"" + Coord(height - 8) + "\" text-anchor=\"middle\">" +
-         EscapeHtml(figure.x_label) + "</text>";
-  svg += "<text transform=\"translate(16," + Coord(top + plot_h / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
-         EscapeHtml(figure.y_label) + "</text>";
+Json FigureRows(const Figure& figure) {
+  Json rows = Json::array();
   for (size_t k = 0; k < figure.series.size(); ++k) {
     const auto& s = figure.series[k];
-    const std::string color = kPalette[k % 10];
-    if (s.line) {
-      std::string points;
-      for (size_t i = 0; i < s.x.size(); ++i)
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points += Coord(X(s.x[i])) + "," + Coord(Y(s.y[i])) + " ";
-      svg += "<polyline fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.5\" points=\"" + points + "\"/>";
-    }
-    for (size_t i = 0; i < s.x.size(); ++i) {
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      if (i < s.error.size() && std::isfinite(s.error[i]) && s.error[i] > 0)
-        svg += "<line x1=\"" + Coord(X(s.x[i])) + "\" y1=\"" + Coord(Y(s.y[i] - s.error[i])) + "\" x2=\"" + Coord(X(s.x[i])) +
-               "\" y2=\"" + Coord(Y(s.y[i] + s.error[i])) + "\" stroke=\"" + color + "\"/>";
-      if (!s.line || !s.error.empty())
-        svg += "<circle cx=\"" + Coord(X(s.x[i])) + "\" cy=\"" + Coord(Y(s.y[i])) + "\" r=\"3\" fill=\"" + color + "\"/>";
-    }
-    if (k < 14) {
-      const double ly = top + 12 + 16 * static_cast<double>(k);
-      svg += "<rect x=\"" + Coord(width - right + 10) + "\" y=\"" + Coord(ly - 8) + "\" width=\"10\" height=\"10\" fill=\"" +
-             color + "\"/><text x=\"" + Coord(width - right + 25) + "\" y=\"" + Coord(ly + 1) + "\">" +
-             EscapeHtml(s.name.size() > 22 ? s.name.substr(0, 21) + "…" : s.name) + "</text>";
-    } else if (k == 14) {
-      svg += "<text x=\"" + Coord(width - right + 10) + "\" y=\"" + Coord(top + 12 + 16 * 14.0) + "\">… " +
-             std::to_string(figure.series.size() - 14) + " more</text>";
+      Json row = {{"series", s.name}, {"series_index", k}, {"i", i}, {"line", s.line}, {"x", s.x[i]}, {"y", s.y[i]}};
+      if (i < s.error.size() && std::isfinite(s.error[i]) && s.error[i] > 0) {
+        row["lo"] = s.y[i] - s.error[i];
+        row["hi"] = s.y[i] + s.error[i];
+      }
+      rows.push_back(std::move(row));
     }
   }
-  return svg + "</svg>";
+  return rows;
+}
+
+Json FigureSpec(const Figure& figure, const std::string& dataset) {
+  Json names = Json::array();
+  bool any_error = false;
+  for (const auto& s : figure.series) {
+    names.push_back(s.name);
+    any_error = any_error || !s.error.empty();
+  }
+  const Json x = {{"field", "x"}, {"type", "quantitative"}, {"title", figure.x_label}, {"scale", {{"zero", false}}}};
+  const Json y = {{"field", "y"}, {"type", "quantitative"}, {"title", figure.y_label}, {"scale", {{"zero", false}}}};
+  const Json color = {{"field", "series"}, {"type", "nominal"}, {"title", nullptr},
+                      {"scale", {{"domain", names}, {"scheme", names.size() > 10 ? "tableau20" : "category10"}}},
+                      {"legend", {{"labelLimit", 160}}}};
+  const Json tooltip = Json::array({{{"field", "series"}}, {{"field", "x"}, {"format", ".4g"}}, {{"field", "y"}, {"format", ".4g"}}});
+  Json layers = Json::array();
+  layers.push_back({{"transform", Json::array({{{"filter", "datum.line"}}})},
+                    {"mark", {{"type", "line"}, {"strokeWidth", 1.5}}},
+                    {"encoding", {{"x", x}, {"y", y}, {"color", color}, {"order", {{"field", "i"}, {"type", "quantitative"}}}}}});
+  layers.push_back({{"transform", Json::array({{{"filter", "!datum.line || isValid(datum.lo)"}}})},
+                    {"mark", {{"type", "point"}, {"filled", true}, {"size", 30}}},
+                    {"encoding", {{"x", x}, {"y", y}, {"color", color}, {"tooltip", tooltip}}}});
+  if (any_error)
+    layers.push_back({{"transform", Json::array({{{"filter", "isValid(datum.lo)"}}})},
+                      {"mark", "rule"},
+                      {"encoding", {{"x", x}, {"y", {{"field", "lo"}, {"type", "quantitative"}}}, {"y2", {{"field", "hi"}}}, {"color", color}}}});
+  return {{"$schema", kVegaLiteSchema}, {"title", figure.title}, {"width", 380}, {"height", 240},
+          {"data", {{"name", dataset}}}, {"layer", layers}};
 }
 
 std::string StudyHtml(const StudyReport& report, const std::string& title, const std::string& subtitle) {
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + EscapeHtml(title) +
-      "</title>\n<style>\n"
-      "body{font-family:sans-serif;margin:2em;color:#222;max-width:1320px}h1{font-size:1.5em}h2{font-size:1.2em;"
-      "border-bottom:1px solid #ccc;margin-top:2em}table{border-collapse:collapse;font-size:0.8em;margin:0.5em 0}"
-      "th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f0f0f0}td.t{text-align:left}"
-      ".note{color:#555;font-size:0.85em}.fig{display:inline-block;margin:0.5em}svg{font-size:11px}"
-      "svg .ft{font-weight:bold;font-size:12px}.sig{font-weight:bold}\n</style></head><body>\n";
-  html += "<h1>" + EscapeHtml(title) + "</h1>\n<p class=\"note\">" + EscapeHtml(subtitle) + "</p>\n";
+  ReportPage page(title);
+  std::string html = "<p class=\"note\">" + EscapeHtml(subtitle) + "</p>\n";
   html += "<p>" + std::to_string(report.summary.value("trials", 0)) + " trials, " +
           std::to_string(report.summary.value("athletes", 0)) + " athletes.</p>\n<ul>";
+  html += "<li><a href=\"#figures\">Figures</a></li>";
   for (const auto& t : report.tables)
     html += "<li><a href=\"#" + EscapeHtml(t.name) + "\">" + EscapeHtml(t.title) + "</a> (" + EscapeHtml(t.name) + ".csv, " +
             std::to_string(t.rows.size()) + " rows)</li>";
-  html += "<li><a href=\"#figures\">Figures</a></li></ul>\n";
-  html += "<h2 id=\"figures\">Figures</h2>\n";
-  for (const auto& f : report.figures) {
-    html += "<div class=\"fig\">" + FigureSvg(f);
-    if (!f.note.empty()) html += "<p class=\"note\">" + EscapeHtml(f.note) + "</p>";
-    html += "</div>\n";
+  html += "</ul>\n<h2 id=\"figures\">Figures</h2>\n";
+  page.AddHtml(html);
+
+  // Correlations with the target, per round (Figs. 4-6 in numbers).
+  if (const Table* t = FindTable(report, "correlations"); t && !t->rows.empty()) {
+    const int metric = Column(*t, "metric"), round = Column(*t, "round"), r = Column(*t, "pearson_r"),
+              p = Column(*t, "pearson_p"), mark = Column(*t, "pearson_mark");
+    Json rows = Json::array();
+    for (const auto& row : t->rows)
+      rows.push_back({{"metric", CellText(row, metric)}, {"round", CellText(row, round)}, {"value", CellJson(row, r)},
+                      {"p", CellJson(row, p)}, {"mark", CellText(row, mark)}});
+    page.AddDataset("correlations", rows);
+    page.AddChart("chart-correlations", HeatMap(t->title + " per round (Pearson r; * p<0.05 ... **** p<0.0001)", "correlations",
+                                                MetricOrder(rows), "value", "r", 1.0));
   }
+  // Group comparisons: standardised mean difference (a - b) / sqrt((sd_a^2 + sd_b^2) / 2).
+  for (const char* name : {"groups_longest_shortest", "groups_top_next"}) {
+    const Table* t = FindTable(report, name);
+    if (!t || t->rows.empty()) continue;
+    const int metric = Column(*t, "metric"), round = Column(*t, "round"), mean_a = Column(*t, "mean_a"), mean_b = Column(*t, "mean_b"),
+              sd_a = Column(*t, "sd_a"), sd_b = Column(*t, "sd_b"), p = Column(*t, "p"), mark = Column(*t, "mark");
+    Json rows = Json::array();
+    for (const auto& row : t->rows) {
+      const double sa = CellNumber(row, sd_a), sb = CellNumber(row, sd_b);
+      const double pooled = std::sqrt((sa * sa + sb * sb) / 2);
+      const double d = pooled > 0 ? (CellNumber(row, mean_a) - CellNumber(row, mean_b)) / pooled : NAN;
+      rows.push_back({{"metric", CellText(row, metric)}, {"round", CellText(row, round)}, {"value", std::isfinite(d) ? Json(d) : Json()},
+                      {"p", CellJson(row, p)}, {"mark", CellText(row, mark)}});
+    }
+    page.AddDataset(name, rows);
+    page.AddChart(std::string("chart-") + name,
+                  HeatMap(t->title + ": (mean a - mean b) / pooled SD, marks of the group test", name, MetricOrder(rows), "value",
+                          "d", 2.0));
+  }
+  // Per-athlete means +-SD (Table 5), one panel per metric.
+  if (const Table* t = FindTable(report, "athlete_means"); t && !t->rows.empty()) {
+    Json rows = Json::array();
+    for (size_t c = 0; c < t->header.size(); ++c) {
+      const std::string& h = t->header[c];
+      if (h.size() < 6 || h.compare(h.size() - 5, 5, "_mean") != 0) continue;
+      const std::string metric = h.substr(0, h.size() - 5);
+      const int sd = Column(*t, metric + "_sd");
+      for (const auto& row : t->rows) {
+        const std::string athlete = CellText(row, 0);
+        const double mean = CellNumber(row, static_cast<int>(c)), s = CellNumber(row, sd);
+        if (athlete == "Total" || !std::isfinite(mean)) continue;
+        Json out = {{"athlete", athlete}, {"metric", metric}, {"mean", mean}};
+        if (std::isfinite(s)) out["lo"] = mean - s, out["hi"] = mean + s;
+        rows.push_back(std::move(out));
+      }
+    }
+    if (!rows.empty()) {
+      page.AddDataset("athlete_means", rows);
+      const Json x = {{"field", "athlete"}, {"type", "nominal"}, {"title", nullptr}, {"sort", nullptr}};
+      page.AddChart("chart-athlete-means",
+                    {{"$schema", kVegaLiteSchema},
+                     {"title", t->title + ": mean +-SD of each athlete's trials"},
+                     {"data", {{"name", "athlete_means"}}},
+                     {"facet", {{"column", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr}}}}},
+                     {"resolve", {{"scale", {{"y", "independent"}}}}},
+                     {"spec", {{"width", 260}, {"height", 200},
+                               {"layer", Json::array({{{"mark", "rule"}, {"encoding", {{"x", x}, {"y", {{"field", "lo"}, {"type", "quantitative"}, {"title", nullptr}, {"scale", {{"zero", false}}}}}, {"y2", {{"field", "hi"}}}}}},
+                                                      {{"mark", {{"type", "point"}, {"filled", true}}},
+                                                       {"encoding", {{"x", x}, {"y", {{"field", "mean"}, {"type", "quantitative"}, {"scale", {{"zero", false}}}}},
+                                                                     {"tooltip", Json::array({{{"field", "athlete"}}, {{"field", "mean"}, {"format", ".4g"}}})}}}}})}}}});
+    }
+  }
+  // The report's figures.
+  page.AddHtml("<div class=\"plots\">");
+  for (size_t k = 0; k < report.figures.size(); ++k) {
+    const Figure& f = report.figures[k];
+    const std::string name = "figure" + std::to_string(k);
+    page.AddDataset(name, FigureRows(f));
+    page.AddHtml("<div>");
+    page.AddChart("chart-" + name, FigureSpec(f, name));
+    if (!f.note.empty()) page.AddHtml("<p class=\"note\">" + EscapeHtml(f.note) + "</p>");
+    page.AddHtml("</div>");
+  }
+  page.AddHtml("</div>\n");
+
+  html.clear();
   for (const auto& t : report.tables) {
     html += "<h2 id=\"" + EscapeHtml(t.name) + "\">" + EscapeHtml(t.title) + "</h2>\n<p class=\"note\">" + EscapeHtml(t.note) +
-            " — " + EscapeHtml(t.name) + ".csv</p>\n";
+            " &mdash; " + EscapeHtml(t.name) + ".csv</p>\n";
     if (IsLongTable(t.name)) {
       html += "<p class=\"note\">" + std::to_string(t.rows.size()) + " rows: see " + EscapeHtml(t.name) + ".csv</p>\n";
       continue;
@@ -153,7 +234,7 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
       for (size_t i = 0; i < row.size(); ++i) {
         if (const auto* text = std::get_if<std::string>(&row[i])) {
           const bool mark = !text->empty() && (*text)[0] == '*';
-          html += std::string(mark ? "<td class=\"t sig\">" : "<td class=\"t\">") + EscapeHtml(*text) + "</td>";
+          html += std::string(mark ? "<td class=\"l sig\">" : "<td class=\"l\">") + EscapeHtml(*text) + "</td>";
         } else {
           html += "<td>" + Num(std::get<double>(row[i])) + "</td>";
         }
@@ -162,8 +243,8 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
     }
     html += "</table>\n";
   }
-  html += "</body></html>\n";
-  return html;
+  page.AddHtml(html);
+  return page.Render();
 }
 
 }  // namespace skjump::study

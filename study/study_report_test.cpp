@@ -138,19 +138,61 @@ TEST(StudyReportTest, BadNamesAreUsageErrors) {
   EXPECT_THROW(BuildStudyReport(Season(), options), UsageError);
 }
 
+// The JSON after "const <name> = " in the page's data script.
+Json ScriptValue(const std::string& html, const std::string& name) {
+  const std::string key = "const " + name + " = ";
+  const size_t at = html.rfind(key);
+  if (at == std::string::npos) return Json();
+  const size_t begin = at + key.size();
+  return Json::parse(html.substr(begin, html.find(";\n", begin) - begin));
+}
+
 TEST(StudyReportTest, HtmlIsSelfContainedAndEscaped) {
   auto data = Season();
+  const std::string evil = "<script>alert('x')</script>";
   for (auto& t : data.trials)
-    if (t.athlete == "A1") t.athlete = "<script>alert('x')</script>";
+    if (t.athlete == "A1") t.athlete = evil;
   StudyOptions options;
   const auto report = BuildStudyReport(data, options);
   const auto html = StudyHtml(report, "t & <t>", "s");
-  EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_NE(html.find("&lt;script&gt;"), std::string::npos);
-  EXPECT_NE(html.find("t &amp; &lt;t&gt;"), std::string::npos);
-  EXPECT_EQ(html.find("src="), std::string::npos);
+  EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), std::string::npos);
+  EXPECT_NE(html.find("<h1>t &amp; &lt;t&gt;</h1>"), std::string::npos);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_NE(html.find("<svg"), std::string::npos);
+  // The page's own part (between the inlined libraries and its data script) draws no SVG: the
+  // charts are drawn by Vega-Lite in the browser.
+  const size_t body = html.find("</head><body>");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_EQ(html.substr(body, html.rfind("<script>") - body).find("<svg"), std::string::npos);
+  // A chart per figure plus the correlation, group and athlete-mean charts; the name is intact
+  // in the chart data (script-safe JSON).
+  const Json charts = ScriptValue(html, "skjumpCharts");
+  EXPECT_EQ(charts.size(), report.figures.size() + 4);
+  const Json chart_data = ScriptValue(html, "skjumpData");
+  bool found = false;
+  for (const Json& row : chart_data["athlete_means"]) found = found || row["athlete"] == evil;
+  EXPECT_TRUE(found);
+}
+
+TEST(StudyReportTest, FigureRowsKeepEveryFinitePointAndItsErrorBar) {
+  Figure figure;
+  figure.title = "f";
+  figure.series.push_back({"a", {0, 1, 2}, {10, NAN, 12}, {1, 1, 0}, true});
+  figure.series.push_back({"b", {5}, {6}, {}, false});
+  const Json rows = FigureRows(figure);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0]["series"], "a");
+  EXPECT_EQ(rows[0]["lo"], 9.0);
+  EXPECT_EQ(rows[0]["hi"], 11.0);
+  EXPECT_EQ(rows[1]["x"], 2.0);
+  EXPECT_FALSE(rows[1].contains("lo"));  // zero error: no bar
+  EXPECT_EQ(rows[2]["series_index"], 1);
+  EXPECT_EQ(rows[2]["line"], false);
+  const Json spec = FigureSpec(figure, "d");
+  EXPECT_EQ(spec["data"]["name"], "d");
+  EXPECT_EQ(spec["layer"].size(), 3u);  // line, points, error bars
+  EXPECT_EQ(spec["layer"][0]["encoding"]["color"]["scale"]["domain"], Json::array({"a", "b"}));
 }
 
 TEST(StudyReportTest, CsvAndXlsx) {

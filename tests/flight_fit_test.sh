@@ -20,7 +20,14 @@ for f in SL_coefficients.csv SD_coefficients.csv QM_coefficients.csv model.json 
 done
 [ "$(wc -l < "$TMP/deg/SL_coefficients.csv")" -eq 481 ] || fail "480 terms expected"
 [ "$(wc -l < "$TMP/deg/residuals.csv")" -eq 2001 ] || fail "2000 residual rows expected"
-grep -q "<svg" "$TMP/deg/residuals.html" || fail "no residual plot"
+# Residual plots: two Vega-Lite charts per output (S_L, S_D, Q_M), the page self-contained.
+/usr/bin/python3 "$DATA/../../report_check.py" "$TMP/deg/residuals.html" --min-charts 6 --data-out "$TMP/res.json" \
+  || fail "residual report"
+/usr/bin/python3 -c "
+import json
+page = json.load(open('$TMP/res.json'))
+assert len(page['charts']) == 6 and all(len(page['data']['fit%d' % o]) == 2000 for o in range(3)), len(page['charts'])
+" || fail "residual plots"
 "$SKJUMP" aero-fit "$DATA/wind_tunnel_synthetic.csv" --degrees 4,3,3,2,1 --angle-unit rad --out "$TMP/rad" > /dev/null 2>&1 || fail "fit in radians"
 
 # Held-out evaluation through the CLI (the fitted domain is the table's range; keep rows inside it).

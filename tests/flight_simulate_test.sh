@@ -40,8 +40,25 @@ a = json.load(open(f"{tmp}/hip_large.json")); b = json.load(open(f"{tmp}/fine.js
 assert abs(a["landing"]["x"] - b["landing"]["x"]) < 0.001 and abs(a["landing"]["y"] - b["landing"]["y"]) < 0.001
 PY
 [ $? -eq 0 ] || exit 1
-grep -q "<svg" "$TMP/hip_large.html" || fail "report has no SVG"
-[ "$(grep -o "<circle" "$TMP/hip_large.html" | wc -l)" -ge 11 ] || fail "fewer than 11 stick pictures"
+# The report: self-contained Vega-Lite charts (stick pictures, flight path), every one rendered in
+# headless Chromium; one stick picture of 5 segments every 0.1 s from 0 to 1 s (Fig. 47).
+ARTIFACTS="${SKJUMP_ARTIFACTS:-$(pwd)/artifacts}"
+mkdir -p "$ARTIFACTS"
+/usr/bin/python3 "$SRC/tests/report_check.py" "$TMP/hip_large.html" --min-charts 2 --render --data-out "$TMP/report_data.json" \
+  --screenshot "$ARTIFACTS/simulate_report.png" || fail "simulate report"
+/usr/bin/python3 - "$TMP/report_data.json" "$TMP/hip_large.csv" <<'PY' || fail "stick pictures"
+import collections, csv, json, sys
+page = json.load(open(sys.argv[1]))
+assert [c["id"] for c in page["charts"]] == ["flight-sticks", "flight-path"], [c["id"] for c in page["charts"]]
+per_t = collections.Counter(round(r["t"], 6) for r in page["data"]["sticks"])
+assert sorted(per_t) == [round(0.1 * n, 6) for n in range(11)] and set(per_t.values()) == {5}, per_t
+rows = {round(float(r["t"]), 6): r for r in csv.DictReader(open(sys.argv[2]))}
+for m in page["data"]["cog_marks"]:  # the pictures' CoG dots are the simulated CoG
+    r = rows[round(m["t"], 6)]
+    assert abs(m["x"] - float(r["CGx"])) < 1e-9 and abs(m["y"] - float(r["CGy"])) < 1e-9, (m, r)
+print(f"stick pictures: {len(per_t)} times x 5 segments")
+PY
+[ $? -eq 0 ] || exit 1
 "$SKJUMP" simulate --model hip_large --out "$TMP/hip_large.csv" > /dev/null 2>&1
 [ $? -eq 2 ] || fail "existing output overwritten without --force"
 "$SKJUMP" simulate --model hip_large --aero thesis-implied-steps --out "$TMP/steps.csv" > /dev/null 2>&1 || fail "steps reading"

@@ -64,10 +64,24 @@ assert min(f21) < 1.12 and max(f21) > 1.42, f21
 curves = list(csv.DictReader(open(out + "/force_curves.csv")))
 assert len(curves) == 36 * 101
 html = open(out + "/report.html").read()
-assert "<script" not in html and "src=" not in html and "<link" not in html and "@import" not in html
 assert "T.O&#39;&lt;b&gt;&amp;Co" in html and "<b>&" not in html, "athlete name not escaped"
-assert html.count("<svg") >= 10
+assert "T.O'\\u003cb>&Co" in html, "athlete name not script-safe in the chart data"
 print("season checks ok:", fig20["r"], min(f21), max(f21))
+PYEOF
+# report.html: self-contained (checked element by element), >= 10 Vega-Lite charts, every one
+# rendered in headless Chromium; the athlete's name intact in the chart data.
+ARTIFACTS="${SKJUMP_ARTIFACTS:-$(pwd)/artifacts}"
+mkdir -p "$ARTIFACTS"
+$PY "$DATA/../../report_check.py" "$TMP/study/report.html" --min-charts 10 --render --data-out "$TMP/report_data.json" \
+  --screenshot "$ARTIFACTS/study_report.png" || fail "study report"
+$PY - "$TMP/report_data.json" <<'PYEOF'
+import json, sys
+page = json.load(open(sys.argv[1]))
+ids = [c["id"] for c in page["charts"]]
+for want in ("chart-correlations", "chart-groups_longest_shortest", "chart-athlete-means"):
+    assert want in ids, (want, ids)
+assert any(r["athlete"] == "T.O'<b>&Co" for r in page["data"]["athlete_means"]), "athlete name changed in the chart data"
+print(f"study report: {len(ids)} charts")
 PYEOF
 # an existing report is not overwritten without --force
 if "$SKJUMP" study --db "$DB" --out "$TMP/study" 2> /dev/null; then fail "overwrote without --force"; fi
