@@ -167,7 +167,7 @@ std::string SimulationReportHtml(const SimulationReport& report) {
   page.AddHtml("<h2>Stick pictures every " + Num(report.stick_interval, 2) +
                " s (Fig. 47; CoG dotted, the dots are the CoG at the picture times)</h2>\n");
   page.AddChart("flight-sticks", EqualScaleChart("Stick pictures of the simulated flight, 0 to " + Num(until, 1) + " s", x0, x1, y0,
-                                                 y1, 880, stick_layers));
+                                                 y1, 780, stick_layers));
 
   // 2. The whole flight to the landing over the hill profile, equal scales.
   const double gx0 = std::min(-5.0, hill.x_min()), gx1 = std::ceil(path_x1);
@@ -182,11 +182,11 @@ std::string SimulationReportHtml(const SimulationReport& report) {
                          {"mark", {{"type", "point"}, {"shape", "circle"}, {"size", 80}, {"color", "#000"}, {"filled", false}}},
                          {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"field", "y"}, {"type", "quantitative"}}}}}});
   path_layers.push_back({{"data", {{"name", "landing"}}},
-                         {"mark", {{"type", "text"}, {"align", "left"}, {"dx", 8}, {"dy", -8}, {"fontSize", 11}}},
+                         {"mark", {{"type", "text"}, {"align", "right"}, {"dx", -10}, {"dy", 4}, {"fontSize", 11}}},
                          {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}}, {"y", {{"field", "y"}, {"type", "quantitative"}}},
                                        {"text", {{"field", "label"}}}}}});
   page.AddHtml("<h2>Flight path and landing-hill profile (" + EscapeHtml(hill.name()) + ")</h2>\n");
-  page.AddChart("flight-path", EqualScaleChart("CoG path to the landing", gx0, gx1, gy0, gy1, 880, path_layers));
+  page.AddChart("flight-path", EqualScaleChart("CoG path to the landing", gx0, gx1, gy0, gy1, 780, path_layers));
   if (!report.notes.empty()) {
     std::string notes = "<ul class=\"note\">";
     for (const auto& note : report.notes) notes += "<li>" + EscapeHtml(note) + "</li>";
@@ -226,14 +226,14 @@ std::string FitResidualsHtml(const std::string& title, const WindTunnelTable& ta
     const Json points = {{"type", "point"}, {"filled", true}, {"size", 8}, {"opacity", 0.6}};
     page.AddHtml("<h2>" + EscapeHtml(output) + "</h2>\n<div class=\"plots\">");
     page.AddChart(name + "-residual",
-                  {{"$schema", kVegaLiteSchema}, {"title", "Residual against fitted " + output}, {"width", 400}, {"height", 300},
+                  {{"$schema", kVegaLiteSchema}, {"title", "Residual against fitted " + output}, {"width", 320}, {"height", 260},
                    {"layer", Json::array({{{"data", {{"name", name}}}, {"mark", points},
                                            {"encoding", {{"x", fitted_x},
                                                          {"y", {{"field", "residual"}, {"type", "quantitative"}, {"title", "residual (" + unit + ")"}}},
                                                          {"color", origin_color}}}},
                                           {{"mark", {{"type", "rule"}, {"color", "#888"}}}, {"encoding", {{"y", {{"datum", 0}}}}}}})}});
     page.AddChart(name + "-measured",
-                  {{"$schema", kVegaLiteSchema}, {"title", "Measured against fitted " + output + " (line: 1:1)"}, {"width", 300}, {"height", 300},
+                  {{"$schema", kVegaLiteSchema}, {"title", "Measured against fitted " + output + " (line: 1:1)"}, {"width", 260}, {"height", 260},
                    {"layer", Json::array({{{"data", {{"name", name}}}, {"mark", points},
                                            {"encoding", {{"x", fitted_x},
                                                          {"y", {{"field", "measured"}, {"type", "quantitative"}, {"title", "measured " + output + " (" + unit + ")"},

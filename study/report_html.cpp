@@ -50,12 +50,21 @@ std::string CellText(const std::vector<Cell>& row, int column) {
   return v ? *v : Num(std::get<double>(row[static_cast<size_t>(column)]));
 }
 
-// Metric names in the order the table first lists them (the y order of the heat maps).
-Json MetricOrder(const Json& rows) {
-  Json order = Json::array();
+// The heat maps' rows: the metrics with a significant result (p < 0.05) in some round, in the
+// order the table first lists them; every metric when none is. The tables hold all of them.
+Json SignificantRows(const Json& rows, Json& metrics) {
+  std::vector<std::string> significant;
   for (const Json& row : rows)
-    if (std::find(order.begin(), order.end(), row["metric"]) == order.end()) order.push_back(row["metric"]);
-  return order;
+    if (row["p"].is_number() && row["p"].get<double>() < 0.05) significant.push_back(row["metric"].get<std::string>());
+  Json out = Json::array();
+  metrics = Json::array();
+  for (const Json& row : rows) {
+    const std::string metric = row["metric"].get<std::string>();
+    if (!significant.empty() && std::find(significant.begin(), significant.end(), metric) == significant.end()) continue;
+    if (std::find(metrics.begin(), metrics.end(), row["metric"]) == metrics.end()) metrics.push_back(metric);
+    out.push_back(row);
+  }
+  return out;
 }
 
 // A heat map of `value` (diverging colours on [-limit, limit]) by round (x) and metric (y), with
@@ -75,7 +84,9 @@ Json HeatMap(const std::string& title, const std::string& dataset, const Json& m
                                                            {"scale", {{"scheme", "redblue"}, {"domain", {-limit, limit}}, {"clamp", true}}}}},
                                                 {"tooltip", Json::array({{{"field", "metric"}}, {{"field", "round"}},
                                                                          {{"field", value}, {"format", ".3f"}}, {{"field", "p"}, {"format", ".4g"}}})}}}},
-                                 {{"mark", {{"type", "text"}, {"fontSize", 9}}}, {"encoding", {{"text", {{"field", "mark"}}}}}}})}};
+                                 {{"transform", Json::array({{{"filter", "indexof(datum.mark, '*') == 0"}}})},
+                                  {"mark", {{"type", "text"}, {"fontSize", 9}}},
+                                  {"encoding", {{"text", {{"field", "mark"}}}}}}})}};
 }
 
 }  // namespace
@@ -121,7 +132,7 @@ Json FigureSpec(const Figure& figure, const std::string& dataset) {
     layers.push_back({{"transform", Json::array({{{"filter", "isValid(datum.lo)"}}})},
                       {"mark", "rule"},
                       {"encoding", {{"x", x}, {"y", {{"field", "lo"}, {"type", "quantitative"}}}, {"y2", {{"field", "hi"}}}, {"color", color}}}});
-  return {{"$schema", kVegaLiteSchema}, {"title", figure.title}, {"width", 380}, {"height", 240},
+  return {{"$schema", kVegaLiteSchema}, {"title", figure.title}, {"width", 330}, {"height", 220},
           {"data", {{"name", dataset}}}, {"layer", layers}};
 }
 
@@ -135,6 +146,8 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
     html += "<li><a href=\"#" + EscapeHtml(t.name) + "\">" + EscapeHtml(t.title) + "</a> (" + EscapeHtml(t.name) + ".csv, " +
             std::to_string(t.rows.size()) + " rows)</li>";
   html += "</ul>\n<h2 id=\"figures\">Figures</h2>\n";
+  html += "<p class=\"note\">The heat maps show the metrics with p &lt; 0.05 in some round (all metrics when none is); "
+          "the tables below list every one.</p>\n";
   page.AddHtml(html);
 
   // Correlations with the target, per round (Figs. 4-6 in numbers).
@@ -145,9 +158,11 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
     for (const auto& row : t->rows)
       rows.push_back({{"metric", CellText(row, metric)}, {"round", CellText(row, round)}, {"value", CellJson(row, r)},
                       {"p", CellJson(row, p)}, {"mark", CellText(row, mark)}});
+    Json metrics;
+    rows = SignificantRows(rows, metrics);
     page.AddDataset("correlations", rows);
     page.AddChart("chart-correlations", HeatMap(t->title + " per round (Pearson r; * p<0.05 ... **** p<0.0001)", "correlations",
-                                                MetricOrder(rows), "value", "r", 1.0));
+                                                metrics, "value", "r", 1.0));
   }
   // Group comparisons: standardised mean difference (a - b) / sqrt((sd_a^2 + sd_b^2) / 2).
   for (const char* name : {"groups_longest_shortest", "groups_top_next"}) {
@@ -163,10 +178,11 @@ std::string StudyHtml(const StudyReport& report, const std::string& title, const
       rows.push_back({{"metric", CellText(row, metric)}, {"round", CellText(row, round)}, {"value", std::isfinite(d) ? Json(d) : Json()},
                       {"p", CellJson(row, p)}, {"mark", CellText(row, mark)}});
     }
+    Json metrics;
+    rows = SignificantRows(rows, metrics);
     page.AddDataset(name, rows);
     page.AddChart(std::string("chart-") + name,
-                  HeatMap(t->title + ": (mean a - mean b) / pooled SD, marks of the group test", name, MetricOrder(rows), "value",
-                          "d", 2.0));
+                  HeatMap(t->title + ": (mean a - mean b) / pooled SD, marks of the group test", name, metrics, "value", "d", 2.0));
   }
   // Per-athlete means +-SD (Table 5), one panel per metric.
   if (const Table* t = FindTable(report, "athlete_means"); t && !t->rows.empty()) {

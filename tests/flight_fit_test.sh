@@ -20,8 +20,9 @@ for f in SL_coefficients.csv SD_coefficients.csv QM_coefficients.csv model.json 
 done
 [ "$(wc -l < "$TMP/deg/SL_coefficients.csv")" -eq 481 ] || fail "480 terms expected"
 [ "$(wc -l < "$TMP/deg/residuals.csv")" -eq 2001 ] || fail "2000 residual rows expected"
-# Residual plots: two Vega-Lite charts per output (S_L, S_D, Q_M), the page self-contained.
-/usr/bin/python3 "$DATA/../../report_check.py" "$TMP/deg/residuals.html" --min-charts 6 --data-out "$TMP/res.json" \
+# Residual plots: two Vega-Lite charts per output (S_L, S_D, Q_M), the page self-contained, every
+# chart rendered in headless Chromium.
+/usr/bin/python3 "$DATA/../../report_check.py" "$TMP/deg/residuals.html" --min-charts 6 --render --data-out "$TMP/res.json" \
   || fail "residual report"
 /usr/bin/python3 -c "
 import json
