@@ -59,6 +59,11 @@ for m in page["data"]["cog_marks"]:  # the pictures' CoG dots are the simulated 
 print(f"stick pictures: {len(per_t)} times x 5 segments")
 PY
 [ $? -eq 0 ] || exit 1
+# Without the plotting libraries: exit 2 naming the library file, and nothing written.
+SKJUMP_JS="$TMP/no_js" "$SKJUMP" simulate --model hip_large --out "$TMP/nojs.csv" --report "$TMP/nojs.html" > /dev/null 2> "$TMP/nojs.err"
+[ $? -eq 2 ] || fail "missing plotting libraries: not exit 2"
+grep -q "vega.min.js" "$TMP/nojs.err" && grep -q "install-deps.sh" "$TMP/nojs.err" || { cat "$TMP/nojs.err"; fail "missing-library message"; }
+[ ! -e "$TMP/nojs.csv" ] && [ ! -e "$TMP/nojs.html" ] || fail "output written although the report failed"
 "$SKJUMP" simulate --model hip_large --out "$TMP/hip_large.csv" > /dev/null 2>&1
 [ $? -eq 2 ] || fail "existing output overwritten without --force"
 "$SKJUMP" simulate --model hip_large --aero thesis-implied-steps --out "$TMP/steps.csv" > /dev/null 2>&1 || fail "steps reading"
