@@ -1,6 +1,6 @@
 #pragma once
 // `skjump study`: the comparison tables of the thesis's chapters 2-4 computed from the study
-// database, as tables (CSV / XLSX / HTML) and figures (inline SVG in the HTML).
+// database, as tables (CSV / XLSX / HTML) and figures (Vega-Lite charts in the HTML, study/report_html.h).
 //   correlations      metric vs the target (distance): Pearson r, p and Spearman rho, p per round
 //                     and over all rounds (Figs. 4-6)
 //   groups_longest_shortest  longest-N vs shortest-N per round (Table 2)
