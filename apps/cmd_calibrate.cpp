@@ -120,8 +120,16 @@ void AddCalibrateCommand(CLI::App& app) {
       cv::imencode(".png", DrawCalibrationDebugImage(result.image, result), buffer);
       png.assign(buffer.begin(), buffer.end());
     }
-    WriteFileAtomically(out, DumpJson(json), o->force);
+    // The debug image first: if calib.json then fails, the image is removed again, so an error
+    // never leaves a calib.json (or a stray image) behind.
     if (!png.empty()) WriteFileAtomically(o->debug_image, png, o->force);
+    try {
+      WriteFileAtomically(out, DumpJson(json), o->force);
+    } catch (...) {
+      std::error_code ec;
+      if (!png.empty()) std::filesystem::remove(o->debug_image, ec);
+      throw;
+    }
     if (o->json) {
       Json printed = json;
       printed["out"] = out.string();

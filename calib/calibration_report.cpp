@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
 #include <Eigen/LU>
@@ -10,9 +11,14 @@
 namespace skjump {
 namespace {
 
-std::string Format(const char* format, double a, double b = 0, double c = 0, double d = 0) {
+// printf-style, checked by the compiler (-Wformat): a conversion that does not match its
+// argument (e.g. %s given a double, which crashed the k1 report) is a compile-time warning.
+__attribute__((format(printf, 1, 2))) std::string Format(const char* format, ...) {
   char buffer[512];
-  std::snprintf(buffer, sizeof buffer, format, a, b, c, d);
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
   return buffer;
 }
 
@@ -192,7 +198,7 @@ std::string CalibrationReport::ToText() const {
   if (clip_frames_read > 0)
     text += "clip: " + std::to_string(clip_frames_used) + " of " + std::to_string(clip_frames_read) + " frames used\n";
   text += "distortion: " + distortion;
-  if (distortion != "none") text += Format(" (k1 %.5f, k2 %.5f%s)", k1, k2) + (centre_fitted ? ", centre fitted" : "");
+  if (distortion != "none") text += Format(" (k1 %.5f, k2 %.5f%s)", k1, k2, centre_fitted ? ", centre fitted" : "");
   text += "\n";
   text += Format("reprojection: RMS %.3f px, max %.3f px; in the plane: RMS %.2f mm, max %.2f mm\n", rms_px, max_px, rms_mm, max_mm);
   text += "  point              u         v         x (m)     y (m)    du (px)  dv (px)  dx (mm)  dy (mm)\n";

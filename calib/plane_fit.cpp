@@ -152,7 +152,9 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
   const bool free_centre = n_distortion > 0 && (options.centre == CentreMode::kFree ||
                                                 (options.centre == CentreMode::kAuto && n >= 30 && spread));
   const int n_params = 8 + n_distortion + (free_centre ? 2 : 0);
-  if (static_cast<int>(2 * n) < n_params + 2)
+  // Without distortion 4 points determine the homography exactly (no residual left to judge it
+  // by, but a valid calibration); each distortion term needs points beyond that.
+  if (n_distortion > 0 && static_cast<int>(2 * n) < n_params + 2)
     throw InputError(source, "", "has " + std::to_string(n) + " control points, too few to fit distortion '" +
                                      DistortionModelName(options.distortion) + "' as well",
                      "use --distortion none or add control points");

@@ -26,6 +26,8 @@ fs::path ParentOf(const fs::path& path) {
 
 void CheckWritable(const fs::path& path, bool force) {
   std::error_code ec;
+  if (fs::is_directory(path, ec))  // even with --force: a folder is never replaced by a file
+    throw InputError(path.string(), "", "is a folder", "give a file name for the output");
   if (fs::exists(path, ec) && !force)
     throw InputError(path.string(), "", "already exists", "use --force to replace it, or choose another output");
   const fs::path parent = ParentOf(path);

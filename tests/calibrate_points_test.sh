@@ -61,7 +61,9 @@ expect_error() {  # name, expected message part, args...
   [ ! -e "$TMP/bad.json" ] || fail "$name: wrote calib.json"
   echo "$name: $(head -c 300 "$TMP/err" | head -1)"
 }
-expect_error "fewer than 4 points" "at least 4" --points "$DATA/points_few.csv" --image-size 640x480
+expect_error "fewer than 4 points" "has 3 control points, a plane calibration needs at least 4" --points "$DATA/points_few.csv" --image-size 640x480
+head -5 "$DATA/points_frame.csv" > "$TMP/frame3.csv"  # comment, header and three of the four corners
+expect_error "three frame corners" "has 3 control points" --points "$TMP/frame3.csv" --image-size 640x480 --origin "$ORIGIN"
 expect_error "collinear points" "collinear" --points "$DATA/points_collinear.csv" --image-size 640x480
 expect_error "malformed points file" "line 4" --points "$DATA/points_bad.csv" --image-size 640x480
 printf 'u,v,x\n1,2,3\n' > "$TMP/nocol.csv"
@@ -70,6 +72,25 @@ expect_error "frame points without origin" "origin" --points "$DATA/points_frame
 expect_error "point outside the image" "outside" --points "$DATA/points_world.csv" --image-size 320x240
 expect_error "no image size" "image-size" --points "$DATA/points_world.csv"
 expect_error "bad distortion option" "distortion" --points "$DATA/points_world.csv" --image-size 640x480 --distortion k3
+# Outputs that cannot be written are bad input too (exit 2), and leave nothing behind.
+for out in /proc/x/calib.json /proc/calib.json; do
+  "$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$out" > /dev/null 2> "$TMP/err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "--out $out: exit $code ($(cat "$TMP/err"))"
+  echo "--out $out: $(cat "$TMP/err")"
+done
+mkdir "$TMP/folder"
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/folder" --force > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "--out FOLDER --force: exit $code ($(cat "$TMP/err"))"
+grep -q "is a folder" "$TMP/err" || fail "--out FOLDER: message $(cat "$TMP/err")"
+[ -d "$TMP/folder" ] || fail "--out FOLDER --force: the folder was replaced"
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/bad.json" --debug-image /proc/debug.png \
+  > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "--debug-image /proc/debug.png: exit $code ($(cat "$TMP/err"))"
+[ ! -e "$TMP/bad.json" ] || fail "--debug-image unwritable: calib.json was written anyway"
+echo "unwritable debug image: $(cat "$TMP/err")"
 # An image without tags (a grey PGM): the message lists the tags found and suggests the points file.
 $PY -c "
 import numpy as np

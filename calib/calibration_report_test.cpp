@@ -1,0 +1,31 @@
+#include "calib/calibration_report.h"
+
+#include <gtest/gtest.h>
+
+namespace skjump {
+namespace {
+
+// Regression: the distortion line of the printed report passed two numbers to a format with
+// three conversions (%s read a double as a pointer) and crashed `skjump calibrate --distortion k1`.
+TEST(CalibrationReport, PrintsTheFittedDistortion) {
+  CalibrationReport report;
+  report.distortion = "k1";
+  report.k1 = -0.14636;
+  report.k2 = 0;
+  const std::string text = report.ToText();
+  EXPECT_NE(text.find("distortion: k1 (k1 -0.14636, k2 0.00000)\n"), std::string::npos) << text;
+  report.distortion = "k1k2";
+  report.k2 = 0.0125;
+  report.centre_fitted = true;
+  const std::string fitted = report.ToText();
+  EXPECT_NE(fitted.find("distortion: k1k2 (k1 -0.14636, k2 0.01250, centre fitted)\n"), std::string::npos) << fitted;
+}
+
+TEST(CalibrationReport, NoDistortionLineWithoutDistortion) {
+  CalibrationReport report;
+  report.distortion = "none";
+  EXPECT_NE(report.ToText().find("distortion: none\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace skjump
