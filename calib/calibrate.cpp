@@ -48,6 +48,21 @@ PlaneFit Fit(const std::vector<ControlPoint>& points, const PlaneFitOptions& opt
   return FitPlaneMapping(plane, pixels, options, source);
 }
 
+// Relative change of the homography's projective denominator over the control points: 0 for a
+// camera facing the plane. Below kMinPerspectiveVariation the perspective terms are what
+// sub-pixel corner errors make of a facing camera (measured on the synthetic 640x480 trial:
+// 0.1 %, which read as a camera 487 m away), too weak to measure the camera distance.
+double PerspectiveVariation(const Eigen::Matrix3d& world_to_pixel, const std::vector<ControlPoint>& points) {
+  double low = 1e300, high = -1e300;
+  for (const auto& p : points) {
+    const double w = world_to_pixel.row(2).dot(Eigen::Vector3d(p.position.x(), p.position.y(), 1.0));
+    low = std::min(low, w), high = std::max(high, w);
+  }
+  const double mean = 0.5 * (low + high);
+  return mean != 0 ? (high - low) / std::abs(mean) : 0;
+}
+constexpr double kMinPerspectiveVariation = 0.01;  // 1 %: a 100 px frame then differs by 1 px in size across it
+
 std::string IdList(const std::vector<int>& ids) {
   if (ids.empty()) return "none";
   std::string text;
@@ -238,7 +253,9 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   if (camera) {
     scale_camera = *camera;
     distance_source = "intrinsics";
-  } else if (auto estimated = CameraFromHomography(fit.world_to_pixel, width, height)) {
+  } else if (auto estimated = PerspectiveVariation(fit.world_to_pixel, points) >= kMinPerspectiveVariation
+                                   ? CameraFromHomography(fit.world_to_pixel, width, height)
+                                   : std::nullopt) {
     scale_camera = *estimated;
     distance_source = "homography";
   } else {
@@ -247,6 +264,7 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
     scale_camera = CameraAtDistance(fit.world_to_pixel, width, height, d);
     distance_source = options.camera_distance ? "assumed (--camera-distance)" : "assumed (10 m, the study's set-up; give --intrinsics or --camera-distance)";
   }
+  report.extra["perspective_variation"] = PerspectiveVariation(fit.world_to_pixel, points);
   report.scale_error = ComputeScaleError(scale_camera, centre, frame_size, options.scale_error_offset, distance_source);
   if (plane_offset != 0) {
     const double d = report.scale_error.camera_distance_m;
@@ -259,6 +277,29 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   if (fit_options.distortion == DistortionModel::kNone && report.max_px > 1.0)
     report.warnings.push_back("control-point residuals reach " + Fixed(report.max_px, 2) +
                               " px: a misplaced point, or lens distortion (try --distortion k1)");
+  if (fit_options.distortion == DistortionModel::kNone && points.size() >= 6) {
+    // Not fitting distortion must not hide it: fit k1 as a check and report how far the two
+    // mappings part over the image (the error the unfitted calibration makes if the lens has
+    // the distortion the points show), with the k1 estimate's significance.
+    PlaneFitOptions check_options = fit_options;
+    check_options.distortion = DistortionModel::kK1;
+    check_options.centre = CentreMode::kFixed;
+    const PlaneFit check = Fit(points, check_options, source);
+    const double k1_sigma = check.covariance.rows() > 8 ? std::sqrt(std::max(0.0, check.covariance(8, 8))) : NAN;
+    double difference = 0;
+    for (int i = 0; i <= 20; ++i)
+      for (const Eigen::Vector2d& pixel :
+           {Eigen::Vector2d(i * (width - 1) / 20.0, 0), Eigen::Vector2d(i * (width - 1) / 20.0, height - 1),
+            Eigen::Vector2d(0, i * (height - 1) / 20.0), Eigen::Vector2d(width - 1, i * (height - 1) / 20.0)})
+        difference = std::max(difference, (FitToPlane(check, pixel) - FitToPlane(fit, pixel)).norm());
+    const double significance = k1_sigma > 0 ? std::abs(check.distortion.k1) / k1_sigma : NAN;
+    report.extra["distortion_check"] = {{"k1", check.distortion.k1}, {"k1_sigma", k1_sigma}, {"significance", significance},
+                                        {"border_difference_mm", difference * 1000}};
+    if (significance > 3)
+      report.warnings.push_back("the control points show lens distortion (k1 " + Fixed(check.distortion.k1, 4) + " +- " +
+                                Fixed(k1_sigma, 4) + "): without it fitted, positions at the image border are off by up to " +
+                                Fixed(difference * 1000, 0) + " mm; use --distortion k1");
+  }
   if (!fit.converged) report.warnings.push_back("the refinement did not converge; the result may be inaccurate");
   report.extra["world_frame"] = placement;
   report.extra["source"] = source;

@@ -332,5 +332,41 @@ TEST(Calibrate, BadInputIsRefusedWithAClearMessage) {
   EXPECT_THROW(CalibrateFromTags(TagDetector().Detect(image), {}, 640, 480, CalibrateOptions(), "scene"), UsageError);
 }
 
+// A camera facing the plane, frame corners with 0.1 px errors (the corner accuracy of a real or
+// synthetic image): the tiny perspective terms those errors create must not be read as an oblique
+// view (they once put the camera 487 m away and the scale error at 0.1 % instead of 5.3 %).
+TEST(Calibrate, CornerErrorsDoNotFakeAnObliqueView) {
+  // The 16 tag corners detected in `skjump synth`'s default calib.png (camera 10 m away, facing
+  // the plane; corners within about 0.1 px), u, v (px), world x, y (m).
+  const double corners[16][4] = {
+      {199.4921, 227.5005, -3.249882, 1.026619},
+      {226.2519, 227.5011, -2.749882, 1.026619},
+      {226.2458, 200.7564, -2.749882, 1.526619},
+      {199.4962, 200.7601, -3.249882, 1.526619},
+      {306.2430, 227.5059, -1.249882, 1.026619},
+      {332.7578, 227.4973, -0.749882, 1.026619},
+      {332.7507, 200.7560, -0.749882, 1.526619},
+      {306.2441, 200.7556, -1.249882, 1.526619},
+      {306.2392, 120.7391, -1.249882, 3.026619},
+      {332.7598, 120.7582, -0.749882, 3.026619},
+      {332.7481, 94.2563, -0.749882, 3.526619},
+      {306.2619, 94.2361, -1.249882, 3.526619},
+      {199.4991, 120.7473, -3.249882, 3.026619},
+      {226.2559, 120.7513, -2.749882, 3.026619},
+      {226.2223, 94.2442, -2.749882, 3.526619},
+      {199.4908, 94.2519, -3.249882, 3.526619}};
+  std::vector<ControlPoint> points;
+  for (const auto& c : corners) {
+    ControlPoint p;
+    p.pixel = {c[0], c[1]};
+    p.position = {c[2], c[3]};
+    points.push_back(p);
+  }
+  const CalibrationResult result = CalibrateFromControlPoints(points, 640, 480, CalibrateOptions(), "test");
+  EXPECT_EQ(result.report.scale_error.distance_source.rfind("assumed", 0), 0u) << result.report.scale_error.distance_source;
+  EXPECT_NEAR(result.report.scale_error.horizontal_mm, 2000 * 0.5 / 9.5, 3);
+  EXPECT_LT(result.report.extra["perspective_variation"].get<double>(), 0.01);
+}
+
 }  // namespace
 }  // namespace skjump

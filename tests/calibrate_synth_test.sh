@@ -40,7 +40,14 @@ if "$SKJUMP" synth --help 2>&1 | grep -q -- "--k1"; then
   echo "k1 -0.1, fitted: corners RMS $c_rms mm, +-5 m RMS $f_rms mm; not fitted: +-5 m RMS $n_rms mm; report RMS $r_on vs $r_off px"
   le "$c_rms" 2 || fail "k1 fitted: corners $c_rms mm"
   le "$f_rms" 20 || fail "k1 fitted: +-5 m $f_rms mm"
-  le "$r_on" "$r_off" || fail "k1 not fitted: the report does not show the larger residuals ($r_off vs $r_on px)"
+  # Not fitted, the report must show the error instead of hiding it: its distortion check warns
+  # and states how far the border positions are off; the undistorted trial gets no such warning.
+  border=$(/usr/bin/python3 -c "import json; print(json.load(open('$TMP/c1n.json'))['report']['distortion_check']['border_difference_mm'])")
+  echo "k1 not fitted: report warns of $border mm at the image border: $(grep 'show lens distortion' "$TMP/c1n.txt")"
+  grep -q "show lens distortion" "$TMP/c1n.txt" || fail "k1 not fitted: no distortion warning"
+  le 100 "$border" || fail "k1 not fitted: reported border error only $border mm"
+  le "$n_rms" "$border" || fail "k1 not fitted: reported border error $border mm below the measured +-5 m error $n_rms mm"
+  ! grep -q "show lens distortion" "$TMP/c0.txt" || fail "undistorted trial: spurious distortion warning"
 fi
 
 # Control points across the field: frame tags plus posts at s = 6 and 3 m, the edge and a point
@@ -82,4 +89,19 @@ code=$?
 grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err")"
 [ ! -e "$TMP/c5.json" ] || fail "size mismatch: wrote calib.json"
 echo "size mismatch: $(cat "$TMP/err")"
+
+# Only one tag visible (the others painted over): exit 2, the tags found listed, the points file suggested.
+/usr/bin/python3 -c "
+import cv2
+im = cv2.imread('$TMP/s0/calib.png')
+im[:, 280:] = 128
+im[:180, :] = 128
+cv2.imwrite('$TMP/onetag.png', im)"
+"$SKJUMP" calibrate "$TMP/onetag.png" --origin 372.7,282.1 --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "one tag: exit $code"
+grep -q "tags found: 0" "$TMP/err" || fail "one tag: message does not list the tag found: $(cat "$TMP/err")"
+grep -q -- "--points" "$TMP/err" || fail "one tag: message does not suggest the points file"
+[ ! -e "$TMP/c6.json" ] || fail "one tag: wrote calib.json"
+echo "one tag: $(cat "$TMP/err")"
 echo "calibrate_synth_test: all passed"
