@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # skjump calibrate with points files (no tags): world-coordinate points across the field, frame
-# corners with --origin, and the bad-input cases (exit 2, clear message, no calib.json).
+# corners with --origin, and the bad-input cases (exit 2, clear message, no calib.json), including a
+# calibration image of another size than the trial video and one showing a single tag.
 # Truth: tests/data/calib/synthetic_points.py (numpy), the synthetic trial's camera.
 set -u
 SKJUMP="$1"
@@ -98,4 +99,37 @@ img = np.full((480, 640), 128, np.uint8)
 open('$TMP/blank.pgm', 'wb').write(b'P5 640 480 255\n' + img.tobytes())"
 expect_error "no tags" "tags found: none" "$TMP/blank.pgm"
 grep -q -- "--points" "$TMP/err" || fail "no tags: message does not suggest the points file"
+# Bad input needing a synthetic trial: a calibration image of another size than the trial video,
+# and an image showing only one of the frame's tags.
+if "$SKJUMP" synth --help > /dev/null 2>&1; then
+"$SKJUMP" synth --out "$TMP/s0" > /dev/null 2>&1 || fail "synth (default)"
+# An image of another size than the trial video is refused.
+/usr/bin/python3 -c "
+import numpy as np
+open('$TMP/s0/small.pgm', 'wb').write(b'P5 320 240 255\n' + np.full((240, 320), 128, np.uint8).tobytes())
+import json
+t = json.load(open('$TMP/s0/trial.json')); t['calibration']['image'] = 'small.pgm'
+json.dump(t, open('$TMP/s0/trial_small.json', 'w'))"
+"$SKJUMP" calibrate --trial "$TMP/s0/trial_small.json" --out "$TMP/c5.json" > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "size mismatch: exit $code"
+grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err")"
+[ ! -e "$TMP/c5.json" ] || fail "size mismatch: wrote calib.json"
+echo "size mismatch: $(cat "$TMP/err")"
+
+# Only one tag visible (the others painted over): exit 2, the tags found listed, the points file suggested.
+/usr/bin/python3 -c "
+import cv2
+im = cv2.imread('$TMP/s0/calib.png')
+im[:, 280:] = 128
+im[:180, :] = 128
+cv2.imwrite('$TMP/onetag.png', im)"
+"$SKJUMP" calibrate "$TMP/onetag.png" --origin 372.7,282.1 --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "one tag: exit $code"
+grep -q "tags found: 0" "$TMP/err" || fail "one tag: message does not list the tag found: $(cat "$TMP/err")"
+grep -q -- "--points" "$TMP/err" || fail "one tag: message does not suggest the points file"
+[ ! -e "$TMP/c6.json" ] || fail "one tag: wrote calib.json"
+echo "one tag: $(cat "$TMP/err")"
+fi
 echo "calibrate_points_test: all passed"

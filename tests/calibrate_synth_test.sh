@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # skjump calibrate on `skjump synth` calibration images, whose camera is known (truth/camera.json):
 # accuracy at the frame corners and 5 m before/after the edge, with and without lens distortion,
-# control points across the field, the intrinsics path at 0.25 m off the plane, and the size check.
+# control points across the field and the intrinsics path at 0.25 m off the plane (the size check and
+# the one-tag image are in calibrate_points_test.sh).
 set -u
 SKJUMP="$1"
 SRC="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -76,32 +77,4 @@ echo "0.25 m off the plane: intrinsics path max $k_max mm; plain homography RMS 
 le "$k_max" 5 || fail "intrinsics path: $k_max mm > 5 mm"
 le 20 "$p_rms" || fail "plain homography should be off by its scale error, is only $p_rms mm"
 
-# An image of another size than the trial video is refused.
-/usr/bin/python3 -c "
-import numpy as np
-open('$TMP/s0/small.pgm', 'wb').write(b'P5 320 240 255\n' + np.full((240, 320), 128, np.uint8).tobytes())
-import json
-t = json.load(open('$TMP/s0/trial.json')); t['calibration']['image'] = 'small.pgm'
-json.dump(t, open('$TMP/s0/trial_small.json', 'w'))"
-"$SKJUMP" calibrate --trial "$TMP/s0/trial_small.json" --out "$TMP/c5.json" > /dev/null 2> "$TMP/err"
-code=$?
-[ "$code" -eq 2 ] || fail "size mismatch: exit $code"
-grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err")"
-[ ! -e "$TMP/c5.json" ] || fail "size mismatch: wrote calib.json"
-echo "size mismatch: $(cat "$TMP/err")"
-
-# Only one tag visible (the others painted over): exit 2, the tags found listed, the points file suggested.
-/usr/bin/python3 -c "
-import cv2
-im = cv2.imread('$TMP/s0/calib.png')
-im[:, 280:] = 128
-im[:180, :] = 128
-cv2.imwrite('$TMP/onetag.png', im)"
-"$SKJUMP" calibrate "$TMP/onetag.png" --origin 372.7,282.1 --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
-code=$?
-[ "$code" -eq 2 ] || fail "one tag: exit $code"
-grep -q "tags found: 0" "$TMP/err" || fail "one tag: message does not list the tag found: $(cat "$TMP/err")"
-grep -q -- "--points" "$TMP/err" || fail "one tag: message does not suggest the points file"
-[ ! -e "$TMP/c6.json" ] || fail "one tag: wrote calib.json"
-echo "one tag: $(cat "$TMP/err")"
 echo "calibrate_synth_test: all passed"
