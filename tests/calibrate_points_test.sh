@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # skjump calibrate with points files (no tags): world-coordinate points across the field, frame
-# corners with --origin, and the bad-input cases (exit 2, clear message, no calib.json).
+# corners with --origin, and the bad-input cases (exit 2, clear message, no calib.json), including a
+# calibration image of another size than the trial video and one showing a single tag.
 # Truth: tests/data/calib/synthetic_points.py (numpy), the synthetic trial's camera.
 set -u
 SKJUMP="$1"
@@ -61,7 +62,9 @@ expect_error() {  # name, expected message part, args...
   [ ! -e "$TMP/bad.json" ] || fail "$name: wrote calib.json"
   echo "$name: $(head -c 300 "$TMP/err" | head -1)"
 }
-expect_error "fewer than 4 points" "at least 4" --points "$DATA/points_few.csv" --image-size 640x480
+expect_error "fewer than 4 points" "has 3 control points, a plane calibration needs at least 4" --points "$DATA/points_few.csv" --image-size 640x480
+head -5 "$DATA/points_frame.csv" > "$TMP/frame3.csv"  # comment, header and three of the four corners
+expect_error "three frame corners" "has 3 control points" --points "$TMP/frame3.csv" --image-size 640x480 --origin "$ORIGIN"
 expect_error "collinear points" "collinear" --points "$DATA/points_collinear.csv" --image-size 640x480
 expect_error "malformed points file" "line 4" --points "$DATA/points_bad.csv" --image-size 640x480
 printf 'u,v,x\n1,2,3\n' > "$TMP/nocol.csv"
@@ -70,6 +73,25 @@ expect_error "frame points without origin" "origin" --points "$DATA/points_frame
 expect_error "point outside the image" "outside" --points "$DATA/points_world.csv" --image-size 320x240
 expect_error "no image size" "image-size" --points "$DATA/points_world.csv"
 expect_error "bad distortion option" "distortion" --points "$DATA/points_world.csv" --image-size 640x480 --distortion k3
+# Outputs that cannot be written are bad input too (exit 2), and leave nothing behind.
+for out in /proc/x/calib.json /proc/calib.json; do
+  "$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$out" > /dev/null 2> "$TMP/err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "--out $out: exit $code ($(cat "$TMP/err"))"
+  echo "--out $out: $(cat "$TMP/err")"
+done
+mkdir "$TMP/folder"
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/folder" --force > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "--out FOLDER --force: exit $code ($(cat "$TMP/err"))"
+grep -q "is a folder" "$TMP/err" || fail "--out FOLDER: message $(cat "$TMP/err")"
+[ -d "$TMP/folder" ] || fail "--out FOLDER --force: the folder was replaced"
+"$SKJUMP" calibrate --points "$DATA/points_world.csv" --image-size 640x480 --out "$TMP/bad.json" --debug-image /proc/debug.png \
+  > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "--debug-image /proc/debug.png: exit $code ($(cat "$TMP/err"))"
+[ ! -e "$TMP/bad.json" ] || fail "--debug-image unwritable: calib.json was written anyway"
+echo "unwritable debug image: $(cat "$TMP/err")"
 # An image without tags (a grey PGM): the message lists the tags found and suggests the points file.
 $PY -c "
 import numpy as np
@@ -77,4 +99,37 @@ img = np.full((480, 640), 128, np.uint8)
 open('$TMP/blank.pgm', 'wb').write(b'P5 640 480 255\n' + img.tobytes())"
 expect_error "no tags" "tags found: none" "$TMP/blank.pgm"
 grep -q -- "--points" "$TMP/err" || fail "no tags: message does not suggest the points file"
+# Bad input needing a synthetic trial: a calibration image of another size than the trial video,
+# and an image showing only one of the frame's tags.
+if "$SKJUMP" synth --help > /dev/null 2>&1; then
+"$SKJUMP" synth --out "$TMP/s0" > /dev/null 2>&1 || fail "synth (default)"
+# An image of another size than the trial video is refused.
+/usr/bin/python3 -c "
+import numpy as np
+open('$TMP/s0/small.pgm', 'wb').write(b'P5 320 240 255\n' + np.full((240, 320), 128, np.uint8).tobytes())
+import json
+t = json.load(open('$TMP/s0/trial.json')); t['calibration']['image'] = 'small.pgm'
+json.dump(t, open('$TMP/s0/trial_small.json', 'w'))"
+"$SKJUMP" calibrate --trial "$TMP/s0/trial_small.json" --out "$TMP/c5.json" > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "size mismatch: exit $code"
+grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err")"
+[ ! -e "$TMP/c5.json" ] || fail "size mismatch: wrote calib.json"
+echo "size mismatch: $(cat "$TMP/err")"
+
+# Only one tag visible (the others painted over): exit 2, the tags found listed, the points file suggested.
+/usr/bin/python3 -c "
+import cv2
+im = cv2.imread('$TMP/s0/calib.png')
+im[:, 280:] = 128
+im[:180, :] = 128
+cv2.imwrite('$TMP/onetag.png', im)"
+"$SKJUMP" calibrate "$TMP/onetag.png" --origin 372.7,282.1 --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
+code=$?
+[ "$code" -eq 2 ] || fail "one tag: exit $code"
+grep -q "tags found: 0" "$TMP/err" || fail "one tag: message does not list the tag found: $(cat "$TMP/err")"
+grep -q -- "--points" "$TMP/err" || fail "one tag: message does not suggest the points file"
+[ ! -e "$TMP/c6.json" ] || fail "one tag: wrote calib.json"
+echo "one tag: $(cat "$TMP/err")"
+fi
 echo "calibrate_points_test: all passed"

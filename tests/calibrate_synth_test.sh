@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # skjump calibrate on `skjump synth` calibration images, whose camera is known (truth/camera.json):
 # accuracy at the frame corners and 5 m before/after the edge, with and without lens distortion,
-# control points across the field, the intrinsics path at 0.25 m off the plane, and the size check.
+# control points across the field and the intrinsics path at 0.25 m off the plane (the size check and
+# the one-tag image are in calibrate_points_test.sh).
 set -u
 SKJUMP="$1"
 SRC="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -40,7 +41,14 @@ if "$SKJUMP" synth --help 2>&1 | grep -q -- "--k1"; then
   echo "k1 -0.1, fitted: corners RMS $c_rms mm, +-5 m RMS $f_rms mm; not fitted: +-5 m RMS $n_rms mm; report RMS $r_on vs $r_off px"
   le "$c_rms" 2 || fail "k1 fitted: corners $c_rms mm"
   le "$f_rms" 20 || fail "k1 fitted: +-5 m $f_rms mm"
-  le "$r_on" "$r_off" || fail "k1 not fitted: the report does not show the larger residuals ($r_off vs $r_on px)"
+  # Not fitted, the report must show the error instead of hiding it: its distortion check warns
+  # and states how far the border positions are off; the undistorted trial gets no such warning.
+  border=$(/usr/bin/python3 -c "import json; print(json.load(open('$TMP/c1n.json'))['report']['distortion_check']['border_difference_mm'])")
+  echo "k1 not fitted: report warns of $border mm at the image border: $(grep 'show lens distortion' "$TMP/c1n.txt")"
+  grep -q "show lens distortion" "$TMP/c1n.txt" || fail "k1 not fitted: no distortion warning"
+  le 100 "$border" || fail "k1 not fitted: reported border error only $border mm"
+  le "$n_rms" "$border" || fail "k1 not fitted: reported border error $border mm below the measured +-5 m error $n_rms mm"
+  ! grep -q "show lens distortion" "$TMP/c0.txt" || fail "undistorted trial: spurious distortion warning"
 fi
 
 # Control points across the field: frame tags plus posts at s = 6 and 3 m, the edge and a point
@@ -69,17 +77,4 @@ echo "0.25 m off the plane: intrinsics path max $k_max mm; plain homography RMS 
 le "$k_max" 5 || fail "intrinsics path: $k_max mm > 5 mm"
 le 20 "$p_rms" || fail "plain homography should be off by its scale error, is only $p_rms mm"
 
-# An image of another size than the trial video is refused.
-/usr/bin/python3 -c "
-import numpy as np
-open('$TMP/s0/small.pgm', 'wb').write(b'P5 320 240 255\n' + np.full((240, 320), 128, np.uint8).tobytes())
-import json
-t = json.load(open('$TMP/s0/trial.json')); t['calibration']['image'] = 'small.pgm'
-json.dump(t, open('$TMP/s0/trial_small.json', 'w'))"
-"$SKJUMP" calibrate --trial "$TMP/s0/trial_small.json" --out "$TMP/c5.json" > /dev/null 2> "$TMP/err"
-code=$?
-[ "$code" -eq 2 ] || fail "size mismatch: exit $code"
-grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err")"
-[ ! -e "$TMP/c5.json" ] || fail "size mismatch: wrote calib.json"
-echo "size mismatch: $(cat "$TMP/err")"
 echo "calibrate_synth_test: all passed"
