@@ -5,12 +5,15 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
 #include "vision/background_model.h"
 #include "vision/marker_detector.h"
 #include "vision/patch_match.h"
+#include "vision/reacquisition.h"
 
 namespace skjump {
 namespace {
@@ -33,6 +36,13 @@ struct Point {
   bool marker = false;         // tracked as a joint marker (seed template = marker look)
   double cap = 1;              // seed quality
   bool hidden_seed = false;    // the seed showed the empty scene (hidden): missing until re-acquired
+  Eigen::Vector2d seed_p = Eigen::Vector2d(kNaN, kNaN);  // position on the seed frame (NaN if hidden)
+  // Re-acquired in this frame and not yet confirmed: its row is written only when the next
+  // frame tracks it cleanly (the forward-backward check between the two frames).
+  bool probation = false;
+  int pending_row = -1;
+  double pending_q = 0;
+  Eigen::Vector2d pending_p = Eigen::Vector2d::Zero();
   // Per-step scratch.
   Eigen::Vector2d candidate = Eigen::Vector2d::Zero();
   double q = 0;
@@ -160,6 +170,30 @@ class Tracker {
         std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
         marker_radius_ = radii[radii.size() / 2];
       }
+      // The fit's radius is that of the best contrast, inside the blurred edge; the disc's own
+      // radius (what "the whole marker is seen" refers to) is the area above the level midway
+      // between the disc and its dark ring, within the ring.
+      if (!generic_marker_.empty() && marker_radius_ > 0) {
+        const int h = generic_marker_.cols / 2;
+        const double within = std::min<double>(h, 1.5 * marker_radius_ + 1);
+        double top = -1e9, bottom = 1e9;
+        for (int y = 0; y < generic_marker_.rows; ++y)
+          for (int x = 0; x < generic_marker_.cols; ++x)
+            if ((x - h) * (x - h) + (y - h) * (y - h) <= within * within) {
+              top = std::max(top, double(generic_marker_.at<float>(y, x)));
+              bottom = std::min(bottom, double(generic_marker_.at<float>(y, x)));
+            }
+        const double mid = 0.5 * (top + bottom);
+        double area = 0;
+        for (int y = 0; y < generic_marker_.rows; ++y)
+          for (int x = 0; x < generic_marker_.cols; ++x)
+            if ((x - h) * (x - h) + (y - h) * (y - h) <= within * within) {
+              // Linear coverage of a pixel between the two levels (anti-aliased edge).
+              area += std::clamp((generic_marker_.at<float>(y, x) - bottom) / std::max(1.0, top - bottom) * 2 - 0.5, 0.0, 1.0);
+            }
+        (void)mid;
+        disc_radius_ = std::sqrt(area / M_PI);
+      }
     }
     const int row = seed_frame_ - first_;
     for (size_t i = 0; i < names_.size(); ++i) {
@@ -198,6 +232,7 @@ class Tracker {
                             ? generic.clone()
                             : SamplePatch(image, point.p, half_);
       point.adaptive = point.reference.clone();
+      if (!point.lost) point.seed_p = point.p;
       if (!point.lost) {
         result_.series.points[i][row] = point.p;
         result_.series.quality[i][row] = point.cap;
@@ -221,6 +256,26 @@ class Tracker {
       if (a.cap >= 1 && b.cap >= 1 && !a.lost && !b.lost) segment.length = (a.p - b.p).norm();
       seed_segments_.push_back(segment);
     }
+    // The ski, the boot's toe on it and the ski's ends are one rigid body in the plane: links
+    // used only to predict where a lost one of them is.
+    auto find = [&](const char* name) {
+      for (size_t k = 0; k < seed_points_.size(); ++k)
+        if (names_[seed_points_[k].index] == name) return static_cast<int>(k);
+      return -1;
+    };
+    for (const char* name : {"toe", "ski_tip", "ski_tail"})
+      if (find(name) >= 0) rigid_group_.push_back(find(name));
+    for (size_t i = 0; i < rigid_group_.size(); ++i)
+      for (size_t j = i + 1; j < rigid_group_.size(); ++j) {
+        const Point& a = seed_points_[rigid_group_[i]];
+        const Point& b = seed_points_[rigid_group_[j]];
+        if (a.cap < 1 || b.cap < 1 || a.lost || b.lost) continue;
+        bool known = false;
+        for (const Segment& s : seed_segments_)
+          if ((s.a == rigid_group_[i] && s.b == rigid_group_[j]) || (s.a == rigid_group_[j] && s.b == rigid_group_[i]))
+            known = true;
+        if (!known) rigid_links_.push_back({rigid_group_[i], rigid_group_[j], (a.p - b.p).norm()});
+      }
   }
 
   static std::string Fixed(double value) {
@@ -261,22 +316,39 @@ class Tracker {
   void Sweep(int step) {
     std::vector<Point> points = seed_points_;
     std::vector<Segment> segments = seed_segments_;
+    // Last seen offsets between landmarks (from the seed frame on), for predicting a lost one.
+    const size_t n = points.size();
+    relation_.assign(n * n, Eigen::Vector2d(kNaN, kNaN));
+    UpdateRelations(points);
     cv::Mat previous = Grey(frames_(seed_frame_)).clone();
     bool first_step = true;
     for (int f = seed_frame_ + step; f >= first_ && f <= last_; f += step) {
       const cv::Mat& image = Grey(frames_(f));
       if (first_step) InitialiseMotion(points, image);
       first_step = false;
+      row_ = f - first_;
       Step(points, segments, previous, image);
-      const int row = f - first_;
-      for (const Point& point : points) {
-        if (point.lost) {
+      const int row = row_;
+      for (Point& point : points) {
+        if (point.probation && point.pending_row != row) {
+          // Re-acquired in the previous frame: confirmed when tracked cleanly into this one.
+          if (!point.lost && point.q >= kFlaggedQuality) {
+            result_.series.points[point.index][point.pending_row] = point.pending_p;
+            result_.series.quality[point.index][point.pending_row] = point.pending_q;
+          } else {
+            point.lost = true;
+          }
+          point.probation = false;
+          point.pending_row = -1;
+        }
+        if (point.lost || point.probation) {
           result_.series.quality[point.index][row] = 0;
           continue;
         }
         result_.series.points[point.index][row] = point.p;
         result_.series.quality[point.index][row] = point.q;
       }
+      UpdateRelations(points);
       previous = image.clone();
       ++done_;
       if (progress_) progress_(done_, total_);
@@ -314,13 +386,17 @@ class Tracker {
       const double background = BackgroundDifference(image, position);
       q = std::min(q, Ramp(background, background_threshold_, 1.6 * background_threshold_));
       if (point.marker) q = std::min(q, Ramp(marker_look, 0.6, 0.85));
+      // A marker partly behind a static object (the barrier's end) is not trusted: its centre
+      // is biased, and the study counts it as hidden.
+      const double occluded = point.marker ? OccludedFraction(image, position) : 0.0;
+      if (occluded > 0) q = std::min(q, 0.3);
       // Beyond the pixel area: kept (it may be the last glimpse) but not trusted.
       if (position.x() < -0.75 || position.y() < -0.75 || position.x() > width_ - 0.25 || position.y() > height_ - 0.25)
         q = std::min(q, 0.3);
       point.candidate = position;
       point.q = q;
       point.fail = point.ncc_adapt < 0.4 || fb > 2.5 || background < background_threshold_ ||
-                   marker_look < 0.4 || !Inside(position);
+                   marker_look < 0.4 || occluded > 0.4 || !Inside(position);
     }
     // Plausibility of segment lengths among the points that were found.
     std::vector<double> plausible(points.size(), -1);  // best segment term per point, -1 = none evaluated
@@ -390,31 +466,170 @@ class Tracker {
     }
   }
 
+  // The offsets between landmarks tracked in this frame (kept from the last frame both were).
+  void UpdateRelations(const std::vector<Point>& points) {
+    const size_t n = points.size();
+    for (size_t a = 0; a < n; ++a)
+      for (size_t b = 0; b < n; ++b)
+        if (a != b && !points[a].lost && !points[b].lost && !points[a].probation && !points[b].probation)
+          relation_[a * n + b] = points[a].p - points[b].p;
+  }
+
+  // Fraction of the pixels within the marker's visibility margin (disc radius + 1 px, as the
+  // study's "whole marker seen") where a marker would differ clearly from the empty scene but
+  // the image shows the empty scene: the part of the marker hidden by something static in
+  // front of it (the barrier). 0 without a scene model or markers.
+  double OccludedFraction(const cv::Mat& image, const Eigen::Vector2d& p) const {
+    if (background_.empty() || generic_marker_.empty() || disc_radius_ <= 0 || !p.allFinite()) return 0;
+    const double reach = disc_radius_ + 1.0;
+    const int h = generic_marker_.cols / 2;
+    // Whole image pixels (a bilinear sample would mix a covered pixel with its neighbour).
+    const int x0 = std::max(0, int(std::ceil(p.x() - reach))), x1 = std::min(width_ - 1, int(std::floor(p.x() + reach)));
+    const int y0 = std::max(0, int(std::ceil(p.y() - reach))), y1 = std::min(height_ - 1, int(std::floor(p.y() + reach)));
+    int testable = 0, hidden = 0;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double dx = x - p.x(), dy = y - p.y();
+        if (dx * dx + dy * dy > reach * reach) continue;
+        // Not on the disc's edge, where a pixel's grey depends on the sub-pixel position.
+        if (std::abs(std::sqrt(dx * dx + dy * dy) - disc_radius_) < 0.5) continue;
+        // The marker's expected grey there: its common look, bilinear at the offset.
+        const double tx = std::clamp(h + dx, 0.0, 2.0 * h), ty = std::clamp(h + dy, 0.0, 2.0 * h);
+        const int ix = std::min(int(tx), 2 * h - 1), iy = std::min(int(ty), 2 * h - 1);
+        const double fx = tx - ix, fy = ty - iy;
+        const double expected = (1 - fx) * (1 - fy) * generic_marker_.at<float>(iy, ix) +
+                                fx * (1 - fy) * generic_marker_.at<float>(iy, ix + 1) +
+                                (1 - fx) * fy * generic_marker_.at<float>(iy + 1, ix) +
+                                fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
+        const double empty = background_.at<uint8_t>(y, x);
+        if (std::abs(expected - empty) < 3 * background_threshold_) continue;
+        ++testable;
+        // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
+        // match the scene also matches the marker's look, and does not count).
+        const double seen = Grey(image, x, y);
+        if (std::abs(seen - empty) < background_threshold_ && std::abs(seen - expected) > 3 * background_threshold_) {
+          ++hidden;
+          if (std::getenv("SKJUMP_DEBUG_OCC")) std::fprintf(stderr, "  px d=%.2f seen %.0f empty %.0f expected %.0f thr %.1f\n", std::sqrt(dx*dx+dy*dy), seen, empty, expected, background_threshold_);
+        }
+      }
+    if (std::getenv("SKJUMP_DEBUG_OCC") && hidden > 0)
+      std::fprintf(stderr, "occ row %d at %.1f,%.1f hidden %d of %d (disc %.2f)\n", row_, p.x(), p.y(), hidden, testable, disc_radius_);
+    // One pixel may match the scene by chance (noise); two or more (and not a tiny share of a
+    // large marker) is occlusion.
+    if (testable < 6 || hidden < 2 || hidden < 0.05 * testable) return 0;
+    return double(hidden) / testable;
+  }
+
+  static double Grey(const cv::Mat& image, int x, int y) {
+    if (image.type() == CV_8UC1) return image.at<uint8_t>(y, x);
+    const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
+    return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
+  }
+
+  // Where lost point k should be now, and how far to look: from the rigid ski group when two
+  // of its members are tracked, else from a tracked neighbour (its segment length and the
+  // direction last seen between them), else where the neighbours' motion carried it.
+  struct Prediction {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    double radius = 0;
+  };
+  Prediction Predict(const Point& point, int k, const std::vector<Point>& points, const std::vector<Segment>& segments) const {
+    const size_t n = points.size();
+    auto tracked = [&](int j) { return j != k && !points[j].lost && !points[j].probation; };
+    Prediction prediction;
+    prediction.position = point.p;
+    prediction.radius = (point.marker ? 4 : 3) * scale_ + 2;
+    if (point.seed_p.allFinite() &&
+        std::find(rigid_group_.begin(), rigid_group_.end(), k) != rigid_group_.end()) {
+      std::vector<Eigen::Vector2d> from, to;
+      for (int j : rigid_group_)
+        if (tracked(j) && points[j].seed_p.allFinite()) {
+          from.push_back(points[j].seed_p);
+          to.push_back(points[j].p);
+        }
+      if (const auto rigid = from.size() >= 2 ? FitRigid(from, to) : std::nullopt) {
+        prediction.position = (*rigid)(point.seed_p);
+        prediction.radius = 3 * scale_ + 2;
+        return prediction;
+      }
+    }
+    // The tracked neighbour with a known length whose offset was seen most recently is not
+    // known; take the one with the shortest link (its direction is the best constrained).
+    double best_length = std::numeric_limits<double>::infinity();
+    auto consider = [&](const Segment& s) {
+      const int other = s.a == k ? s.b : s.b == k ? s.a : -1;
+      if (other < 0 || !tracked(other) || !std::isfinite(s.length)) return;
+      const Eigen::Vector2d offset = relation_[k * n + other];
+      if (!offset.allFinite() || offset.norm() < 1e-6 || s.length >= best_length) return;
+      best_length = s.length;
+      prediction.position = points[other].p + s.length * offset.normalized();
+      // The segment may have turned while hidden: about 25 degrees either way.
+      prediction.radius = std::max(prediction.radius, 0.45 * s.length);
+    };
+    for (const Segment& s : segments) consider(s);
+    for (const Segment& s : rigid_links_) consider(s);
+    return prediction;
+  }
+
   void Reacquire(Point& point, int k, const std::vector<Point>& points, const std::vector<Segment>& segments,
                  const cv::Mat& image) {
-    const Eigen::Vector2d predicted = point.p;
-    const int radius = static_cast<int>(std::lround((point.marker ? 4 : 3) * scale_ + 2));
-    const NccMatch match = SearchNcc(image, point.reference, predicted, radius);
-    if (!match.found || !Inside(match.position)) return;
-    const LkResult lk = RefineLucasKanade(image, point.reference, match.position, 10, 1.5);
-    const Eigen::Vector2d position = lk.converged ? lk.position : match.position;
-    const double ncc = point.marker ? MarkerVisibility(image, position)
-                                    : NccInside(SamplePatch(image, position, half_), point.reference, position, image.size());
-    if (ncc < (point.marker ? 0.85 : 0.9) || ShowsBackground(image, position)) return;
-    // Not another landmark's marker.
-    for (size_t other = 0; other < points.size(); ++other)
-      if (int(other) != k && !points[other].lost && (points[other].p - position).norm() < 0.7 * half_) return;
-    // Plausible with respect to its tracked neighbours.
-    for (const Segment& segment : segments) {
-      const int other = segment.a == k ? segment.b : segment.b == k ? segment.a : -1;
-      if (other < 0 || points[other].lost || !std::isfinite(segment.length)) continue;
-      const double length = (position - points[other].p).norm();
-      if (std::abs(length - segment.length) > options_.length_tolerance * segment.length + scale_) return;
+    const Prediction prediction = Predict(point, k, points, segments);
+    if (!Inside(prediction.position) && prediction.radius < 3 * half_) return;
+    const int radius = static_cast<int>(std::ceil(prediction.radius));
+    const cv::Mat& templ = point.reference;
+    const double min_peak = point.marker ? 0.7 : 0.85;
+    const std::vector<NccMatch> peaks = NccPeaks(image, templ, prediction.position, radius, min_peak, 8);
+    std::vector<ReacquireCandidate> candidates;
+    std::vector<double> looks;
+    for (const NccMatch& peak : peaks) {
+      ReacquireCandidate c;
+      c.position = Eigen::Vector2d(kNaN, kNaN);
+      if (Inside(peak.position)) {
+        const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5);
+        const Eigen::Vector2d position = lk.converged ? lk.position : peak.position;
+        const double look = point.marker
+                                ? MarkerVisibility(image, position)
+                                : NccInside(SamplePatch(image, position, half_), templ, position, image.size());
+        const bool whole = point.marker ? OccludedFraction(image, position) == 0 : true;
+        if (look >= (point.marker ? 0.85 : 0.9) && whole && !ShowsBackground(image, position) &&
+            position.x() >= 0 && position.y() >= 0 && position.x() <= width_ - 1 && position.y() <= height_ - 1) {
+          c.position = position;
+          c.score = look;
+        }
+      }
+      candidates.push_back(c);
+      looks.push_back(c.score);
     }
+    std::vector<LengthConstraint> constraints;
+    auto constrain = [&](const Segment& s) {
+      const int other = s.a == k ? s.b : s.b == k ? s.a : -1;
+      if (other < 0 || points[other].lost || points[other].probation || !std::isfinite(s.length)) return;
+      constraints.push_back({points[other].p, s.length, options_.length_tolerance * s.length + scale_});
+    };
+    for (const Segment& s : segments) constrain(s);
+    for (const Segment& s : rigid_links_) constrain(s);
+    std::vector<Eigen::Vector2d> occupied;
+    for (size_t other = 0; other < points.size(); ++other)
+      if (int(other) != k && !points[other].lost) occupied.push_back(points[other].p);
+    const double separation = std::max(0.7 * half_, 2.5 * marker_radius_);
+    const CandidateChoice choice = ChooseCandidate(candidates, prediction.position, prediction.radius * 1.5, constraints,
+                                                   occupied, separation, std::max(3.0, 0.25 * prediction.radius));
+    if (choice.index < 0) return;
+    const ReacquireCandidate& chosen = candidates[choice.index];
     point.lost = false;
-    point.p = position;
-    point.q = std::min(point.marker ? Ramp(ncc, 0.6, 0.85) : Ramp(ncc, 0.5, 0.8), point.cap);
-    point.adaptive = SamplePatch(image, position, half_);
+    point.probation = true;
+    point.pending_row = row_;
+    point.p = chosen.position;
+    point.v = Eigen::Vector2d::Zero();
+    for (const Point& other : points)
+      if (!other.lost && &other != &point && !other.probation) {
+        point.v = other.v;  // the body's motion (a freshly seen point has no history)
+        break;
+      }
+    point.q = std::min(point.marker ? Ramp(chosen.score, 0.6, 0.85) : Ramp(chosen.score, 0.5, 0.8), point.cap);
+    point.pending_p = point.p;
+    point.pending_q = point.q;
+    point.adaptive = SamplePatch(image, point.p, half_);
   }
 
   void Summarise() {
@@ -447,10 +662,15 @@ class Tracker {
   cv::Mat background_;
   cv::Mat grey_;
   cv::Mat generic_marker_;     // the markers' common look (average of the seeds on markers)
-  double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds)
+  double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
+  double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)
   double background_threshold_ = 8;
   std::vector<Point> seed_points_;
   std::vector<Segment> seed_segments_;
+  std::vector<Segment> rigid_links_;     // toe / ski tip / ski tail pairs (not segments)
+  std::vector<int> rigid_group_;         // indices into points of toe, ski tip, ski tail
+  std::vector<Eigen::Vector2d> relation_;  // n x n, last seen p_a - p_b in this sweep
+  int row_ = 0;                          // row of the frame being tracked
   TrackResult result_;
 };
 

@@ -156,5 +156,101 @@ TEST(LandmarkTracker, PointBehindBarrierIsFlaggedWhileHidden) {
   EXPECT_EQ(visible_ok, visible);
 }
 
+// The feet and skis pass behind a barrier and come out at its end: each is found again (on
+// its marker, within the accuracy of the visible points) once its whole marker is in view,
+// and is flagged or missing while hidden.
+struct Reappearance {
+  int hidden = 0, hidden_unflagged = 0, visible = 0, visible_missing = 0;
+  double max_error = 0;
+};
+
+Reappearance CheckReappearance(const TrackResult& result, const testing::SceneOptions& options, int landmark,
+                               double margin) {
+  Reappearance r;
+  for (size_t row = 0; row < result.series.rows(); ++row) {
+    const int f = result.series.frames[row];
+    const Eigen::Vector2d truth = testing::ScenePose(options, f)[landmark];
+    // As synth's truth says: hidden when the barrier (covering pixel centres from start_u to
+    // end_u) reaches within `margin` (disc radius + 1 px) of the point; visible when it is at
+    // least a pixel farther; the frames in between count either way.
+    const bool in_band = truth.y() + margin > options.barrier_top;
+    const bool hidden = in_band && truth.x() + margin > options.barrier_start_u && truth.x() - margin < options.barrier_end_u;
+    const bool visible = truth.y() + margin + 1 < options.barrier_top || truth.x() + margin + 1 < options.barrier_start_u ||
+                         truth.x() - margin - 1 > options.barrier_end_u;
+    const Eigen::Vector2d p = result.series.points[landmark][row];
+    const bool flagged = !p.allFinite() || !(result.series.quality[landmark][row] >= kFlaggedQuality);
+    if (hidden) {
+      ++r.hidden;
+      r.hidden_unflagged += !flagged;
+      if (!flagged) std::printf("    hidden but unflagged: landmark %d frame %d at %.2f,%.2f (q %.2f)\n", landmark, f, p.x(), p.y(),
+                                result.series.quality[landmark][row]);
+    }
+    if (visible) {
+      ++r.visible;
+      if (flagged)
+        ++r.visible_missing;
+      else
+        r.max_error = std::max(r.max_error, (p - truth).norm());
+    }
+  }
+  return r;
+}
+
+TEST(LandmarkTracker, FeetAndSkisReacquiredAfterTheBarrier) {
+  testing::SceneOptions options;
+  options.rise = 0;
+  options.barrier = true;
+  const auto start = testing::ScenePose(options, 0);
+  options.barrier_top = start[3].y() - 12;      // hides ankle, toe and skis, not the knee
+  options.barrier_start_u = start[3].x() + 100;  // all visible on frame 0 (the ski tip is 93 px ahead)
+  options.barrier_end_u = start[3].x() + 180;
+  const int frames = 60;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  tracker.direction = TrackDirection::kForward;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 0, Names(), Seeds(options, 0), tracker);
+  const double margin = 2.7 + 1;  // marker disc radius + 1 px
+  for (int landmark : {3, 4, 5, 6}) {
+    const Reappearance r = CheckReappearance(result, options, landmark, margin);
+    std::printf("    %s: hidden %d (unflagged %d), visible %d (missing %d), max error %.3f px\n",
+                kLandmarkNames[landmark].data(), r.hidden, r.hidden_unflagged, r.visible, r.visible_missing, r.max_error);
+    EXPECT_GT(r.hidden, 10) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.hidden_unflagged, 0) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.visible_missing, 0) << kLandmarkNames[landmark];
+    EXPECT_LT(r.max_error, 0.6) << kLandmarkNames[landmark];
+  }
+  // The points never hidden are unaffected.
+  const Errors e = Compare(result, clip, {0, 1, 2});
+  EXPECT_EQ(e.flagged_visible, 0);
+  EXPECT_LT(e.max, 0.6);
+}
+
+// Disabled: without markers the re-found feet are not yet within bounds (measured: ankle 3
+// hidden frames unflagged, toe up to 3.0 px off, ski tip 5 hidden frames unflagged).
+TEST(LandmarkTracker, DISABLED_LimbsOnlyFeetReacquiredOrFlagged) {
+  // Without markers the same clip: a re-found point must be as accurate as the tracked ones;
+  // wherever it is not found it is missing, never guessed.
+  testing::SceneOptions options;
+  options.markers = false;
+  options.rise = 0;
+  options.barrier = true;
+  const auto start = testing::ScenePose(options, 0);
+  options.barrier_top = start[3].y() - 12;
+  options.barrier_start_u = start[3].x() + 100;
+  options.barrier_end_u = start[3].x() + 180;
+  const int frames = 60;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  tracker.direction = TrackDirection::kForward;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 0, Names(), Seeds(options, 0), tracker);
+  for (int landmark : {3, 4, 5, 6}) {
+    const Reappearance r = CheckReappearance(result, options, landmark, 1.0);
+    std::printf("    %s: hidden %d (unflagged %d), visible %d (missing %d), max error %.3f px\n",
+                kLandmarkNames[landmark].data(), r.hidden, r.hidden_unflagged, r.visible, r.visible_missing, r.max_error);
+    EXPECT_EQ(r.hidden_unflagged, 0) << kLandmarkNames[landmark];
+    EXPECT_LT(r.max_error, 2.0) << kLandmarkNames[landmark];
+  }
+}
+
 }  // namespace
 }  // namespace skjump

@@ -148,6 +148,54 @@ NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vect
   return match;
 }
 
+std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& centre, int radius,
+                               double min_score, int max_count) {
+  std::vector<NccMatch> peaks;
+  const int half = templ.cols / 2;
+  const int cx = static_cast<int>(std::lround(centre.x())), cy = static_cast<int>(std::lround(centre.y()));
+  const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
+  const cv::Mat region = GreyRegion(image, region_rect);
+  cv::Mat scores;
+  cv::matchTemplate(region, templ, scores, cv::TM_CCOEFF_NORMED);
+  cv::patchNaNs(scores, -1);
+  for (int y = 0; y < scores.rows; ++y)
+    for (int x = 0; x < scores.cols; ++x) {
+      const float s = scores.at<float>(y, x);
+      if (s < min_score) continue;
+      bool maximum = true;
+      for (int dy = -1; dy <= 1 && maximum; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy) continue;
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= scores.cols || yy >= scores.rows) continue;
+          const float o = scores.at<float>(yy, xx);
+          // Ties go to the first in scan order.
+          if (o > s || (o == s && (dy < 0 || (dy == 0 && dx < 0)))) {
+            maximum = false;
+            break;
+          }
+        }
+      if (!maximum) continue;
+      NccMatch m;
+      m.found = true;
+      m.score = s;
+      double ox = 0, oy = 0;
+      if (x > 0 && x < scores.cols - 1) ox = ParabolaPeak(scores.at<float>(y, x - 1), s, scores.at<float>(y, x + 1));
+      if (y > 0 && y < scores.rows - 1) oy = ParabolaPeak(scores.at<float>(y - 1, x), s, scores.at<float>(y + 1, x));
+      m.position = Eigen::Vector2d(region_rect.x + x + half + ox, region_rect.y + y + half + oy);
+      peaks.push_back(m);
+    }
+  std::sort(peaks.begin(), peaks.end(), [](const NccMatch& a, const NccMatch& b) { return a.score > b.score; });
+  if (static_cast<int>(peaks.size()) > max_count) peaks.resize(max_count);
+  // The runner-up of each peak (ambiguity), as SearchNcc reports it.
+  for (auto& p : peaks) {
+    p.second_score = -1;
+    for (const auto& o : peaks)
+      if (&o != &p && (o.position - p.position).lpNorm<Eigen::Infinity>() >= 3) p.second_score = std::max(p.second_score, o.score);
+  }
+  return peaks;
+}
+
 LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& start, int max_iterations,
                            double max_travel) {
   LkResult result;

@@ -6,6 +6,8 @@
 // Pixel centres are at integer coordinates (SPEC 11): a patch of half-size h sampled at (u, v)
 // has its centre element exactly at (u, v). Images may be grey (CV_8UC1) or BGR (CV_8UC3);
 // only the small regions needed are converted, so a call costs microseconds, not a frame.
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include <Eigen/Core>
@@ -40,6 +42,12 @@ struct NccMatch {
 // window) of `predicted`; the peak is refined by fitting a parabola through it and its
 // neighbours in u and in v.
 NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius);
+
+// Every local maximum (3x3) of the NCC of `templ` over the square window of `radius` px around
+// `centre` that scores at least `min_score`, best first, at most `max_count`, each refined by the
+// same parabola fit. Used to list the candidates when a lost point is looked for again.
+std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& centre, int radius,
+                               double min_score, int max_count = 8);
 
 struct LkResult {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();

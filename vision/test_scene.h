@@ -21,6 +21,8 @@ struct SceneOptions {
   bool barrier = false;          // a static band hiding the lower part of the image
   double barrier_top = 0;        // v of the barrier's upper edge (px), when barrier
   double barrier_end_u = 1e9;    // the barrier stops at this u (like the in-run's end)
+  double barrier_start_u = -1e9; // ... and starts at this u (points pass behind it and come out)
+  double rise = 0.8;             // px per frame upwards at 640 px width
   uint32_t seed = 7;
   int supersample = 4;           // drawing resolution factor (shapes are placed to 1/16 px either way)
 };
@@ -28,7 +30,7 @@ struct SceneOptions {
 // The seven landmarks (kLandmarkNames order) of frame n in pixels.
 inline std::array<Eigen::Vector2d, 7> ScenePose(const SceneOptions& o, int n) {
   const double s = o.width / 640.0;
-  const Eigen::Vector2d base(80 * s + o.speed * s * n, 300 * s - 0.8 * s * n);  // ankle
+  const Eigen::Vector2d base(80 * s + o.speed * s * n, 300 * s - o.rise * s * n);  // ankle
   const double knee_angle = 0.9 + 0.012 * n;   // rad, the leg extends slowly
   const double trunk = 0.35 + 0.004 * n;
   const double L = 26 * s;  // thigh/shank length in px
@@ -91,7 +93,8 @@ inline cv::Mat SceneFrame(const SceneOptions& o, int n) {
   if (o.barrier) {
     const int top = static_cast<int>(std::lround((o.barrier_top + 0.5) * f));
     const int end = static_cast<int>(std::lround((o.barrier_end_u + 0.5) * f));
-    cv::rectangle(hi, cv::Point(0, top), cv::Point(std::min(end, hi.cols) - 1, hi.rows - 1), cv::Scalar(40, 120, 200), cv::FILLED);
+    const int start = std::max(0, static_cast<int>(std::lround((std::max(o.barrier_start_u, -1.0) + 0.5) * f)));
+    cv::rectangle(hi, cv::Point(start, top), cv::Point(std::min(end, hi.cols) - 1, hi.rows - 1), cv::Scalar(40, 120, 200), cv::FILLED);
   }
   cv::Mat frame;
   cv::resize(hi, frame, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
