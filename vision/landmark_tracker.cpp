@@ -390,6 +390,12 @@ class Tracker {
       // is biased, and the study counts it as hidden.
       const double occluded = point.marker ? OccludedFraction(image, position) : 0.0;
       if (occluded > 0) q = std::min(q, 0.3);
+      // Likewise a marker whose disc (plus a pixel) is cut by the image border.
+      if (point.marker && disc_radius_ > 0) {
+        const double m = disc_radius_ + 0.5;  // half a pixel of slack for the estimated radius
+        if (position.x() - m < 0 || position.y() - m < 0 || position.x() + m > width_ - 1 || position.y() + m > height_ - 1)
+          q = std::min(q, 0.3);
+      }
       // Beyond the pixel area: kept (it may be the last glimpse) but not trusted.
       if (position.x() < -0.75 || position.y() < -0.75 || position.x() > width_ - 0.25 || position.y() > height_ - 0.25)
         q = std::min(q, 0.3);
@@ -487,6 +493,15 @@ class Tracker {
     const int x0 = std::max(0, int(std::ceil(p.x() - reach))), x1 = std::min(width_ - 1, int(std::floor(p.x() + reach)));
     const int y0 = std::max(0, int(std::ceil(p.y() - reach))), y1 = std::min(height_ - 1, int(std::floor(p.y() + reach)));
     int testable = 0, hidden = 0;
+    // Far from any grey the marker takes there (its look is an average over the seeds, and
+    // the compression blurs it): a quarter of the disc-to-ring contrast, at least 3 sigma.
+    double top = -1e9, bottom = 1e9;
+    for (int y = 0; y < generic_marker_.rows; ++y)
+      for (int x = 0; x < generic_marker_.cols; ++x) {
+        top = std::max(top, double(generic_marker_.at<float>(y, x)));
+        bottom = std::min(bottom, double(generic_marker_.at<float>(y, x)));
+      }
+    const double far = std::max(3 * background_threshold_, 0.25 * (top - bottom));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const double dx = x - p.x(), dy = y - p.y();
@@ -507,9 +522,8 @@ class Tracker {
         // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
         // match the scene also matches the marker's look, and does not count).
         const double seen = Grey(image, x, y);
-        if (std::abs(seen - empty) < background_threshold_ && std::abs(seen - expected) > 3 * background_threshold_) {
+        if (std::abs(seen - empty) < background_threshold_ && std::abs(seen - expected) > far) {
           ++hidden;
-          if (std::getenv("SKJUMP_DEBUG_OCC")) std::fprintf(stderr, "  px d=%.2f seen %.0f empty %.0f expected %.0f thr %.1f\n", std::sqrt(dx*dx+dy*dy), seen, empty, expected, background_threshold_);
         }
       }
     if (std::getenv("SKJUMP_DEBUG_OCC") && hidden > 0)
