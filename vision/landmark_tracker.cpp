@@ -5,8 +5,6 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -526,8 +524,6 @@ class Tracker {
           ++hidden;
         }
       }
-    if (std::getenv("SKJUMP_DEBUG_OCC") && hidden > 0)
-      std::fprintf(stderr, "occ row %d at %.1f,%.1f hidden %d of %d (disc %.2f)\n", row_, p.x(), p.y(), hidden, testable, disc_radius_);
     // One pixel may match the scene by chance (noise); two or more (and not a tiny share of a
     // large marker) is occlusion.
     if (testable < 6 || hidden < 2 || hidden < 0.05 * testable) return 0;
