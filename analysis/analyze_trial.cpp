@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "analysis/trial_force_options.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "core/inrun_profile.h"
@@ -125,7 +126,17 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     analysis.video_frames = video.CountFrames();
     analysis.video_width = video.info().width;
     analysis.video_height = video.info().height;
-    analysis.calibration.calibration.CheckImageSize(analysis.video_width, analysis.video_height, trial.video->string());
+    // Named after the calibration: it is the calibration that belongs to another camera setting.
+    const PlaneCalibration& calibration = analysis.calibration.calibration;
+    if (calibration.width() != analysis.video_width || calibration.height() != analysis.video_height) {
+      const fs::path source = trial.calibration.file ? *trial.calibration.file
+                              : trial.calibration.image ? *trial.calibration.image : trial.path;
+      throw InputError(source.string(), "",
+                       "is a calibration for " + std::to_string(calibration.width()) + "x" + std::to_string(calibration.height()) +
+                           " pixel images but the video " + trial.video->string() + " is " + std::to_string(analysis.video_width) +
+                           "x" + std::to_string(analysis.video_height),
+                       "calibrate with an image taken with the video's camera setting");
+    }
     if (video.truncated())
       throw InputError(trial.video->string(), "", "is truncated (" + std::to_string(analysis.video_frames) + " readable frames)",
                        "copy the recording again from the camera");
@@ -141,12 +152,14 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     if (progress) progress("force", "force plate and photocells");
     analysis.recording = ReadAnalogRecording(trial.force->file.string(), ImportSettingsOf(trial));
     const InrunProfile hill = InrunProfile::Load(trial.hill);
-    ForceOptions force_options = options.force;
-    analysis.force = AnalyzeForce(*analysis.recording, trial.athlete, hill, force_options);
-    trigger_time = analysis.force->PhotocellTimeOf(PhotocellName(hill.trigger_photocell()));
+    analysis.force_options = ForceOptionsOfTrial(trial, options.force);
+    analysis.force = AnalyzeForce(*analysis.recording, trial.athlete, hill, analysis.force_options);
+    analysis.trigger_photocell = TriggerPhotocellName(trial, hill);
+    trigger_time = analysis.force->PhotocellTimeOf(analysis.trigger_photocell);
     if (!std::isfinite(trigger_time))
-      throw InputError(trial.force->file.string(), "column '" + PhotocellName(hill.trigger_photocell()) + "'",
-                       "the camera's trigger photocell is not in the recording", "map the trigger photocell's column in trial.json");
+      throw InputError(trial.force->file.string(), "column '" + analysis.trigger_photocell + "'",
+                       "the camera's trigger photocell is not in the recording",
+                       "map the trigger photocell's column in trial.json (force.columns), or set force.trigger_photocell");
     analysis.frame0_time = trigger_time + trial.trigger_latency;
   }
 
@@ -173,6 +186,8 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
   }
   if (analysis.force && analysis.kinematics.takeoff)
     analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
+  else if (analysis.force)
+    analysis.sync_problem = "no video take-off instant to compare with the 0 m photocell (" + analysis.kinematics.takeoff_problem + ")";
   return analysis;
 }
 
@@ -199,7 +214,9 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     results["takeoff_posture"] = Sample(*k.takeoff);
   } else {
     results["takeoff_posture"] = nullptr;
-    results["takeoff_posture_error"] = k.takeoff_problem;
+    results["takeoff_posture_error"] =
+        k.takeoff_problem.empty() ? "the take-off posture cannot be computed: the ankle never reaches the edge (X = 0) in the video"
+                                  : k.takeoff_problem;
   }
   if (k.photocell_0m)
     results["photocell_0m"] = {{"t", k.photocell_0m->t}, {"frame", k.photocell_0m->frame},
@@ -218,7 +235,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   results["delta_tau"] = NumberOrNull(k.delta_tau);
 
   if (analysis.force) {
-    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, ForceOptions{});
+    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, analysis.force_options);
     // The force curve on the normalised take-off time, for the study's overlays (Fig. 9).
     Json pct = Json::array(), rel = Json::array();
     const ForceCurve& curve = analysis.force->curve;
@@ -232,12 +249,20 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   } else {
     results["force"] = nullptr;
   }
-  if (analysis.sync)
-    results["sync"] = {{"offset_ms", analysis.sync->disagreement_ms}, {"offset_frames", analysis.sync->disagreement_frames},
+  results["video_only"] = !analysis.force.has_value();
+  results["time_base"] = analysis.force ? "t = 0 at the 0 m photocell (force recorder's clock)"
+                                        : "t = 0 at the video's take-off instant (no force recording)";
+  if (analysis.sync) {
+    results["sync"] = {{"trigger_photocell", analysis.trigger_photocell},
+                       {"offset_ms", analysis.sync->disagreement_ms}, {"offset_frames", analysis.sync->disagreement_frames},
+                       {"tolerance_frames", analysis.sync->tolerance_frames},
                        {"flagged", analysis.sync->flagged}, {"latency_estimate", analysis.sync->latency_estimate},
                        {"trigger_time", analysis.sync->clock.trigger_time}, {"latency", analysis.sync->clock.latency}};
-  else
+  } else {
     results["sync"] = nullptr;
+    results["sync_error"] = analysis.force ? analysis.sync_problem : "no force recording in the trial (video only): nothing to check the video's clock against";
+  }
+  if (!analysis.force) results["force_error"] = "no force recording in the trial (video only)";
 
   const CalibrationReport& report = analysis.calibration.report;
   results["calibration"] = {{"points", report.control_points}, {"rms_px", report.rms_px}, {"max_px", report.max_px},

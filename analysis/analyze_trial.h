@@ -25,7 +25,7 @@ namespace skjump {
 struct AnalyzeOptions {
   CalibrateOptions calibrate;
   KinematicsOptions kinematics;
-  ForceOptions force;
+  ForceOptions force;           // defaults; the trial's "force" object overrides them
   TrackerOptions tracker;
   bool overlay = true;        // write overlay.mp4
   bool report = true;         // write report.html
@@ -52,7 +52,10 @@ struct TrialAnalysis {
   KinematicsResult kinematics;
   std::optional<AnalogRecording> recording;
   std::optional<ForceAnalysis> force;
+  ForceOptions force_options;   // the options the force was analysed with (the trial's)
+  std::string trigger_photocell;  // the camera's trigger cell, e.g. "pc12"
   std::optional<SyncCheck> sync;
+  std::string sync_problem;     // why there is no sync check though there is a force file
   double frame0_time = 0;       // s, trial time of video frame 0
   std::vector<StageTime> times;
 };
@@ -61,7 +64,7 @@ struct TrialAnalysis {
 // landmark file for another video, a calibration for another image size, ...).
 TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress = {});
 
-// results.json (SPEC names as keys; schema in data/schemas/results.schema.json).
+// results.json (SPEC names as keys; schema in data/schema/results.schema.json).
 Json ResultsDocument(const TrialAnalysis& analysis);
 
 // Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):

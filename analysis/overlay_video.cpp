@@ -1,6 +1,7 @@
 #include "analysis/overlay_video.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <opencv2/videoio.hpp>
 
@@ -82,7 +83,16 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
   const cv::Size full(reader.info().width, reader.info().height);
   const cv::Size size = options.crop ? cv::Size(std::min(options.crop->width, full.width), std::min(options.crop->height, full.height)) : full;
   const OverlayStyle style = OverlayStyle::ForImage(size.width, size.height);
-  cv::VideoWriter writer(out.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), reader.info().fps / std::max(1, options.slow_motion), size);
+  cv::VideoWriter writer;
+  {
+    // OpenCV passes encoder options to FFmpeg only through this variable (read when the writer
+    // opens); set it for this writer alone unless the user set it.
+    const char* kWriterOptions = "OPENCV_FFMPEG_WRITER_OPTIONS";
+    const bool user_set = std::getenv(kWriterOptions) != nullptr;
+    if (!user_set && !options.encoder_preset.empty()) setenv(kWriterOptions, ("preset;" + options.encoder_preset).c_str(), 1);
+    writer.open(out.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), reader.info().fps / std::max(1, options.slow_motion), size);
+    if (!user_set && !options.encoder_preset.empty()) unsetenv(kWriterOptions);
+  }
   if (!writer.isOpened()) throw InputError(out.string(), "", "cannot be written as H.264 video", "check that FFmpeg has an H.264 encoder");
   Eigen::Vector2d centre(full.width / 2.0, full.height / 2.0);
   for (int n = 0; n < frames; ++n) {

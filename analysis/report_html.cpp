@@ -235,8 +235,11 @@ std::string RenderTrialReport(const TrialReportInput& input) {
          << (flagged ? "Video and force clocks disagree by more than one frame: check the trigger latency."
                      : "Video and force clocks agree within one frame.")
          << "</p>";
+  } else if (results.value("video_only", false)) {
+    html << "<p class=\"note\">No force recording (video only): times are on the video's clock (t = 0 at take-off).</p>";
   } else {
-    html << "<p class=\"note\">No force recording: times are on the video's clock (t = 0 at take-off).</p>";
+    html << "<p class=\"flag\">Sync not checked: " << EscapeHtml(results.value("sync_error", std::string("no video take-off instant")))
+         << "</p>";
   }
   if (!input.overlay_video_base64.empty())
     html << "<h2>Annotated video</h2>\n<video id=\"overlay\" controls muted playsinline width=\"640\" src=\"data:video/mp4;base64,"
@@ -251,7 +254,8 @@ std::string RenderTrialReport(const TrialReportInput& input) {
           "    'charts rendered ' + rendered + '/' + skjumpCharts.length + '; video ' + video + (failed.length ? '; failed: ' + failed.join(', ') : '');\n"
           "}\n"
           "const player = document.getElementById('overlay');\n"
-          "if (player) { video = 'loading'; player.addEventListener('loadeddata', () => { video = 'loaded ' + player.videoWidth + 'x' + player.videoHeight; showStatus(); });\n"
+          "if (player) { video = 'loading'; player.addEventListener('loadeddata', () => { video = 'loaded ' + player.videoWidth + 'x' + player.videoHeight +\n"
+          "                ' readyState ' + player.readyState + ' duration ' + player.duration.toFixed(3); showStatus(); });\n"
           "              player.addEventListener('error', () => { video = 'error'; showStatus(); }); }\n"
           "for (const chart of skjumpCharts) {\n"
           "  const spec = Object.assign({datasets: skjumpData}, chart.spec);\n"

@@ -75,7 +75,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   write("landmarks.csv", LandmarkFileText(analysis.pixels, &analysis.calibration.calibration));
   write("calib.json", DumpJson(analysis.calibration.ToJson()));
   if (analysis.force) {
-    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, options.force);
+    Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, analysis.force_options);
     if (analysis.sync) force["sync"] = SyncCheckToJson(*analysis.sync, false);
     write("force.json", DumpJson(force));
     write("force_curve.csv", ForceCurveCsv(*analysis.force));

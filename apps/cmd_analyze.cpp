@@ -60,9 +60,11 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
       if (results["force"].contains(key) && results["force"][key].is_number())
         std::printf("  %-8s %9.3f\n", key, results["force"][key].get<double>());
   }
+  if (!results["force"].is_object()) std::printf("Force plate: %s\n", results.value("force_error", std::string("none")).c_str());
+  if (!results["sync"].is_object()) std::printf("Sync check: not done: %s\n", results.value("sync_error", std::string()).c_str());
   if (results["sync"].is_object())
-    std::printf("Sync check: video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["offset_ms"].get<double>(),
-                results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
+    std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
+                results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   std::printf("Time per stage:");

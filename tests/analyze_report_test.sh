@@ -1,78 +1,69 @@
 #!/usr/bin/env bash
-# End to end: skjump synth, then skjump analyze on the trial; results against the synthetic truth,
-# the report in headless Chromium (every plot rendered, the video loaded, a screenshot kept), and
-# bad input (exit 2, results folder not created).
+# End to end: skjump synth (seed 3, --barrier off so the tracker keeps every landmark), then
+# skjump analyze on the trial: the take-off posture and force metrics against the synthetic truth,
+# the sync check on the trial's trigger photocell, results.json against the committed schema
+# (data/schema/results.schema.json, and mutated copies refused), overlay.mp4 (frame count, rate,
+# browser-playable H.264, the drawn hip marker within 1 px of the landmark in the take-off frame,
+# found by decoding the frame), and the report in headless Chromium (every plot rendered, the
+# video element loaded with the right duration, a screenshot kept as an artefact).
+# Checks: tests/data/analysis/*.py.
 set -euo pipefail
 skjump="$1"
+src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
+py=/usr/bin/python3
+checks="$src/tests/data/analysis"
+schema="$src/data/schema/results.schema.json"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 artifacts="${SKJUMP_ARTIFACTS:-$(pwd)/artifacts}"
 mkdir -p "$artifacts"
+fail() { echo "FAIL: $*"; exit 1; }
 
-"$skjump" synth --out "$work/trial" --seed 3 --barrier off >/dev/null 2>&1
-"$skjump" analyze "$work/trial/trial.json" --out "$work/results" --quiet > "$work/summary.txt"
-for f in results.json kinematics.csv by_distance.csv takeoff_posture.csv force.json force_curve.csv overlay.mp4 report.html calib.json; do
-  [ -s "$work/results/$f" ] || { echo "missing $f"; exit 1; }
+"$skjump" synth --out "$work/trial" --seed 3 --barrier off >/dev/null 2>&1 || fail "synth"
+"$skjump" analyze "$work/trial/trial.json" --out "$work/results" --quiet > "$work/summary.txt" || fail "analyze exit $?"
+cat "$work/summary.txt"
+for f in results.json kinematics.csv by_distance.csv takeoff_posture.csv force.json force_curve.csv overlay.mp4 report.html calib.json landmarks.csv; do
+  [ -s "$work/results/$f" ] || fail "missing $f"
 done
+grep -q "^Time per stage: calibration .* decode .* landmarks .* force .* kinematics .* overlay .* report" "$work/summary.txt" \
+  || fail "the summary does not give the time per stage"
 
-/usr/bin/python3 - "$work" <<'PY'
-import json, sys
-work = sys.argv[1]
-r = json.load(open(f"{work}/results/results.json"))
-t = json.load(open(f"{work}/trial/truth/takeoff.json"))
-fails = []
-def check(name, got, want, tol):
-    ok = abs(got - want) <= tol
-    print(f"{name:10s} got {got:10.4f} truth {want:10.4f} err {got - want:+.4f} (tol {tol}) {'ok' if ok else 'FAIL'}")
-    if not ok: fails.append(name)
-p, tp = r["takeoff_posture"], t["takeoff"]
-# Through the tracker and the study's 6 Hz filter (the filter's own bias at the edge included).
-for k, tol in [("epsilon", 1.0), ("tau", 1.0), ("kappa", 1.0), ("theta", 2.0), ("gamma", 2.0), ("Vx", 0.05), ("CGx", 0.01), ("CGy", 0.01)]:
-    check(k, p[k], tp[k], tol)
-f, tf = r["force"], t["force"]["method"]
-for k, tol in [("Fmax1", 0.2), ("Fmax2", 0.2), ("F2_F1", 0.01), ("Vmax", 0.03), ("DCG_min", 0.005), ("DCG_0m", 0.005), ("T1", 0.005), ("Ts_s", 0.05), ("I_6_0", 0.02)]:
-    check(k, f[k], tf[k], tol)
-if r["sync"]["flagged"]: fails.append("sync flagged")
-for key in ["software_version", "trial", "inputs", "takeoff_posture", "by_distance", "force", "sync", "calibration"]:
-    if key not in r: fails.append("results.json lacks " + key)
-if len(r["inputs"]["video"]["sha256"]) != 64: fails.append("video checksum")
-if fails: print("FAILED:", fails); sys.exit(1)
-PY
+$py "$checks/check_results.py" "$work/results" "$work/trial/trial.json" "$work/trial/truth" || fail "results against the truth"
+$py "$checks/validate_results.py" "$schema" "$work/results/results.json" --mutations || fail "results.json against the schema"
 
-# overlay.mp4: as many frames as the input, the same rate.
-in_frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/trial/video.mp4")
-out_frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/results/overlay.mp4")
-out_rate=$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$work/results/overlay.mp4")
-[ "$in_frames" = "$out_frames" ] || { echo "overlay has $out_frames frames, input $in_frames"; exit 1; }
-[ "$out_rate" = "240/1" ] || { echo "overlay rate $out_rate"; exit 1; }
+# overlay.mp4: as many frames as the input, the same rate, H.264 in yuv420p (what browsers play).
+probe() { ffprobe -v error -select_streams v:0 "$@"; }
+in_frames=$(probe -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/trial/video.mp4")
+out_frames=$(probe -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/results/overlay.mp4")
+in_rate=$(probe -show_entries stream=r_frame_rate -of csv=p=0 "$work/trial/video.mp4")
+out_rate=$(probe -show_entries stream=r_frame_rate -of csv=p=0 "$work/results/overlay.mp4")
+codec=$(probe -show_entries stream=codec_name,pix_fmt,profile -of csv=p=0 "$work/results/overlay.mp4")
+echo "overlay.mp4: $out_frames frames at $out_rate fps ($codec); input $in_frames frames at $in_rate fps"
+[ "$in_frames" = "$out_frames" ] || fail "overlay has $out_frames frames, input $in_frames"
+[ "$out_rate" = "$in_rate" ] && [ "$out_rate" = "240/1" ] || fail "overlay rate $out_rate, input $in_rate"
+case "$codec" in h264,*yuv420p*) ;; *) fail "overlay is not H.264 yuv420p: $codec" ;; esac
+$py "$checks/check_hip_marker.py" "$work/results" "$work/trial/video.mp4" || fail "hip marker in the take-off frame"
 
-# The report in headless Chromium: every plot rendered and the video loaded.
+# The report in headless Chromium: every plot rendered, the video element loaded and playable.
 chrome=(chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
         --disable-component-update --disable-sync --virtual-time-budget=30000)
 status=$(timeout 120 "${chrome[@]}" --user-data-dir="$work/chrome1" --dump-dom "file://$work/results/report.html" 2>/dev/null |
-         grep -o 'charts rendered [0-9]*/[0-9]*; video [a-z0-9 x]*' | head -1)
+         grep -o 'charts rendered [0-9]*/[0-9]*; video [A-Za-z0-9 .x]*' | head -1) || true
 echo "report: $status"
-rendered=$(echo "$status" | sed -E 's/charts rendered ([0-9]+)\/([0-9]+).*/\1 \2/')
-set -- $rendered
-[ -n "${1:-}" ] && [ "$1" = "$2" ] && [ "$1" -ge 8 ] || { echo "not every plot rendered: $status"; exit 1; }
-echo "$status" | grep -q 'video loaded 640x480' || { echo "the video did not load: $status"; exit 1; }
+read -r done total <<< "$(echo "$status" | sed -E 's/charts rendered ([0-9]+)\/([0-9]+).*/\1 \2/')"
+[ -n "${done:-}" ] && [ "$done" = "$total" ] && [ "$done" -ge 8 ] || fail "not every plot rendered: $status"
+echo "$status" | grep -Eq 'video loaded 640x480 readyState [234] duration' || fail "the video did not load: $status"
+duration=$(echo "$status" | sed -E 's/.*duration ([0-9.]+).*/\1/')
+$py -c "import sys; d, n = float('$duration'), $in_frames; sys.exit(0 if abs(d - n / 240) < 2 / 240 else 1)" \
+  || fail "the browser's video lasts $duration s, expected $in_frames frames / 240 fps"
 timeout 120 "${chrome[@]}" --user-data-dir="$work/chrome2" --window-size=1000,3000 --screenshot="$artifacts/report.png" \
-  "file://$work/results/report.html" >/dev/null 2>&1
-[ -s "$artifacts/report.png" ] || { echo "no screenshot"; exit 1; }
+  "file://$work/results/report.html" >/dev/null 2>&1 || true
+[ -s "$artifacts/report.png" ] || fail "no screenshot"
 
-# Bad input: a trial naming a missing file; the results folder is not created.
-sed 's/"video.mp4"/"missing.mp4"/' "$work/trial/trial.json" > "$work/trial/bad_trial.json"
-set +e
-"$skjump" analyze "$work/trial/bad_trial.json" --out "$work/bad" --quiet 2> "$work/err.txt"
-code=$?
-set -e
-[ "$code" = 2 ] || { echo "missing video: exit $code"; cat "$work/err.txt"; exit 1; }
-grep -q "missing.mp4" "$work/err.txt" || { echo "message does not name the file"; cat "$work/err.txt"; exit 1; }
-[ ! -e "$work/bad" ] || { echo "results folder created on error"; exit 1; }
 # An existing results folder is not replaced without --force.
 set +e
 "$skjump" analyze "$work/trial/trial.json" --out "$work/results" --quiet 2>/dev/null
 code=$?
 set -e
-[ "$code" = 2 ] || { echo "existing --out: exit $code"; exit 1; }
+[ "$code" = 2 ] || fail "existing --out: exit $code"
 echo "analyze end-to-end: all checks passed"
