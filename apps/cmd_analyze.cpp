@@ -113,8 +113,8 @@ void Run(const AnalyzeCommandOptions& o) {
     return;
   }
   PrintSummary(results, analysis);
-  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv%s%s%s\n",
-              o.out.c_str(), seconds, analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
+  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv%s%s%s%s\n", o.out.c_str(), seconds,
+              analysis.kinematics.takeoff ? ", takeoff_posture.csv" : "", analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
               options.report ? ", report.html" : "");
   if (options.report) std::printf("Report: %s\n", (fs::absolute(o.out) / "report.html").lexically_normal().c_str());
 }
