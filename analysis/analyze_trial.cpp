@@ -21,20 +21,6 @@ namespace fs = std::filesystem;
 namespace skjump {
 namespace {
 
-class StageTimer {
- public:
-  StageTimer(std::vector<StageTime>& times, std::string stage) : times_(times), stage_(std::move(stage)) {}
-  ~StageTimer() {
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
-    times_.push_back({stage_, elapsed.count()});
-  }
-
- private:
-  std::vector<StageTime>& times_;
-  std::string stage_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 bool IsDeepLabCutCsv(const fs::path& path) {
   std::ifstream in(path);
   std::string first;
@@ -275,8 +261,10 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
   }
   Json times = Json::object();
-  for (const auto& stage : analysis.times) times[stage.stage] = stage.seconds;
+  Json cpu = Json::object();
+  for (const auto& stage : analysis.times) times[stage.stage] = stage.seconds, cpu[stage.stage] = stage.cpu_seconds;
   results["stage_seconds"] = times;
+  results["stage_cpu_seconds"] = cpu;
   return results;
 }
 

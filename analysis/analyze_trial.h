@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/stage_timer.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
 #include "core/trial.h"
@@ -36,10 +37,6 @@ struct AnalyzeOptions {
 // One line of progress, e.g. "tracking 40 %".
 using AnalyzeProgress = std::function<void(const std::string& stage, const std::string& message)>;
 
-struct StageTime {
-  std::string stage;
-  double seconds = 0;
-};
 
 struct TrialAnalysis {
   Trial trial;

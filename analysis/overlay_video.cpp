@@ -1,10 +1,9 @@
 #include "analysis/overlay_video.h"
 
 #include <cmath>
-#include <cstdlib>
 
-#include <opencv2/videoio.hpp>
 
+#include "analysis/h264_encoder.h"
 #include "core/error.h"
 #include "vision/video_reader.h"
 
@@ -77,25 +76,17 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
                       const KinematicsResult& kinematics, const PlaneCalibration& calibration,
                       const std::optional<ForceAnalysis>& force, const OverlayVideoOptions& options,
                       const std::filesystem::path& out) {
-  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(512) << 20);
-  const int frames = reader.CountFrames();
+  // One sequential pass: a small cache (frames are drawn once, in order) spares allocating and
+  // faulting in a copy of the whole clip, which cost more CPU than the drawing.
+  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(32) << 20);
   const OverlayScene scene = MakeOverlayScene(kinematics, calibration, force, options.title);
   const cv::Size full(reader.info().width, reader.info().height);
   const cv::Size size = options.crop ? cv::Size(std::min(options.crop->width, full.width), std::min(options.crop->height, full.height)) : full;
   const OverlayStyle style = OverlayStyle::ForImage(size.width, size.height);
-  cv::VideoWriter writer;
-  {
-    // OpenCV passes encoder options to FFmpeg only through this variable (read when the writer
-    // opens); set it for this writer alone unless the user set it.
-    const char* kWriterOptions = "OPENCV_FFMPEG_WRITER_OPTIONS";
-    const bool user_set = std::getenv(kWriterOptions) != nullptr;
-    if (!user_set && !options.encoder_preset.empty()) setenv(kWriterOptions, ("preset;" + options.encoder_preset).c_str(), 1);
-    writer.open(out.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), reader.info().fps / std::max(1, options.slow_motion), size);
-    if (!user_set && !options.encoder_preset.empty()) unsetenv(kWriterOptions);
-  }
-  if (!writer.isOpened()) throw InputError(out.string(), "", "cannot be written as H.264 video", "check that FFmpeg has an H.264 encoder");
+  H264Encoder writer(out, reader.info().fps / std::max(1, options.slow_motion), size, options.encoder_preset);
   Eigen::Vector2d centre(full.width / 2.0, full.height / 2.0);
-  for (int n = 0; n < frames; ++n) {
+  int frames = 0;
+  for (int n = 0; reader.HasFrame(n); ++n, ++frames) {
     const OverlayFrame frame = OverlayFrameAt(n, pixels, kinematics, calibration);
     cv::Mat drawn = DrawOverlay(reader.Frame(n), frame, scene, style);
     if (options.crop) {
@@ -104,9 +95,9 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
       const int y = std::clamp(static_cast<int>(std::lround(centre.y() - size.height / 2.0)), 0, full.height - size.height);
       drawn = drawn(cv::Rect(x, y, size.width, size.height)).clone();
     }
-    writer.write(drawn);
+    writer.Write(drawn);
   }
-  writer.release();
+  writer.Close();
   return frames;
 }
 

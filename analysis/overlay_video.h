@@ -18,9 +18,8 @@ struct OverlayVideoOptions {
   int slow_motion = 1;             // written at fps / slow_motion (every frame kept)
   std::optional<cv::Size> crop;    // a window of this size following the athlete's CoG
   std::string title;
-  // x264 preset of the H.264 encode (FFmpeg through OpenCV). "veryfast" encodes a 200-frame
-  // 640x480 clip several times faster than x264's default "medium" and is still H.264 High in
-  // yuv420p, which browsers play. OPENCV_FFMPEG_WRITER_OPTIONS in the environment wins.
+  // x264 preset (analysis/h264_encoder.h). "veryfast" takes about half the CPU time of x264's
+  // default "medium" on a 200-frame 640x480 clip; still H.264 High, yuv420p, which browsers play.
   std::string encoder_preset = "veryfast";
 };
 

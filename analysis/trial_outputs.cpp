@@ -82,7 +82,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   }
   std::string overlay_base64;
   if (options.overlay) {
-    const auto start = std::chrono::steady_clock::now();
+    StageTimer timer(analysis.times, "overlay");
     if (progress) progress("overlay", "drawing and encoding overlay.mp4");
     OverlayVideoOptions overlay;
     overlay.slow_motion = options.overlay_slow_motion;
@@ -90,19 +90,19 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     overlay.title = analysis.trial.athlete.name;
     WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
                       analysis.force, overlay, dir / "overlay.mp4");
-    analysis.times.push_back({"overlay", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
-    if (options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
   }
+  if (options.overlay && options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
   // The checksums in the results read every input once: build the document once, then add the
   // report's own stage time.
   Json results = ResultsDocument(analysis);
   if (options.report) {
-    const auto start = std::chrono::steady_clock::now();
-    if (progress) progress("report", "writing report.html");
-    write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64}));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    analysis.times.push_back({"report", seconds});
-    results["stage_seconds"]["report"] = seconds;
+    {
+      StageTimer timer(analysis.times, "report");
+      if (progress) progress("report", "writing report.html");
+      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64}));
+    }
+    results["stage_seconds"]["report"] = analysis.times.back().seconds;
+    results["stage_cpu_seconds"]["report"] = analysis.times.back().cpu_seconds;
   }
   write("results.json", DumpJson(results));
   return results;

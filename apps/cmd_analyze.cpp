@@ -68,7 +68,12 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   std::printf("Time per stage:");
-  for (const auto& stage : analysis.times) std::printf(" %s %.2f s;", stage.stage.c_str(), stage.seconds);
+  double wall = 0, cpu = 0;
+  for (const auto& stage : analysis.times) {
+    std::printf(" %s %.2f s (CPU %.2f s);", stage.stage.c_str(), stage.seconds, stage.cpu_seconds);
+    wall += stage.seconds, cpu += stage.cpu_seconds;
+  }
+  std::printf(" total %.2f s (CPU %.2f s)", wall, cpu);
   std::printf("\n");
 }
 
