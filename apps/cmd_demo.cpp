@@ -47,7 +47,10 @@ void AddDemoCommand(CLI::App& app) {
     const fs::path final_dir = fs::absolute(o->out).lexically_normal();
     std::printf("Synthetic trial with its truth: %s\n", (final_dir / "trial").c_str());
     std::printf("Analysis results:               %s\n", (final_dir / "results").c_str());
-    std::printf("Compare results/takeoff_posture.csv with trial/truth/takeoff.json.\n");
+    if (analysis.kinematics.takeoff)
+      std::printf("Compare results/takeoff_posture.csv with trial/truth/takeoff.json.\n");
+    else
+      std::printf("No take-off posture: %s\n", analysis.kinematics.takeoff_problem.c_str());
     std::printf("Report: %s\n", (final_dir / "results" / "report.html").c_str());
   });
 }
