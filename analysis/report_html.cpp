@@ -169,8 +169,11 @@ std::string RenderTrialReport(const TrialReportInput& input) {
          << (flagged ? "Video and force clocks disagree by more than one frame: check the trigger latency."
                      : "Video and force clocks agree within one frame.")
          << "</p>";
+  } else if (results.value("video_only", false)) {
+    html << "<p class=\"note\">No force recording (video only): times are on the video's clock (t = 0 at take-off).</p>";
   } else {
-    html << "<p class=\"note\">No force recording: times are on the video's clock (t = 0 at take-off).</p>";
+    html << "<p class=\"flag\">Sync not checked: " << EscapeHtml(results.value("sync_error", std::string("no video take-off instant")))
+         << "</p>";
   }
   if (!input.overlay_video_base64.empty()) html << "<h2>Annotated video</h2>\n";
   page.AddHtml(html.str());

@@ -60,13 +60,20 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
       if (results["force"].contains(key) && results["force"][key].is_number())
         std::printf("  %-8s %9.3f\n", key, results["force"][key].get<double>());
   }
+  if (!results["force"].is_object()) std::printf("Force plate: %s\n", results.value("force_error", std::string("none")).c_str());
+  if (!results["sync"].is_object()) std::printf("Sync check: not done: %s\n", results.value("sync_error", std::string()).c_str());
   if (results["sync"].is_object())
-    std::printf("Sync check: video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["offset_ms"].get<double>(),
-                results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
+    std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
+                results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   std::printf("Time per stage:");
-  for (const auto& stage : analysis.times) std::printf(" %s %.2f s;", stage.stage.c_str(), stage.seconds);
+  double wall = 0, cpu = 0;
+  for (const auto& stage : analysis.times) {
+    std::printf(" %s %.2f s (CPU %.2f s);", stage.stage.c_str(), stage.seconds, stage.cpu_seconds);
+    wall += stage.seconds, cpu += stage.cpu_seconds;
+  }
+  std::printf(" total %.2f s (CPU %.2f s)", wall, cpu);
   std::printf("\n");
 }
 
@@ -113,8 +120,8 @@ void Run(const AnalyzeCommandOptions& o) {
     return;
   }
   PrintSummary(results, analysis);
-  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv%s%s%s\n",
-              o.out.c_str(), seconds, analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
+  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv%s%s%s%s\n", o.out.c_str(), seconds,
+              analysis.kinematics.takeoff ? ", takeoff_posture.csv" : "", analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
               options.report ? ", report.html" : "");
   if (options.report) std::printf("Report: %s\n", (fs::absolute(o.out) / "report.html").lexically_normal().c_str());
 }
