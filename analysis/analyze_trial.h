@@ -25,7 +25,10 @@ namespace skjump {
 
 struct AnalyzeOptions {
   CalibrateOptions calibrate;
-  KinematicsOptions kinematics;
+  // Winter's residual analysis picks each coordinate's cutoff: on tracked landmarks the study's
+  // fixed 6 Hz moves the take-off posture by up to 3.5 deg (knee) at the abrupt take-off
+  // (README, "Filtering"); `--cutoff 6` is the study's method.
+  KinematicsOptions kinematics{.cutoff_mode = CutoffMode::kAuto};
   ForceOptions force;           // defaults; the trial's "force" object overrides them
   TrackerOptions tracker;
   bool overlay = true;        // write overlay.mp4

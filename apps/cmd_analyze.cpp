@@ -22,7 +22,7 @@ struct AnalyzeCommandOptions {
   // A new recording without a hand-written trial.json.
   std::string video, calib_image, force_csv, athlete, origin;
   double fps = 240, latency = 0;
-  std::string cutoff = "6";
+  std::string cutoff = "auto";
   int slow_motion = 1;
   std::string crop;
   bool no_overlay = false, no_report = false, json = false, force = false, quiet = false;
@@ -141,7 +141,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--origin", o->origin, "New recording: U,V pixel of the take-off edge in the calibration image");
   cmd->add_option("--fps", o->fps, "New recording: camera frame rate")->capture_default_str();
   cmd->add_option("--latency", o->latency, "New recording: trigger latency (s)")->capture_default_str();
-  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates in Hz, 'auto', 'auto-pooled' or 'none'")->capture_default_str();
+  cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
+                  "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");

@@ -1,5 +1,6 @@
 #include "calib/calibrate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -288,7 +289,9 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
     check_options.distortion = DistortionModel::kK1;
     check_options.centre = CentreMode::kFixed;
     const PlaneFit check = Fit(points, check_options, source);
-    const double k1_sigma = check.covariance.rows() > 8 ? std::sqrt(std::max(0.0, check.covariance(8, 8))) : NAN;
+    // k1 (parameter 8) is at its place in the fitted list (6 mapping terms before it when affine).
+    const auto k1_at = std::find(check.fitted.begin(), check.fitted.end(), 8) - check.fitted.begin();
+    const double k1_sigma = k1_at < check.covariance.rows() ? std::sqrt(std::max(0.0, check.covariance(k1_at, k1_at))) : NAN;
     double difference = 0;
     for (int i = 0; i <= 20; ++i)
       for (const Eigen::Vector2d& pixel :

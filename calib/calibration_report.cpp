@@ -2,25 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
+#include "core/string_printf.h"
+
 namespace skjump {
 namespace {
-
-// printf-style, checked by the compiler (-Wformat): a conversion that does not match its
-// argument (e.g. %s given a double, which crashed the k1 report) is a compile-time warning.
-__attribute__((format(printf, 1, 2))) std::string Format(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 // Plane point of a pixel through the plane mapping itself (Z = 0), whatever camera is attached.
 Eigen::Vector2d PlanePoint(const PlaneCalibration& calibration, const Eigen::Vector2d& pixel) {
@@ -129,15 +119,15 @@ void FillCoverage(const PlaneCalibration& calibration, const PlaneFit& fit, cons
   const double span_x = c.control_world(1) - c.control_world(0), span_y = c.control_world(3) - c.control_world(2);
   const double beyond_x = std::max(c.beyond_left_m, c.beyond_right_m), beyond_y = std::max(c.beyond_below_m, c.beyond_above_m);
   if (beyond_x > span_x || beyond_y > span_y || c.control_area_fraction < 0.1) {
-    std::string warning = Format(
+    std::string warning = StringPrintf(
         "the field of view extends far beyond the control points (they cover X %.2f..%.2f m, Y %.2f..%.2f m",
         c.control_world(0), c.control_world(1), c.control_world(2), c.control_world(3));
-    warning += Format("; the image reaches X %.2f..%.2f m, Y %.2f..%.2f m", c.field_world(0), c.field_world(1),
+    warning += StringPrintf("; the image reaches X %.2f..%.2f m, Y %.2f..%.2f m", c.field_world(0), c.field_world(1),
                       c.field_world(2), c.field_world(3));
-    warning += Format("; %.0f %% of the image is inside them)", c.control_area_fraction * 100);
+    warning += StringPrintf("; %.0f %% of the image is inside them)", c.control_area_fraction * 100);
     warning += ": positions out there are extrapolated";
     if (std::isfinite(c.predicted_edge_error_mm))
-      warning += Format(" (predicted 1-sigma error at the image border %.1f mm from the fit alone; lens distortion not modelled adds to it)",
+      warning += StringPrintf(" (predicted 1-sigma error at the image border %.1f mm from the fit alone; lens distortion not modelled adds to it)",
                         c.predicted_edge_error_mm);
     warning += "; add control points across the field (photocell posts, the edge) with --points";
     report.warnings.push_back(warning);
@@ -200,11 +190,11 @@ std::string CalibrationReport::ToText() const {
   if (clip_frames_read > 0)
     text += "clip: " + std::to_string(clip_frames_used) + " of " + std::to_string(clip_frames_read) + " frames used\n";
   text += "distortion: " + distortion;
-  if (distortion != "none") text += Format(" (k1 %.5f, k2 %.5f%s)", k1, k2, centre_fitted ? ", centre fitted" : "");
+  if (distortion != "none") text += StringPrintf(" (k1 %.5f, k2 %.5f%s)", k1, k2, centre_fitted ? ", centre fitted" : "");
   text += "\n";
   text += perspective_fitted ? "mapping: homography (perspective terms fitted" : "mapping: affine (perspective terms not significant";
-  text += std::isfinite(perspective_p) ? Format(", F-test p = %.3g)\n", perspective_p) : std::string(")\n");
-  text += Format("reprojection: RMS %.3f px, max %.3f px; in the plane: RMS %.2f mm, max %.2f mm\n", rms_px, max_px, rms_mm, max_mm);
+  text += std::isfinite(perspective_p) ? StringPrintf(", F-test p = %.3g)\n", perspective_p) : std::string(")\n");
+  text += StringPrintf("reprojection: RMS %.3f px, max %.3f px; in the plane: RMS %.2f mm, max %.2f mm\n", rms_px, max_px, rms_mm, max_mm);
   text += "  point              u         v         x (m)     y (m)    du (px)  dv (px)  dx (mm)  dy (mm)\n";
   for (const auto& r : residuals) {
     char line[256];
@@ -212,18 +202,18 @@ std::string CalibrationReport::ToText() const {
                   r.pixel.y(), r.world.x(), r.world.y(), r.residual_px.x(), r.residual_px.y(), r.residual_mm.x(), r.residual_mm.y());
     text += line;
   }
-  text += Format("scale error %.2f m in front of the plane (%.1f m segment): horizontal %.2f mm (%.2f %%), ", scale_error.offset_m,
+  text += StringPrintf("scale error %.2f m in front of the plane (%.1f m segment): horizontal %.2f mm (%.2f %%), ", scale_error.offset_m,
                  scale_error.length_m, scale_error.horizontal_mm, scale_error.horizontal_pct);
-  text += Format("vertical %.2f mm (%.2f %%), camera %.2f m from the plane", scale_error.vertical_mm, scale_error.vertical_pct,
+  text += StringPrintf("vertical %.2f mm (%.2f %%), camera %.2f m from the plane", scale_error.vertical_mm, scale_error.vertical_pct,
                  scale_error.camera_distance_m) +
           " (" + scale_error.distance_source + "); the study: 33.42 mm (1.7 %) and 23.59 mm (1.2 %)\n";
   if (plane_offset_m != 0)
-    text += camera_model ? Format("athlete's plane %.3f m nearer the camera: mapped by the camera model\n", plane_offset_m)
-                         : Format("athlete's plane %.3f m nearer the camera: NOT corrected, scale error about %.2f %%\n", plane_offset_m,
+    text += camera_model ? StringPrintf("athlete's plane %.3f m nearer the camera: mapped by the camera model\n", plane_offset_m)
+                         : StringPrintf("athlete's plane %.3f m nearer the camera: NOT corrected, scale error about %.2f %%\n", plane_offset_m,
                                   plane_offset_scale_pct);
-  text += Format("field of view: X %.2f..%.2f m, Y %.2f..%.2f m; ", coverage.field_world(0), coverage.field_world(1),
+  text += StringPrintf("field of view: X %.2f..%.2f m, Y %.2f..%.2f m; ", coverage.field_world(0), coverage.field_world(1),
                  coverage.field_world(2), coverage.field_world(3));
-  text += Format("control points: X %.2f..%.2f m, Y %.2f..%.2f m\n", coverage.control_world(0), coverage.control_world(1),
+  text += StringPrintf("control points: X %.2f..%.2f m, Y %.2f..%.2f m\n", coverage.control_world(0), coverage.control_world(1),
                  coverage.control_world(2), coverage.control_world(3));
   for (const auto& s : clip_skipped) text += "skipped " + s + "\n";
   for (const auto& w : warnings) text += "warning: " + w + "\n";

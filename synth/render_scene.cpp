@@ -146,7 +146,7 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
   }
 
   if (extra) {
-    SampleCanvas canvas(full, kSupersampling);
+    SampleCanvas canvas(full, options.extra_supersampling);
     extra(canvas);
     cv::Mat premultiplied, alpha;
     canvas.Accumulate(premultiplied, alpha, 1.0f);

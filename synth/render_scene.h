@@ -33,6 +33,10 @@ struct SceneOptions {
   bool barrier = true;
   double barrier_height = 0.20;  // m
   double barrier_z = 0.6;        // m
+  // Samples per pixel along each axis of the `extra` objects. The calibration frame uses more
+  // than the video: 4x4 puts its tag edges on a quarter-pixel grid, which biases detected corners
+  // by up to 0.1 px.
+  int extra_supersampling = kSupersampling;
 };
 // Draws the static scene. `extra` is called with an empty full-image canvas after the textured
 // scene is composed, to add objects standing in front of it and behind the barrier (the
