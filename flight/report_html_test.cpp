@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/report_page_testing.h"
 #include "flight/flight_model.h"
 #include "flight/hill_profile_io.h"
 #include "flight/stick_figure.h"
@@ -37,15 +38,6 @@ TEST(StickFigure, SegmentsFollowThePostureAndTheCentreOfMassIsTheCoG) {
   EXPECT_NEAR(M, 72.1, 1e-12);
   EXPECT_NEAR(x / M, 3.0, 1e-12);
   EXPECT_NEAR(y / M, -1.0, 1e-12);
-}
-
-// The JSON after "const <name> = " in the page's data script.
-Json ScriptValue(const std::string& html, const std::string& name) {
-  const std::string key = "const " + name + " = ";
-  const size_t at = html.rfind(key);
-  if (at == std::string::npos) return Json();
-  const size_t begin = at + key.size();
-  return Json::parse(html.substr(begin, html.find(";\n", begin) - begin));
 }
 
 TEST(ReportHtml, EscapesTextAndDrawsElevenStickPicturesWithVegaLite) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/report_page_testing.h"
 #include "study/report_html.h"
 #include "study/statistics.h"
 #include "study/xlsx_export.h"
@@ -136,15 +137,6 @@ TEST(StudyReportTest, BadNamesAreUsageErrors) {
   options = StudyOptions();
   options.anova_athletes = {"Nobody"};
   EXPECT_THROW(BuildStudyReport(Season(), options), UsageError);
-}
-
-// The JSON after "const <name> = " in the page's data script.
-Json ScriptValue(const std::string& html, const std::string& name) {
-  const std::string key = "const " + name + " = ";
-  const size_t at = html.rfind(key);
-  if (at == std::string::npos) return Json();
-  const size_t begin = at + key.size();
-  return Json::parse(html.substr(begin, html.find(";\n", begin) - begin));
 }
 
 TEST(StudyReportTest, HtmlIsSelfContainedAndEscaped) {
