@@ -58,7 +58,9 @@ groups = summary["split_groups"]
 large, small = set(groups["Hip_Large"]["athletes"]), set(groups["Hip_Small"]["athletes"])
 assert len(large) == 6 and len(small) == 6, groups
 style = {r["athlete"]: r["posture"] for r in plan}
-assert all(style[a] != "hip_small" for a in large) and all(style[a] != "hip_large" for a in small), (large, small)
+# epsilon at 0 m: hip_small 113.7 < hip_large 126.0 < mh 133.0 (4 athletes each), so the median
+# split puts every hip_small athlete in Hip_Small and every mh athlete in Hip_Large
+assert all(style[a] != "hip_small" for a in large) and all(style[a] != "mh" for a in small), (large, small)
 trials = {r["trial"]: r for r in csv.DictReader(open(out + "/trials.csv"))}
 worst = 0
 for r in plan:

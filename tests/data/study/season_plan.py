@@ -16,7 +16,7 @@ import random
 
 NAMES = ["A.H.", "H.M.", "H.S.", "J.N.", "K.F.", "K.S.", "K.Y.", "M.H.", "M.S.", "N.K.", "N.Y.", "T.O'<b>&Co"]
 PRESETS = ["hip_large", "hip_small", "mh"]
-EPSILON_0M = {"hip_large": 126.0, "hip_small": 113.7, "mh": 120.0}  # the presets' hip angle at the edge
+EPSILON_0M = {"hip_large": 126.0, "hip_small": 113.7, "mh": 133.0}  # the presets' hip angle at the edge
 
 
 def main():
