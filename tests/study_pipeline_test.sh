@@ -51,9 +51,10 @@ cmp <(jq -c .rows "$TMP/info.json") <(jq -c .rows "$TMP/info2.json") || fail "re
 
 "$SKJUMP" study --db "$DB" --out "$TMP/study" --json > "$TMP/summary.json"
 $PY "$DATA/check_study.py" "$TMP/study" --tolerance 1e-6 || fail "statistics differ from scipy"
-$PY - "$TMP/study" "$TMP/summary.json" "$TMP/plan.csv" <<'PYEOF'
+$PY - "$TMP/study" "$TMP/summary.json" "$TMP/plan.csv" "$TMP" <<'PYEOF'
 import csv, json, sys
 out, summary, plan = sys.argv[1], json.load(open(sys.argv[2])), list(csv.DictReader(open(sys.argv[3])))
+trials_dir = sys.argv[4]
 groups = summary["split_groups"]
 large, small = set(groups["Hip_Large"]["athletes"]), set(groups["Hip_Small"]["athletes"])
 assert len(large) == 6 and len(small) == 6, groups
@@ -62,15 +63,19 @@ style = {r["athlete"]: r["posture"] for r in plan}
 # split puts every hip_small athlete in Hip_Small and every mh athlete in Hip_Large
 assert all(style[a] != "hip_small" for a in large) and all(style[a] != "mh" for a in small), (large, small)
 trials = {r["trial"]: r for r in csv.DictReader(open(out + "/trials.csv"))}
-worst = 0
+# the stored F2/F1 is the analysis of each trial: within the force issue's 0.01 of its noise-free
+# truth (the method's value, which differs from the generated physical style by the method's biases)
+worst = worst_style = 0
 for r in plan:
     measured = float(trials[r["id"]]["F2_F1"])
-    worst = max(worst, abs(measured - float(r["f2_f1"])))
-assert worst < 0.03, f"measured F2/F1 differs from the generated style by {worst:.3f}"
+    truth = json.load(open(f"{trials_dir}/{r['folder']}/truth/takeoff.json"))["force"]["method"]["F2_F1"]
+    worst = max(worst, abs(measured - truth))
+    worst_style = max(worst_style, abs(measured - float(r["f2_f1"])))
+assert worst < 0.01, f"stored F2/F1 differs from the trial's truth by {worst:.4f}"
 t5 = list(csv.DictReader(open(out + "/athlete_means.csv")))
 f21 = [float(r["F2_F1_mean"]) for r in t5[:-1]]
 assert min(f21) < 1.1 and max(f21) > 1.45, f21
-print(f"season through the pipeline: Hip_Large {sorted(large)}; measured F2/F1 within {worst:.4f} of the "
-      f"generated styles; athlete means {min(f21):.3f}..{max(f21):.3f}")
+print(f"season through the pipeline: Hip_Large {sorted(large)}; stored F2/F1 within {worst:.4f} of the truth "
+      f"({worst_style:.3f} of the generated physical styles); athlete means {min(f21):.3f}..{max(f21):.3f}")
 PYEOF
 echo "study pipeline test passed"
