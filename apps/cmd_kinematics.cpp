@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 struct KinematicsCommandOptions {
   std::string landmarks, calib, athlete, cutoff = "6", edge = "quadratic", out, append_posture, label, mapping,
       image_size, video;
-  bool world = false, dual_pass = false, json = false, force = false, allow_missing_takeoff = false;
+  bool world = false, no_complete = false, dual_pass = false, json = false, force = false, allow_missing_takeoff = false;
   double fps = 240;
   int order = 2, max_gap = 5;
   std::optional<double> t0, photocell_time, photocell_frame;
@@ -67,6 +67,10 @@ void PrintSummary(const KinematicsResult& r) {
     for (const auto& f : r.filter) std::printf(" %s %.2f", f.coordinate.c_str(), f.cutoff_hz);
     std::printf("\n");
   }
+  for (const auto& c : r.completed)
+    if (!c.frames.empty())
+      std::printf("completed: %s in %zu frames (%d-%d) by %s\n", c.landmark.c_str(), c.frames.size(), c.frames.front(),
+                  c.frames.back(), c.method.c_str());
   if (!r.ski_trial) return;
   if (r.takeoff) {
     const auto& v = r.takeoff->values;
@@ -108,6 +112,9 @@ void Run(const KinematicsCommandOptions& o) {
   if (o.photocell_time) k.photocell_time = *o.photocell_time;
   if (o.photocell_frame) k.photocell_time = k.t0 + *o.photocell_frame / o.fps;
   k.source = o.landmarks;
+  // A mapped custom landmark set (other markers renamed to SPEC names) is not the ski group
+  // the rigid geometry assumes: no completion.
+  k.complete_landmarks = !o.no_complete && o.mapping.empty();
 
   // Every output is checked before the work, so that nothing is written on an error.
   const fs::path out = o.out;
@@ -182,6 +189,18 @@ void Run(const KinematicsCommandOptions& o) {
   for (const auto& d : result.dropped)
     std::cerr << "kinematics: warning: " << o.landmarks << ": '" << d.landmark << "' frames " << d.first_frame << "-"
               << d.last_frame << " left out: " << d.reason << "\n";
+  for (const auto& c : result.completed) {
+    if (!c.problem.empty()) {
+      std::cerr << "kinematics: note: " << o.landmarks << ": " << c.problem << "\n";
+    } else if (!c.frames.empty()) {
+      std::cerr << "kinematics: note: " << o.landmarks << ": '" << c.landmark << "' completed in " << c.frames.size()
+                << " frames (" << c.frames.front() << "-" << c.frames.back() << ") by " << c.method << " from "
+                << c.reference_frames << " reference frames (--no-complete turns this off)\n";
+    }
+    if (!c.unreachable.empty())
+      std::cerr << "kinematics: note: " << o.landmarks << ": '" << c.landmark << "' left missing in "
+                << c.unreachable.size() << " frames where the knee-toe circles do not meet\n";
+  }
   for (const auto& text : result.omitted) std::cerr << "kinematics: note: omitted " << text << "\n";
   if (!result.takeoff_problem.empty()) std::cerr << "kinematics: warning: " << result.takeoff_problem << "\n";
   if (!result.photocell_problem.empty()) std::cerr << "kinematics: warning: " << result.photocell_problem << "\n";
@@ -234,6 +253,9 @@ void AddKinematicsCommand(CLI::App& app) {
   cmd->add_option("--label", o->label, "Trial name in the posture row (default: the landmark file's path)");
   cmd->add_flag("--allow-missing-takeoff", o->allow_missing_takeoff,
                 "Write the outputs even when the take-off posture cannot be computed (long gaps)");
+  cmd->add_flag("--no-complete", o->no_complete,
+                "Do not complete hidden ankle and ski tail from rigid geometry (knee-toe circles, rigid ski group); "
+                "completion is on by default for the seven SPEC landmarks and off with --mapping");
   cmd->add_flag("--json", o->json, "Print kinematics.json to stdout");
   cmd->add_flag("--force", o->force, "Overwrite existing outputs");
   cmd->callback([o] { Run(*o); });

@@ -77,9 +77,16 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
   return ComputeKinematics(world, fps, BuildVideoSegmentModel(AnthropometricTable::Winter1990(), athlete), options);
 }
 
-KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, const VideoSegmentModel& model,
+KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, const VideoSegmentModel& model,
                                    const KinematicsOptions& options) {
   ValidateOptions(fps, options);
+  // Hidden landmarks of the ski set completed from rigid geometry, before gaps and filtering.
+  bool all_seven = true;
+  for (const auto& name : kLandmarkNames) all_seven = all_seven && observed.IndexOf(name) >= 0;
+  std::optional<LandmarkCompletion> completion;
+  if (options.complete_landmarks && all_seven && observed.unit == LandmarkUnit::kMetres)
+    completion = CompleteHiddenLandmarks(observed, options.completion);
+  const LandmarkSeries& world = completion ? completion->series : observed;
   const std::string& source = options.source;
   if (world.unit != LandmarkUnit::kMetres)
     throw std::invalid_argument("ComputeKinematics needs landmarks in metres (convert pixels with WorldLandmarks)");
@@ -88,6 +95,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& world, double fps, cons
 
   KinematicsResult result;
   result.options = options;
+  if (completion) result.completed = completion->completed;
   result.fps = fps;
   // The regular grid the rows lie on (every frame, or every k-th frame when digitised so).
   int step = 0;

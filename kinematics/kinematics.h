@@ -20,6 +20,7 @@
 
 #include "core/athlete.h"
 #include "core/landmarks.h"
+#include "kinematics/landmark_completion.h"
 #include "kinematics/residual_analysis.h"
 #include "kinematics/segment_model.h"
 #include "kinematics/zero_lag_filter.h"
@@ -45,6 +46,10 @@ struct KinematicsOptions {
   std::vector<double> distances = {0, 1, 2, 3, 4, 5};  // ankle X of the by-distance rows, m
   ResidualAnalysisOptions residual;   // for kAuto (order and correction are taken from above)
   std::string source = "landmarks";   // named in messages (the landmark file)
+  // Hidden ankle and ski tail placed from rigid-body geometry before gap filling
+  // (landmark_completion.h); only when all seven SPEC landmarks are in the series.
+  bool complete_landmarks = true;
+  LandmarkCompletionOptions completion;
 };
 
 // The --cutoff option of the commands: a frequency in Hz, "auto", "auto-pooled" or "none".
@@ -118,7 +123,8 @@ struct KinematicsResult {
   KinematicsTable frames;
   std::vector<CoordinateFilter> filter;
   std::optional<ResidualAnalysis> pooled_residual;  // with kAutoPooled
-  std::vector<LandmarkGap> gaps;
+  std::vector<CompletedLandmark> completed;  // with complete_landmarks on a ski landmark set
+  std::vector<LandmarkGap> gaps;            // after the completion
   std::vector<DroppedRun> dropped;
   std::vector<std::string> omitted;  // quantities left out and why
 

@@ -123,6 +123,34 @@ Json KinematicsJson(const KinematicsResult& r) {
   }
   if (r.options.cutoff_mode != CutoffMode::kNone) filter["coordinates"] = coords;
   out["filter"] = filter;
+  if (r.options.complete_landmarks) {
+    // Hidden landmarks placed from rigid geometry (landmark_completion.h): per landmark the
+    // count, the first and last completed frame and the runs of consecutive completed frames.
+    Json completed = Json::object();
+    for (const CompletedLandmark& c : r.completed) {
+      Json entry = {{"frames", c.frames.size()}, {"method", c.method}, {"reference_frames", c.reference_frames}};
+      entry["first"] = c.frames.empty() ? Json(nullptr) : Json(c.frames.front());
+      entry["last"] = c.frames.empty() ? Json(nullptr) : Json(c.frames.back());
+      Json runs = Json::array();
+      for (size_t i = 0; i < c.frames.size();) {
+        size_t j = i;
+        while (j + 1 < c.frames.size() && c.frames[j + 1] - c.frames[j] == r.frame_step) ++j;
+        runs.push_back({c.frames[i], c.frames[j]});
+        i = j + 1;
+      }
+      entry["runs"] = runs;
+      if (c.landmark == "ski_tail" && c.geometry.size() == 2)
+        entry["geometry"] = {{"along", c.geometry[0]}, {"across", c.geometry[1]}};
+      if (c.landmark == "ankle" && c.geometry.size() == 3)
+        entry["geometry"] = {{"shank", c.geometry[0]}, {"foot", c.geometry[1]}, {"side", c.geometry[2]}};
+      if (!c.unreachable.empty()) entry["unreachable_frames"] = c.unreachable;
+      if (!c.problem.empty()) entry["problem"] = c.problem;
+      completed[c.landmark] = entry;
+    }
+    out["completed"] = completed;
+  } else {
+    out["completed"] = nullptr;
+  }
   out["gaps"] = Json::array();
   for (const LandmarkGap& g : r.gaps)
     out["gaps"].push_back({{"landmark", g.landmark}, {"first_frame", g.first_frame}, {"last_frame", g.last_frame},
