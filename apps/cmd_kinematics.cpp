@@ -195,7 +195,11 @@ void Run(const KinematicsCommandOptions& o) {
     } else if (!c.frames.empty()) {
       std::cerr << "kinematics: note: " << o.landmarks << ": '" << c.landmark << "' completed in " << c.frames.size()
                 << " frames (" << c.frames.front() << "-" << c.frames.back() << ") by " << c.method << " from "
-                << c.reference_frames << " reference frames (--no-complete turns this off)\n";
+                << c.reference_frames << " reference frames"
+                << (c.replaced_flagged.empty() ? std::string()
+                                               : ", replacing " + std::to_string(c.replaced_flagged.size()) +
+                                                     " flagged tracker samples")
+                << " (--no-complete turns this off)\n";
     }
     if (!c.unreachable.empty())
       std::cerr << "kinematics: note: " << o.landmarks << ": '" << c.landmark << "' left missing in "

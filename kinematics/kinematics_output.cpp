@@ -143,6 +143,7 @@ Json KinematicsJson(const KinematicsResult& r) {
         entry["geometry"] = {{"along", c.geometry[0]}, {"across", c.geometry[1]}};
       if (c.landmark == "ankle" && c.geometry.size() == 3)
         entry["geometry"] = {{"shank", c.geometry[0]}, {"foot", c.geometry[1]}, {"side", c.geometry[2]}};
+      entry["replaced_flagged"] = c.replaced_flagged;  // completed frames where a flagged (q < 0.5) sample was
       if (!c.unreachable.empty()) entry["unreachable_frames"] = c.unreachable;
       if (!c.problem.empty()) entry["problem"] = c.problem;
       completed[c.landmark] = entry;

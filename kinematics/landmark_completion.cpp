@@ -12,6 +12,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool Seen(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
+// Seen and not flagged by the tracker (quality NaN = not known = trusted).
+struct Trust {
+  const LandmarkSeries& s;
+  double min_quality;
+  bool operator()(int l, size_t r) const { return Seen(s.points[l][r]) && !(s.quality[l][r] < min_quality); }
+};
+
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t m = v.size() / 2;
@@ -26,11 +33,12 @@ std::string Count(int n) { return std::to_string(n) + (n == 1 ? " frame" : " fra
 
 // Tail from the rigid group toe -> ski_tip.
 CompletedLandmark CompleteTail(LandmarkSeries& s, int toe, int tip, int tail, const LandmarkCompletionOptions& o) {
-  CompletedLandmark c{"ski_tail", "rigid ski group (toe, ski_tip)", {}, 0, {}, {}, ""};
+  CompletedLandmark c{"ski_tail", "rigid ski group (toe, ski_tip)", {}, 0, {}, {}, {}, ""};
   const auto& P = s.points;
+  const Trust ok{s, o.min_quality};
   std::vector<double> along, across;
   for (size_t r = 0; r < s.rows(); ++r) {
-    if (!Seen(P[toe][r]) || !Seen(P[tip][r]) || !Seen(P[tail][r])) continue;
+    if (!ok(toe, r) || !ok(tip, r) || !ok(tail, r)) continue;
     const Eigen::Vector2d axis = P[tip][r] - P[toe][r];
     if (!(axis.norm() > 0)) continue;
     const Eigen::Vector2d e = axis.normalized(), d = P[tail][r] - P[toe][r];
@@ -46,10 +54,11 @@ CompletedLandmark CompleteTail(LandmarkSeries& s, int toe, int tip, int tail, co
   const double a = Median(along), b = Median(across);
   c.geometry = {a, b};
   for (size_t r = 0; r < s.rows(); ++r) {
-    if (Seen(P[tail][r]) || !Seen(P[toe][r]) || !Seen(P[tip][r])) continue;
+    if (ok(tail, r) || !ok(toe, r) || !ok(tip, r)) continue;
     const Eigen::Vector2d axis = P[tip][r] - P[toe][r];
     if (!(axis.norm() > 0)) continue;
     const Eigen::Vector2d e = axis.normalized();
+    if (Seen(P[tail][r])) c.replaced_flagged.push_back(s.frames[r]);
     s.points[tail][r] = P[toe][r] + a * e + b * Perp(e);
     s.quality[tail][r] = kNaN;
     c.frames.push_back(s.frames[r]);
@@ -59,12 +68,13 @@ CompletedLandmark CompleteTail(LandmarkSeries& s, int toe, int tip, int tail, co
 
 // Ankle from the circles around the knee (shank) and the toe (foot).
 CompletedLandmark CompleteAnkle(LandmarkSeries& s, int knee, int ankle, int toe, const LandmarkCompletionOptions& o) {
-  CompletedLandmark c{"ankle", "knee-toe circles", {}, 0, {}, {}, ""};
+  CompletedLandmark c{"ankle", "knee-toe circles", {}, 0, {}, {}, {}, ""};
   const auto& P = s.points;
+  const Trust ok{s, o.min_quality};
   std::vector<double> shank, foot;
   int positive = 0;
   for (size_t r = 0; r < s.rows(); ++r) {
-    if (!Seen(P[knee][r]) || !Seen(P[ankle][r]) || !Seen(P[toe][r])) continue;
+    if (!ok(knee, r) || !ok(ankle, r) || !ok(toe, r)) continue;
     shank.push_back((P[ankle][r] - P[knee][r]).norm());
     foot.push_back((P[toe][r] - P[ankle][r]).norm());
     if (Cross(P[toe][r] - P[knee][r], P[ankle][r] - P[knee][r]) > 0) ++positive;
@@ -79,7 +89,7 @@ CompletedLandmark CompleteAnkle(LandmarkSeries& s, int knee, int ankle, int toe,
   const double side = 2 * positive >= c.reference_frames ? 1.0 : -1.0;
   c.geometry = {l1, l2, side};
   for (size_t r = 0; r < s.rows(); ++r) {
-    if (Seen(P[ankle][r]) || !Seen(P[knee][r]) || !Seen(P[toe][r])) continue;
+    if (ok(ankle, r) || !ok(knee, r) || !ok(toe, r)) continue;
     const Eigen::Vector2d kt = P[toe][r] - P[knee][r];
     const double d = kt.norm();
     if (!(d > 0) || d > l1 + l2 + o.circle_tolerance || d < std::abs(l1 - l2) - o.circle_tolerance) {
@@ -91,6 +101,7 @@ CompletedLandmark CompleteAnkle(LandmarkSeries& s, int knee, int ankle, int toe,
     const double dc = std::clamp(d, std::abs(l1 - l2), l1 + l2);
     const double a = (l1 * l1 - l2 * l2 + dc * dc) / (2 * dc);  // along knee->toe from the knee
     const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
+    if (Seen(P[ankle][r])) c.replaced_flagged.push_back(s.frames[r]);
     s.points[ankle][r] = P[knee][r] + a * u + side * h * Perp(u);
     s.quality[ankle][r] = kNaN;
     c.frames.push_back(s.frames[r]);

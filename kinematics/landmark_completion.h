@@ -18,7 +18,9 @@
 //   for (const CompletedLandmark& l : c.completed) ... l.landmark, l.frames, l.method
 //   ComputeKinematics(c.series, ...)
 //
-// Only observed samples are used as references; a completed point never serves as a reference.
+// Only observed, trusted samples (quality NaN or >= min_quality) are references and inputs; a
+// completed point never serves as either. A flagged ankle or tail (the tracker's q < 0.5, e.g.
+// a re-acquisition guess at the barrier's edge) is treated as hidden.
 // A group with fewer than `min_reference_frames` reference frames is not completed (`problem`).
 #include <string>
 #include <vector>
@@ -31,6 +33,9 @@ struct LandmarkCompletionOptions {
   int min_reference_frames = 5;   // frames with every point of the group seen
   double circle_tolerance = 0.01;  // m, how far the knee-toe distance may lie outside the
                                    // range |shank - foot| .. shank + foot and still be tangent
+  double min_quality = 0.5;  // samples with a quality below this (the tracker's "flagged") are
+                             // neither references nor inputs, and a flagged ankle or tail is
+                             // replaced by its completion where that can be computed
 };
 
 // One landmark's completion (also reported when nothing could be completed).
@@ -41,6 +46,7 @@ struct CompletedLandmark {
   int reference_frames = 0;      // frames the geometry was measured in
   std::vector<double> geometry;  // ski_tail: tail (along, across) toe->tip, m;
                                  // ankle: shank, foot (m), side (+1 / -1)
+  std::vector<int> replaced_flagged;  // of `frames`: where a flagged sample was replaced
   std::vector<int> unreachable;  // ankle: frames left missing because the circles do not meet
   std::string problem;           // why nothing was completed (no reference), else empty
 };

@@ -172,6 +172,37 @@ TEST(LandmarkCompletion, CirclesThatDoNotMeetLeaveTheAnkleMissing) {
   EXPECT_NEAR((c.series.points[ia][10] - truth.series.points[ia][10]).norm(), 0, 1e-12);
 }
 
+TEST(LandmarkCompletion, FlaggedSamplesAreNotTrusted) {
+  const Truth truth = MakeTruth(40);
+  LandmarkSeries observed = truth.series;
+  for (auto& q : observed.quality) q.assign(observed.rows(), 1.0);
+  const int ia = Index(observed, "ankle"), io = Index(observed, "toe"), ik = Index(observed, "knee");
+  // Rows 10-12: the ankle is a flagged guess 1 cm off; row 12's toe is flagged too, so that
+  // ankle cannot be completed and keeps its (flagged) value. Row 30: a flagged knee 5 cm off
+  // with a trusted ankle: not a reference (the median would not notice one, so it is checked
+  // through the reference count) and the trusted ankle is kept.
+  for (int r = 10; r <= 12; ++r) {
+    observed.points[ia][r] += Eigen::Vector2d(0.01, 0);
+    observed.quality[ia][r] = 0.1;
+  }
+  observed.quality[io][12] = 0.3;
+  observed.points[ik][30] += Eigen::Vector2d(0, 0.05);
+  observed.quality[ik][30] = 0.2;
+  const LandmarkCompletion c = CompleteHiddenLandmarks(observed, {});
+  const CompletedLandmark& ankle = Entry(c, "ankle");
+  EXPECT_EQ(ankle.reference_frames, 40 - 3 - 1);
+  EXPECT_EQ(ankle.frames, (std::vector<int>{110, 111}));
+  EXPECT_EQ(ankle.replaced_flagged, (std::vector<int>{110, 111}));
+  for (int r = 10; r <= 11; ++r)
+    EXPECT_NEAR((c.series.points[ia][r] - truth.series.points[ia][r]).norm(), 0, 1e-12) << r;
+  EXPECT_EQ(c.series.points[ia][12], observed.points[ia][12]);
+  EXPECT_EQ(c.series.points[ia][30], observed.points[ia][30]);
+  // With min_quality 0 the flags are ignored: the flagged guesses stay.
+  LandmarkCompletionOptions o;
+  o.min_quality = 0;
+  EXPECT_TRUE(Entry(CompleteHiddenLandmarks(observed, o), "ankle").frames.empty());
+}
+
 TEST(LandmarkCompletion, ComputeKinematicsFindsTheTakeoffOnlyWithCompletion) {
   // The ankle crosses X = 0 at row 80 (frame 180): hide it in rows 70-90.
   const Truth truth = MakeTruth(200);
