@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", skjump::SoftwareVersion());
   auto* help = app.add_subcommand("help", "Show the list of commands");
-  help->callback([&app] { std::cout << app.help(); });
+  // app.help() would describe the selected subcommand (this one): ask the formatter for the top level.
+  help->callback([&app] { std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal); });
 
   skjump::apps::AddSegmentsCommand(app);
   skjump::apps::AddSynthCommand(app);
