@@ -16,7 +16,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", skjump::SoftwareVersion());
   auto* help = app.add_subcommand("help", "Show the list of commands");
   // app.help() would describe the selected subcommand (this one): ask the formatter for the top level.
-  help->callback([&app] { std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal); });
+  help->callback([&app] {
+    std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+  });
 
   skjump::apps::AddSegmentsCommand(app);
   skjump::apps::AddSynthCommand(app);
