@@ -23,12 +23,18 @@
 
 namespace skjump {
 
+// The analysis's kinematics: Winter's residual analysis picks each coordinate's cutoff. On
+// tracked landmarks the study's fixed 6 Hz moves the take-off posture by up to 3.5 deg (knee) at
+// the abrupt take-off (README, "Filtering"); `--cutoff 6` is the study's method.
+inline KinematicsOptions AnalysisKinematicsDefaults() {
+  KinematicsOptions kinematics;
+  kinematics.cutoff_mode = CutoffMode::kAuto;
+  return kinematics;
+}
+
 struct AnalyzeOptions {
   CalibrateOptions calibrate;
-  // Winter's residual analysis picks each coordinate's cutoff: on tracked landmarks the study's
-  // fixed 6 Hz moves the take-off posture by up to 3.5 deg (knee) at the abrupt take-off
-  // (README, "Filtering"); `--cutoff 6` is the study's method.
-  KinematicsOptions kinematics{.cutoff_mode = CutoffMode::kAuto};
+  KinematicsOptions kinematics = AnalysisKinematicsDefaults();
   ForceOptions force;           // defaults; the trial's "force" object overrides them
   TrackerOptions tracker;
   bool overlay = true;        // write overlay.mp4
