@@ -231,10 +231,12 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
   s.scale = options.width > 0 ? options.width : 1;
 
   FitState affine_state = s;  // the problems refer to their state's arrays: keep both in place
-  Refinement refinement = Refine(s, plane, pixels, options, n_distortion, free_centre, false);
   const int projective_dof = static_cast<int>(2 * n) - n_params;
   bool affine = options.perspective == PerspectiveMode::kOff;
   double p_value = NAN;
+  // The projective refinement is needed unless the mapping is affine by request.
+  Refinement refinement;
+  if (!affine) refinement = Refine(s, plane, pixels, options, n_distortion, free_centre, false);
   if (options.perspective != PerspectiveMode::kOn && (affine || projective_dof > 0)) {
     Refinement affine_refinement = Refine(affine_state, plane, pixels, options, n_distortion, free_centre, true);
     if (!affine) {

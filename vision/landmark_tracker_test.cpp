@@ -200,14 +200,22 @@ Reappearance CheckReappearance(const TrackResult& result, const testing::SceneOp
   return r;
 }
 
-TEST(LandmarkTracker, FeetAndSkisReacquiredAfterTheBarrier) {
+// The feet-behind-a-barrier scene: ankle, toe and skis pass behind a barrier that leaves the
+// knee visible; all seven points are visible on frame 0 (the ski tip is 93 px ahead).
+testing::SceneOptions BarrierScene(bool markers) {
   testing::SceneOptions options;
+  options.markers = markers;
   options.rise = 0;
   options.barrier = true;
   const auto start = testing::ScenePose(options, 0);
-  options.barrier_top = start[3].y() - 12;      // hides ankle, toe and skis, not the knee
-  options.barrier_start_u = start[3].x() + 100;  // all visible on frame 0 (the ski tip is 93 px ahead)
+  options.barrier_top = start[3].y() - 12;
+  options.barrier_start_u = start[3].x() + 100;
   options.barrier_end_u = start[3].x() + 180;
+  return options;
+}
+
+TEST(LandmarkTracker, FeetAndSkisReacquiredAfterTheBarrier) {
+  const testing::SceneOptions options = BarrierScene(true);
   const int frames = 60;
   const Clip clip = MakeClip(options, frames);
   TrackerOptions tracker;
@@ -234,14 +242,7 @@ TEST(LandmarkTracker, FeetAndSkisReacquiredAfterTheBarrier) {
 TEST(LandmarkTracker, DISABLED_LimbsOnlyFeetReacquiredOrFlagged) {
   // Without markers the same clip: a re-found point must be as accurate as the tracked ones;
   // wherever it is not found it is missing, never guessed.
-  testing::SceneOptions options;
-  options.markers = false;
-  options.rise = 0;
-  options.barrier = true;
-  const auto start = testing::ScenePose(options, 0);
-  options.barrier_top = start[3].y() - 12;
-  options.barrier_start_u = start[3].x() + 100;
-  options.barrier_end_u = start[3].x() + 180;
+  const testing::SceneOptions options = BarrierScene(false);
   const int frames = 60;
   const Clip clip = MakeClip(options, frames);
   TrackerOptions tracker;
