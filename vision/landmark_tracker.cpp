@@ -145,8 +145,20 @@ class Tracker {
       if (!Inside(seeds_[i])) throw std::invalid_argument("TrackLandmarks: seed outside the image");
       ++seeded;
       fits[i] = FitMarker(image, seeds_[i], std::max(1.0, min_r), max_r, 50);
-      if (fits[i].is_marker) ++on_marker;
     }
+    // The joint markers are of one size in one plane: a bright blob of another size (a lit
+    // patch of the suit near a misplaced seed) is not one of them.
+    std::vector<double> sizes;
+    for (const MarkerFit& fit : fits)
+      if (fit.is_marker) sizes.push_back(fit.radius);
+    if (!sizes.empty()) {
+      std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+      const double common = sizes[sizes.size() / 2];
+      for (MarkerFit& fit : fits)
+        if (fit.is_marker && (fit.radius > 1.5 * common || fit.radius < common / 1.5)) fit.is_marker = false;
+    }
+    for (const MarkerFit& fit : fits)
+      if (fit.is_marker) ++on_marker;
     result_.marked = options_.markers == MarkerMode::kOn || (options_.markers == MarkerMode::kAuto && on_marker >= 4 &&
                                                               on_marker * 2 > seeded);
     // The generic marker look: average of the seeds that are on markers.
@@ -181,7 +193,6 @@ class Tracker {
               top = std::max(top, double(generic_marker_.at<float>(y, x)));
               bottom = std::min(bottom, double(generic_marker_.at<float>(y, x)));
             }
-        const double mid = 0.5 * (top + bottom);
         double area = 0;
         for (int y = 0; y < generic_marker_.rows; ++y)
           for (int x = 0; x < generic_marker_.cols; ++x)
@@ -189,8 +200,12 @@ class Tracker {
               // Linear coverage of a pixel between the two levels (anti-aliased edge).
               area += std::clamp((generic_marker_.at<float>(y, x) - bottom) / std::max(1.0, top - bottom) * 2 - 0.5, 0.0, 1.0);
             }
-        (void)mid;
         disc_radius_ = std::sqrt(area / M_PI);
+      }
+      if (!generic_marker_.empty()) {
+        double top = 0, bottom = 0;
+        cv::minMaxLoc(generic_marker_, &bottom, &top);
+        marker_far_ = std::max(3 * background_threshold_, 0.25 * (top - bottom));
       }
     }
     const int row = seed_frame_ - first_;
@@ -487,25 +502,20 @@ class Tracker {
     if (background_.empty() || generic_marker_.empty() || disc_radius_ <= 0 || !p.allFinite()) return 0;
     const double reach = disc_radius_ + 1.0;
     const int h = generic_marker_.cols / 2;
-    // Whole image pixels (a bilinear sample would mix a covered pixel with its neighbour).
-    const int x0 = std::max(0, int(std::ceil(p.x() - reach))), x1 = std::min(width_ - 1, int(std::floor(p.x() + reach)));
-    const int y0 = std::max(0, int(std::ceil(p.y() - reach))), y1 = std::min(height_ - 1, int(std::floor(p.y() + reach)));
-    int testable = 0, hidden = 0;
-    // Far from any grey the marker takes there (its look is an average over the seeds, and
-    // the compression blurs it): a quarter of the disc-to-ring contrast, at least 3 sigma.
-    double top = -1e9, bottom = 1e9;
-    for (int y = 0; y < generic_marker_.rows; ++y)
-      for (int x = 0; x < generic_marker_.cols; ++x) {
-        top = std::max(top, double(generic_marker_.at<float>(y, x)));
-        bottom = std::min(bottom, double(generic_marker_.at<float>(y, x)));
-      }
-    const double far = std::max(3 * background_threshold_, 0.25 * (top - bottom));
+    // Whole image pixels (a bilinear sample would mix a covered pixel with its neighbour),
+    // over the marker's look (its ring reaches beyond the margin).
+    const int x0 = std::max(0, int(std::ceil(p.x() - h))), x1 = std::min(width_ - 1, int(std::floor(p.x() + h)));
+    const int y0 = std::max(0, int(std::ceil(p.y() - h))), y1 = std::min(height_ - 1, int(std::floor(p.y() + h)));
+    if (x0 > x1 || y0 > y1) return 0;
+    const int columns = x1 - x0 + 1;
+    enum Look { kUntested, kMarker, kScene, kCovered, kPartly };
+    std::vector<Look> looks(size_t(columns) * (y1 - y0 + 1), kUntested);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const double dx = x - p.x(), dy = y - p.y();
-        if (dx * dx + dy * dy > reach * reach) continue;
+        const double d = std::sqrt(dx * dx + dy * dy);
         // Not on the disc's edge, where a pixel's grey depends on the sub-pixel position.
-        if (std::abs(std::sqrt(dx * dx + dy * dy) - disc_radius_) < 0.5) continue;
+        if (d > h || std::abs(d - disc_radius_) < 0.5) continue;
         // The marker's expected grey there: its common look, bilinear at the offset.
         const double tx = std::clamp(h + dx, 0.0, 2.0 * h), ty = std::clamp(h + dy, 0.0, 2.0 * h);
         const int ix = std::min(int(tx), 2 * h - 1), iy = std::min(int(ty), 2 * h - 1);
@@ -516,18 +526,56 @@ class Tracker {
                                 fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
         const double empty = background_.at<uint8_t>(y, x);
         if (std::abs(expected - empty) < 3 * background_threshold_) continue;
-        ++testable;
         // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
-        // match the scene also matches the marker's look, and does not count).
+        // match the scene also matches the marker's look, and does not count). Where the
+        // static object's edge runs through the pixel (the empty scene changes across it), the
+        // object may cover only a fraction c of it, which then shows the mix c * scene +
+        // (1 - c) * marker: covered at least half, and far from the marker's grey.
         const double seen = Grey(image, x, y);
-        if (std::abs(seen - empty) < background_threshold_ && std::abs(seen - expected) > far) {
-          ++hidden;
-        }
+        const double covered = (expected - seen) / (expected - empty);
+        Look& look = looks[size_t(y - y0) * columns + (x - x0)];
+        if (std::abs(seen - empty) < background_threshold_)
+          look = std::abs(seen - expected) > marker_far_ ? kCovered : kScene;
+        else if (std::abs(seen - expected) > marker_far_ && covered >= 0.5 && covered <= 1 && OnSceneEdge(x, y))
+          look = kPartly;
+        else
+          look = kMarker;
+      }
+    int testable = 0, hidden = 0;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double dx = x - p.x(), dy = y - p.y();
+        const Look look = looks[size_t(y - y0) * columns + (x - x0)];
+        if (dx * dx + dy * dy > reach * reach || look == kUntested) continue;
+        ++testable;
+        if (look == kCovered) ++hidden;
+        if (look != kPartly) continue;
+        // A marker's grey between its own and the scene's may be its edge (the look is an
+        // average, and the lens bends it): partly covered only beside the covering object
+        // itself, seen within 2 px over the inner ring (within the margin: the ring's outer edge
+        // and the disc's blend into their surroundings).
+        bool beside = false;
+        for (int v = std::max(y0, y - 2); v <= std::min(y1, y + 2) && !beside; ++v)
+          for (int u = std::max(x0, x - 2); u <= std::min(x1, x + 2) && !beside; ++u) {
+            const Look other = looks[size_t(v - y0) * columns + (u - x0)];
+            const double d = std::hypot(u - p.x(), v - p.y());
+            beside = (other == kScene || other == kCovered) && d > disc_radius_ && d <= reach;
+          }
+        if (beside) ++hidden;
       }
     // One pixel may match the scene by chance (noise); two or more (and not a tiny share of a
     // large marker) is occlusion.
     if (testable < 6 || hidden < 2 || hidden < 0.05 * testable) return 0;
     return double(hidden) / testable;
+  }
+
+  // Whether the empty scene changes by more than the noise threshold across pixel (x, y),
+  // horizontally or vertically: an edge of a static object runs through it.
+  bool OnSceneEdge(int x, int y) const {
+    auto at = [&](int u, int v) {
+      return double(background_.at<uint8_t>(std::clamp(v, 0, height_ - 1), std::clamp(u, 0, width_ - 1)));
+    };
+    return std::max(std::abs(at(x + 1, y) - at(x - 1, y)), std::abs(at(x, y + 1) - at(x, y - 1))) > background_threshold_;
   }
 
   static double Grey(const cv::Mat& image, int x, int y) {
@@ -675,6 +723,10 @@ class Tracker {
   double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
   double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)
   double background_threshold_ = 8;
+  // Grey difference from the markers' common look that no whole marker shows (the look is an
+  // average over the seeds, and the compression blurs it): a quarter of its disc-to-ring
+  // contrast, at least 3 noise thresholds.
+  double marker_far_ = 0;
   std::vector<Point> seed_points_;
   std::vector<Segment> seed_segments_;
   std::vector<Segment> rigid_links_;     // toe / ski tip / ski tail pairs (not segments)
