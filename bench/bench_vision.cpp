@@ -119,7 +119,7 @@ void Decode(benchmark::State& state) {
   const fs::path& path = ClipPath(width);
   int frames = 0;
   for (auto _ : state) {
-    VideoReader reader(path, 0, VideoReader::Pixels::kColor, size_t(4) << 30);
+    VideoReader reader(path, 0, VideoReader::Pixels::kGray, size_t(4) << 30);
     frames = reader.CountFrames();
     benchmark::DoNotOptimize(frames);
   }
@@ -132,7 +132,7 @@ void DecodeTrack(benchmark::State& state) {
   TrackResult result;
   int frames = 0;
   for (auto _ : state) {
-    VideoReader reader(path, 0, VideoReader::Pixels::kColor, size_t(4) << 30);
+    VideoReader reader(path, 0, VideoReader::Pixels::kGray, size_t(4) << 30);
     frames = reader.CountFrames();
     const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
     TrackerOptions options;

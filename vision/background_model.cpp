@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -12,6 +13,7 @@ namespace skjump {
 
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
   if (frames.size() < 3) throw std::invalid_argument("MedianBackground needs at least 3 frames");
+  if (frames.size() > 255) throw std::invalid_argument("MedianBackground takes at most 255 frames");
   std::vector<cv::Mat> grey(frames.size());
   for (size_t i = 0; i < frames.size(); ++i) {
     if (frames[i].channels() == 3)
@@ -20,17 +22,47 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
       grey[i] = frames[i];
     if (grey[i].size() != grey[0].size()) throw std::invalid_argument("MedianBackground: frames of different sizes");
   }
-  cv::Mat median(grey[0].size(), CV_8UC1);
+  // The median (the (n/2)-th smallest grey, 0-based) is the largest level m with fewer than
+  // n/2 + 1 values below it, found bit by bit from the top for 16 pixels at once (a GCC/Clang
+  // byte vector: one SSE register), instead of a partial sort per pixel.
+  typedef uint8_t Bytes __attribute__((vector_size(16)));
+  constexpr int kWidth = sizeof(Bytes);
   const size_t n = grey.size();
-  std::vector<uint8_t> values(n);
+  const uint8_t k = static_cast<uint8_t>(n / 2);
+  cv::Mat median(grey[0].size(), CV_8UC1);
+  std::vector<const uint8_t*> rows(n);
+  const int cols = median.cols;
   for (int y = 0; y < median.rows; ++y) {
-    std::vector<const uint8_t*> rows(n);
     for (size_t i = 0; i < n; ++i) rows[i] = grey[i].ptr<uint8_t>(y);
     uint8_t* out = median.ptr<uint8_t>(y);
-    for (int x = 0; x < median.cols; ++x) {
-      for (size_t i = 0; i < n; ++i) values[i] = rows[i][x];
-      std::nth_element(values.begin(), values.begin() + n / 2, values.end());
-      out[x] = values[n / 2];
+    // Whole vectors, then the row's last 16 pixels (overlapping, computed again: same result).
+    for (int x0 = 0; x0 < cols; x0 += kWidth) {
+      const int x = cols >= kWidth ? std::min(x0, cols - kWidth) : 0;
+      if (cols < kWidth) {  // narrower than a vector: pixel by pixel
+        for (int xx = 0; xx < cols; ++xx) {
+          uint8_t level = 0;
+          for (int bit = 128; bit >= 1; bit >>= 1) {
+            const uint8_t candidate = static_cast<uint8_t>(level | bit);
+            int below = 0;
+            for (size_t i = 0; i < n; ++i) below += rows[i][xx] < candidate;
+            if (below <= k) level = candidate;
+          }
+          out[xx] = level;
+        }
+        break;
+      }
+      Bytes level = {};
+      for (int bit = 128; bit >= 1; bit >>= 1) {
+        const Bytes candidate = level | static_cast<uint8_t>(bit);
+        Bytes below = {};
+        for (size_t i = 0; i < n; ++i) {
+          Bytes values;
+          std::memcpy(&values, rows[i] + x, kWidth);
+          below -= reinterpret_cast<Bytes>(values < candidate);  // true is all ones (-1)
+        }
+        level = below <= k ? candidate : level;
+      }
+      std::memcpy(out + x, &level, kWidth);
     }
   }
   return median;
@@ -44,7 +76,7 @@ double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background,
   int count = 0;
   for (int y = 0; y < a.rows; ++y)
     for (int x = 0; x < a.cols; ++x) {
-      if (std::hypot(x - half, y - half) > radius) continue;
+      if ((x - half) * (x - half) + (y - half) * (y - half) > radius * radius) continue;
       sum += std::abs(a.at<float>(y, x) - b.at<float>(y, x));
       ++count;
     }

@@ -10,7 +10,8 @@
 
 namespace skjump {
 
-// Per-pixel median (grey, CV_8UC1) of the given frames (grey or BGR, same size, at least 3).
+// Per-pixel median (grey, CV_8UC1) of the given frames (grey or BGR, same size, 3 to 255): of an
+// even count, the upper of the two middle values.
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
 
 // Mean absolute grey difference between `image` and `background` over the disc of `radius` px

@@ -1,6 +1,7 @@
 #include "vision/landmark_tracker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -68,7 +69,7 @@ class Tracker {
     std::vector<int> frame_numbers;
     for (int f = first_; f <= last_; ++f) frame_numbers.push_back(f);
     result_.series = LandmarkSeries::Empty(names_, frame_numbers, LandmarkUnit::kPixels);
-    const cv::Mat seed_image = Grey(frames_(seed_frame_)).clone();
+    const cv::Mat seed_image = Grey(frames_(seed_frame_));
     width_ = seed_image.cols;
     height_ = seed_image.rows;
     scale_ = width_ / 640.0;
@@ -85,31 +86,35 @@ class Tracker {
  private:
   void BuildBackground() {
     const int count = std::min(25, last_ - first_ + 1);
-    std::vector<cv::Mat> samples;
+    std::vector<cv::Mat> samples(count);
     for (int i = 0; i < count; ++i) {
       const int f = first_ + static_cast<int>(std::lround(double(i) * (last_ - first_) / std::max(1, count - 1)));
-      samples.push_back(frames_(f).clone());
+      samples[i] = Grey(frames_(f));
     }
     background_ = MedianBackground(samples);
-    // Sensor noise from the seed frame's difference to the empty scene (most pixels are scene).
-    cv::Mat grey, diff;
-    const cv::Mat& seed = frames_(seed_frame_);
-    if (seed.channels() == 3)
-      cv::cvtColor(seed, grey, cv::COLOR_BGR2GRAY);
-    else
-      grey = seed;
-    cv::absdiff(grey, background_, diff);
-    std::vector<uint8_t> values(diff.begin<uint8_t>(), diff.end<uint8_t>());
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    const double sigma = 1.4826 * values[values.size() / 2];
+    // Sensor noise from the seed frame's difference to the empty scene (most pixels are scene):
+    // the median absolute difference, from its histogram.
+    cv::Mat diff;
+    cv::absdiff(Grey(frames_(seed_frame_)), background_, diff);
+    std::array<size_t, 256> histogram{};
+    for (int y = 0; y < diff.rows; ++y) {
+      const uint8_t* row = diff.ptr<uint8_t>(y);
+      for (int x = 0; x < diff.cols; ++x) ++histogram[row[x]];
+    }
+    const size_t middle = diff.total() / 2;
+    int median = 0;
+    for (size_t below = 0; below + histogram[median] <= middle; ++median) below += histogram[median];
+    const double sigma = 1.4826 * median;
     background_threshold_ = std::max(5.0, 3.5 * sigma);
   }
 
-  // The frame in grey (converted once per frame; grey input is used as it is).
-  const cv::Mat& Grey(const cv::Mat& frame) {
+  // The frame in grey: grey input shared as it is (the source does not write into a frame it
+  // returned), colour converted into a new image.
+  static cv::Mat Grey(const cv::Mat& frame) {
     if (frame.type() == CV_8UC1) return frame;
-    cv::cvtColor(frame, grey_, cv::COLOR_BGR2GRAY);
-    return grey_;
+    cv::Mat grey;
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    return grey;
   }
 
   // Mean grey difference from the empty scene around p (infinite without a scene model).
@@ -333,10 +338,10 @@ class Tracker {
     const size_t n = points.size();
     relation_.assign(n * n, Eigen::Vector2d(kNaN, kNaN));
     UpdateRelations(points);
-    cv::Mat previous = Grey(frames_(seed_frame_)).clone();
+    cv::Mat previous = Grey(frames_(seed_frame_));
     bool first_step = true;
     for (int f = seed_frame_ + step; f >= first_ && f <= last_; f += step) {
-      const cv::Mat& image = Grey(frames_(f));
+      const cv::Mat image = Grey(frames_(f));
       if (first_step) InitialiseMotion(points, image);
       first_step = false;
       row_ = f - first_;
@@ -362,7 +367,7 @@ class Tracker {
         result_.series.quality[point.index][row] = point.q;
       }
       UpdateRelations(points);
-      previous = image.clone();
+      previous = image;
       ++done_;
       if (progress_) progress_(done_, total_);
     }
@@ -718,7 +723,6 @@ class Tracker {
   int width_ = 0, height_ = 0, half_ = 6;
   double scale_ = 1;
   cv::Mat background_;
-  cv::Mat grey_;
   cv::Mat generic_marker_;     // the markers' common look (average of the seeds on markers)
   double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
   double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)

@@ -51,7 +51,9 @@ struct TrackerOptions {
       {"shoulder", "hip"}, {"hip", "knee"}, {"knee", "ankle"}, {"ankle", "toe"}, {"ski_tip", "ski_tail"}};
 };
 
-// Frame n of the clip (grey or BGR). Must stay valid until the next call.
+// Frame n of the clip (grey or BGR). The tracker keeps (reference-counted) cv::Mat headers of
+// grey frames while it runs, so a source must not write into the pixels of a frame it has
+// returned (VideoReader and a clip held in memory do not).
 using FrameSource = std::function<const cv::Mat&(int)>;
 // Called with (frames done, frames to do) for progress reports.
 using TrackProgress = std::function<void(int, int)>;

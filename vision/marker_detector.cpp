@@ -24,12 +24,13 @@ DiscRing MeansAround(const cv::Mat& region, const Eigen::Vector2d& centre, doubl
   const int y0 = std::max(0, int(std::floor(centre.y() - outer))), y1 = std::min(region.rows - 1, int(std::ceil(centre.y() + outer)));
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const double d = std::hypot(x - centre.x(), y - centre.y());
+      // Squared distances (a square root per pixel would cost more than the sums).
+      const double d2 = (x - centre.x()) * (x - centre.x()) + (y - centre.y()) * (y - centre.y());
       const float value = region.at<float>(y, x);
-      if (d <= r) {
+      if (d2 <= r * r) {
         disc_sum += value;
         ++disc_n;
-      } else if (d >= inner && d <= outer) {
+      } else if (d2 >= inner * inner && d2 <= outer * outer) {
         ring_sum += value;
         ++ring_n;
       }
@@ -64,7 +65,7 @@ Eigen::Vector2d Centroid(const cv::Mat& region, const Eigen::Vector2d& centre, d
   const int y0 = std::max(0, int(std::floor(centre.y() - reach))), y1 = std::min(region.rows - 1, int(std::ceil(centre.y() + reach)));
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      if (std::hypot(x - centre.x(), y - centre.y()) > reach) continue;
+      if ((x - centre.x()) * (x - centre.x()) + (y - centre.y()) * (y - centre.y()) > reach * reach) continue;
       const double w = std::max(0.0, region.at<float>(y, x) - floor_level);
       sw += w;
       sx += w * x;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -116,6 +117,87 @@ double ParabolaPeak(double a, double b, double c) {
   return std::clamp(0.5 * (a - c) / denominator, -0.5, 0.5);
 }
 
+// Positions computed together by NccScores: 16 floats in four 4-float vectors (GCC/Clang vector
+// extension: SSE registers on x86-64) that hold the sums.
+constexpr int kVectorLanes = 4, kVectors = 4, kLanes = kVectorLanes * kVectors;
+typedef float Lanes __attribute__((vector_size(kVectorLanes * sizeof(float))));
+
+// Zero-mean normalised cross-correlation (OpenCV's TM_CCOEFF_NORMED) of `templ` placed with its
+// top-left corner at every (x, y) of [0, columns) x [0, rows) relative to `corner` in `image`.
+// Computed directly rather than by cv::matchTemplate, whose Fourier transforms and integral
+// images cost several times more on the tracker's small windows: the products with the
+// zero-mean template, lanes of positions at a time, and the window sums of the region's greys
+// (whole numbers: exact in double) column by column.
+cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows) {
+  const int th = templ.rows, tw = templ.cols, n = th * tw;
+  const int padded = (columns + kLanes - 1) / kLanes * kLanes;
+  const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, padded + tw - 1, rows + th - 1));
+  double mean = 0;
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < tw; ++x) mean += templ.at<float>(y, x);
+  mean /= n;
+  cv::Mat zero_mean(th, tw, CV_32F);
+  double t_norm = 0;
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < tw; ++x) {
+      const float t = static_cast<float>(templ.at<float>(y, x) - mean);
+      zero_mean.at<float>(y, x) = t;
+      t_norm += double(t) * t;
+    }
+  t_norm = std::sqrt(t_norm);
+  cv::Mat scores(rows, padded, CV_32F);
+  std::vector<double> sum(region.cols, 0), square(region.cols, 0);  // per column, over the window's rows
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < region.cols; ++x) {
+      const double v = region.at<float>(y, x);
+      sum[x] += v;
+      square[x] += v * v;
+    }
+  for (int y = 0; y < rows; ++y) {
+    if (y > 0)
+      for (int x = 0; x < region.cols; ++x) {
+        const double out = region.at<float>(y - 1, x), in = region.at<float>(y + th - 1, x);
+        sum[x] += in - out;
+        square[x] += in * in - out * out;
+      }
+    float* row = scores.ptr<float>(y);
+    for (int x0 = 0; x0 < padded; x0 += kLanes) {
+      Lanes acc[kVectors] = {};
+      for (int ty = 0; ty < th; ++ty) {
+        const float* r = region.ptr<float>(y + ty) + x0;
+        const float* t = zero_mean.ptr<float>(ty);
+        for (int tx = 0; tx < tw; ++tx) {
+          const float w = t[tx];
+          for (int v = 0; v < kVectors; ++v) {
+            Lanes image_values;
+            std::memcpy(&image_values, r + tx + v * kVectorLanes, sizeof image_values);
+            acc[v] += w * image_values;
+          }
+        }
+      }
+      std::memcpy(row + x0, acc, sizeof acc);
+    }
+    double s = 0, s2 = 0;
+    for (int x = 0; x < tw; ++x) {
+      s += sum[x];
+      s2 += square[x];
+    }
+    for (int x = 0; x < padded; ++x) {
+      if (x > 0) {
+        s += sum[x + tw - 1] - sum[x - 1];
+        s2 += square[x + tw - 1] - square[x - 1];
+      }
+      // As OpenCV: a flat window or template scores 0; rounding just beyond +-1 is clamped.
+      const double norm = std::sqrt(std::max(0.0, s2 - s * s / n)) * t_norm;
+      const double num = row[x];
+      row[x] = static_cast<float>(std::abs(num) < norm           ? num / norm
+                                  : std::abs(num) < 1.125 * norm ? (num > 0 ? 1 : -1)
+                                                                 : 0);
+    }
+  }
+  return scores.colRange(0, columns);
+}
+
 }  // namespace
 
 NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius) {
@@ -123,11 +205,7 @@ NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vect
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(predicted.x())), cy = static_cast<int>(std::lround(predicted.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat region = GreyRegion(image, region_rect);
-  cv::Mat scores;
-  cv::matchTemplate(region, templ, scores, cv::TM_CCOEFF_NORMED);
-  // Flat regions give NaN/inf in OpenCV's normalisation; treat them as no match.
-  cv::patchNaNs(scores, -1);
+  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
   double best = -2;
   cv::Point at;
   cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
@@ -154,10 +232,7 @@ std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(centre.x())), cy = static_cast<int>(std::lround(centre.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat region = GreyRegion(image, region_rect);
-  cv::Mat scores;
-  cv::matchTemplate(region, templ, scores, cv::TM_CCOEFF_NORMED);
-  cv::patchNaNs(scores, -1);
+  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
   for (int y = 0; y < scores.rows; ++y)
     for (int x = 0; x < scores.cols; ++x) {
       const float s = scores.at<float>(y, x);
@@ -201,12 +276,23 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   LkResult result;
   result.position = start;
   const int size = templ.cols, half = size / 2, n = size * size;
-  const double sigma = 0.6 * half;
-  // Weighted template statistics and gradients (central differences; the border gets no weight).
-  thread_local std::vector<float> gx, gy, w, t0;
+  // The Gaussian weights depend on the size only (the border gets none): computed once per size.
+  thread_local int weights_size = -1;
+  thread_local std::vector<float> w;
+  if (weights_size != size) {
+    const double sigma = 0.6 * half;
+    w.assign(n, 0.f);
+    for (int y = 1; y < size - 1; ++y)
+      for (int x = 1; x < size - 1; ++x) {
+        const double r2 = (x - half) * (x - half) + (y - half) * (y - half);
+        w[y * size + x] = static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
+      }
+    weights_size = size;
+  }
+  // Weighted template statistics and gradients (central differences).
+  thread_local std::vector<float> gx, gy, t0;
   gx.assign(n, 0.f);
   gy.assign(n, 0.f);
-  w.assign(n, 0.f);
   t0.assign(n, 0.f);
   double wsum = 0, t_mean = 0;
   for (int y = 1; y < size - 1; ++y) {
@@ -215,8 +301,6 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
     const float* down = templ.ptr<float>(y + 1);
     for (int x = 1; x < size - 1; ++x) {
       const int k = y * size + x;
-      const double r2 = (x - half) * (x - half) + (y - half) * (y - half);
-      w[k] = static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
       gx[k] = 0.5f * (row[x + 1] - row[x - 1]);
       gy[k] = 0.5f * (down[x] - up[x]);
       wsum += w[k];

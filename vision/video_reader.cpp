@@ -105,7 +105,7 @@ void VideoReader::NoteTimestamp(int n, double pts_ms, const cv::Mat& frame) {
       issues_.push_back({n, "duplicate_image", "frame " + std::to_string(n) + " repeats frame " + std::to_string(n - 1) +
                                                    " pixel for pixel"});
   }
-  previous_gray_ = gray.clone();
+  previous_gray_ = gray;  // a decoded frame is never written again
 }
 
 void VideoReader::Store(int n, const cv::Mat& frame) {

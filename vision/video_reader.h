@@ -58,7 +58,8 @@ class VideoReader {
   // True when frame n exists (decodes up to it if needed). n < 0 is false.
   bool HasFrame(int n);
   // Frame n; throws InputError when n is beyond the readable frames. The reference stays valid
-  // until the next call that decodes (copy it, or clone it, to keep it longer).
+  // until the next call that decodes; to keep the frame longer, copy the cv::Mat (a header
+  // sharing the pixels, which the reader never writes again once decoded).
   const cv::Mat& Frame(int n);
   // Decodes to the end (once) and returns the number of readable frames.
   int CountFrames();
