@@ -1,6 +1,8 @@
 // Vision throughput and accuracy, baselines in the same run:
 //  - Decode/<w>:        decoding the clip alone (VideoReader, every frame);
-//  - DecodeTrack/<w>:   the same decoding plus tracking the seven landmarks (what skjump track does);
+//  - DecodeTrack/<w>:   the same decoding plus tracking the seven landmarks (what skjump track does:
+//                       both decode to grey);
+//  - Ratio/<w>:         the two alternated in every iteration, and their ratio;
 //  - Track/<w>, Csrt/<w>, Kcf/<w>: tracking only, on the same frames already decoded, by our
 //    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed).
 // Counters: ms_per_frame, and rms_px / max_px of the tracked points against the scene's truth.
@@ -9,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -143,6 +146,46 @@ void DecodeTrack(benchmark::State& state) {
   ErrorCounters(state, width, Tracks(result));
 }
 
+// CPU time of the process (every decoder thread) in ms.
+double ProcessCpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// Decode and DecodeTrack alternated within each iteration, so that both see the same machine
+// (on a shared machine the decoder's CPU time per frame varies several-fold between runs
+// seconds apart): the ratio, decode + track over decode alone.
+void Ratio(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const fs::path& path = ClipPath(width);
+  double decode_ms = 0, both_ms = 0;
+  int frames = 0;
+  for (auto _ : state) {
+    const double t0 = ProcessCpuMs();
+    {
+      VideoReader reader(path, 0, VideoReader::Pixels::kGray, size_t(4) << 30);
+      frames = reader.CountFrames();
+    }
+    const double t1 = ProcessCpuMs();
+    {
+      VideoReader reader(path, 0, VideoReader::Pixels::kGray, size_t(4) << 30);
+      frames = reader.CountFrames();
+      const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+      TrackerOptions options;
+      options.direction = TrackDirection::kForward;
+      benchmark::DoNotOptimize(TrackLandmarks(source, frames, 0, Names(), Seeds(width), options));
+    }
+    const double t2 = ProcessCpuMs();
+    decode_ms += t1 - t0;
+    both_ms += t2 - t1;
+  }
+  const double per_frame = 1.0 / (double(state.iterations()) * frames);
+  state.counters["decode_ms_per_frame"] = decode_ms * per_frame;
+  state.counters["decode_track_ms_per_frame"] = both_ms * per_frame;
+  state.counters["ratio"] = both_ms / decode_ms;
+}
+
 void Track(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   const auto& frames = DecodedFrames(width);
@@ -199,6 +242,7 @@ void Kcf(benchmark::State& state) {
 
 BENCHMARK(Decode)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DecodeTrack)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(Ratio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(4.0);
 BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -39,9 +39,13 @@ cv::Mat GreyRegion(const cv::Mat& image, const cv::Rect& region) {
   return out;
 }
 
-cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre, int half) {
+namespace {
+
+// SamplePatch into `patch`, whose buffer is reused when it has the size already (the tracker
+// samples tens of patches per point and frame).
+void SamplePatchInto(const cv::Mat& image, const Eigen::Vector2d& centre, int half, cv::Mat& patch) {
   const int size = 2 * half + 1;
-  cv::Mat patch(size, size, CV_32F);
+  patch.create(size, size, CV_32F);
   const double fx = std::floor(centre.x()), fy = std::floor(centre.y());
   const float ax = static_cast<float>(centre.x() - fx), ay = static_cast<float>(centre.y() - fy);
   const int x0 = static_cast<int>(fx) - half, y0 = static_cast<int>(fy) - half;
@@ -54,12 +58,19 @@ cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre, int hal
       float* out = patch.ptr<float>(y);
       for (int x = 0; x < size; ++x) out[x] = w00 * r0[x] + w01 * r0[x + 1] + w10 * r1[x] + w11 * r1[x + 1];
     }
-    return patch;
+    return;
   }
   const int rx = x0 - 1, ry = y0 - 1, rsize = size + 3;
   const cv::Mat region = GreyRegion(image, cv::Rect(rx, ry, rsize, rsize));
   cv::getRectSubPix(region, cv::Size(size, size),
                     cv::Point2f(static_cast<float>(centre.x() - rx), static_cast<float>(centre.y() - ry)), patch, CV_32F);
+}
+
+}  // namespace
+
+cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre, int half) {
+  cv::Mat patch;
+  SamplePatchInto(image, centre, half, patch);
   return patch;
 }
 
@@ -117,10 +128,33 @@ double ParabolaPeak(double a, double b, double c) {
   return std::clamp(0.5 * (a - c) / denominator, -0.5, 0.5);
 }
 
-// Positions computed together by NccScores: 16 floats in four 4-float vectors (GCC/Clang vector
-// extension: SSE registers on x86-64) that hold the sums.
-constexpr int kVectorLanes = 4, kVectors = 4, kLanes = kVectorLanes * kVectors;
+// NccScores computes the products of a row of positions in chunks of up to four 4-float vectors
+// (GCC/Clang vector extension: SSE registers on x86-64) that hold the sums.
+constexpr int kVectorLanes = 4;
 typedef float Lanes __attribute__((vector_size(kVectorLanes * sizeof(float))));
+
+// Row y of the products of the zero-mean template with the region, positions [0, padded) in
+// chunks of kVectors vectors (padded is a multiple of the chunk).
+template <int kVectors>
+void TemplateProducts(const cv::Mat& region, const cv::Mat& zero_mean, int y, int padded, float* out) {
+  constexpr int kChunk = kVectors * kVectorLanes;
+  for (int x0 = 0; x0 < padded; x0 += kChunk) {
+    Lanes acc[kVectors] = {};
+    for (int ty = 0; ty < zero_mean.rows; ++ty) {
+      const float* r = region.ptr<float>(y + ty) + x0;
+      const float* t = zero_mean.ptr<float>(ty);
+      for (int tx = 0; tx < zero_mean.cols; ++tx) {
+        const float w = t[tx];
+        for (int v = 0; v < kVectors; ++v) {
+          Lanes image_values;
+          std::memcpy(&image_values, r + tx + v * kVectorLanes, sizeof image_values);
+          acc[v] += w * image_values;
+        }
+      }
+    }
+    std::memcpy(out + x0, acc, sizeof acc);
+  }
+}
 
 // Zero-mean normalised cross-correlation (OpenCV's TM_CCOEFF_NORMED) of `templ` placed with its
 // top-left corner at every (x, y) of [0, columns) x [0, rows) relative to `corner` in `image`.
@@ -130,7 +164,10 @@ typedef float Lanes __attribute__((vector_size(kVectorLanes * sizeof(float))));
 // (whole numbers: exact in double) column by column.
 cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows) {
   const int th = templ.rows, tw = templ.cols, n = th * tw;
-  const int padded = (columns + kLanes - 1) / kLanes * kLanes;
+  // As many vectors per chunk as a narrow window needs (up to four).
+  const int vectors = std::clamp((columns + kVectorLanes - 1) / kVectorLanes, 1, 4);
+  const int chunk = vectors * kVectorLanes;
+  const int padded = (columns + chunk - 1) / chunk * chunk;
   const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, padded + tw - 1, rows + th - 1));
   double mean = 0;
   for (int y = 0; y < th; ++y)
@@ -161,28 +198,18 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
         square[x] += in * in - out * out;
       }
     float* row = scores.ptr<float>(y);
-    for (int x0 = 0; x0 < padded; x0 += kLanes) {
-      Lanes acc[kVectors] = {};
-      for (int ty = 0; ty < th; ++ty) {
-        const float* r = region.ptr<float>(y + ty) + x0;
-        const float* t = zero_mean.ptr<float>(ty);
-        for (int tx = 0; tx < tw; ++tx) {
-          const float w = t[tx];
-          for (int v = 0; v < kVectors; ++v) {
-            Lanes image_values;
-            std::memcpy(&image_values, r + tx + v * kVectorLanes, sizeof image_values);
-            acc[v] += w * image_values;
-          }
-        }
-      }
-      std::memcpy(row + x0, acc, sizeof acc);
+    switch (vectors) {
+      case 1: TemplateProducts<1>(region, zero_mean, y, padded, row); break;
+      case 2: TemplateProducts<2>(region, zero_mean, y, padded, row); break;
+      case 3: TemplateProducts<3>(region, zero_mean, y, padded, row); break;
+      default: TemplateProducts<4>(region, zero_mean, y, padded, row); break;
     }
     double s = 0, s2 = 0;
     for (int x = 0; x < tw; ++x) {
       s += sum[x];
       s2 += square[x];
     }
-    for (int x = 0; x < padded; ++x) {
+    for (int x = 0; x < columns; ++x) {
       if (x > 0) {
         s += sum[x + tw - 1] - sum[x - 1];
         s2 += square[x + tw - 1] - square[x - 1];
@@ -320,14 +347,15 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   const double t_std = std::sqrt(t_var / wsum);
   const double trace = hxx + hyy, det = hxx * hyy - hxy * hxy;
   result.min_eigen = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det))) / wsum;
+  thread_local cv::Mat patch;
   if (det <= 1e-9 * trace * trace || t_std < 1e-6) {
-    result.ncc = Ncc(SamplePatch(image, start, half), templ);
+    SamplePatchInto(image, start, half, patch);
+    result.ncc = Ncc(patch, templ);
     return result;
   }
   Eigen::Vector2d p = start;
-  cv::Mat patch;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
-    patch = SamplePatch(image, p, half);
+    SamplePatchInto(image, p, half, patch);
     const float* ip = patch.ptr<float>();
     double i_mean = 0;
     for (int k = 0; k < n; ++k) i_mean += w[k] * ip[k];
@@ -347,7 +375,8 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
     p -= delta;
     if ((p - start).norm() > max_travel) {
       result.position = p;
-      result.ncc = Ncc(SamplePatch(image, p, half), templ);
+      SamplePatchInto(image, p, half, patch);
+      result.ncc = Ncc(patch, templ);
       return result;
     }
     if (delta.norm() < 0.01) {
@@ -356,7 +385,8 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
     }
   }
   result.position = p;
-  result.ncc = Ncc(SamplePatch(image, p, half), templ);
+  SamplePatchInto(image, p, half, patch);
+  result.ncc = Ncc(patch, templ);
   return result;
 }
 
