@@ -133,26 +133,45 @@ double ParabolaPeak(double a, double b, double c) {
 constexpr int kVectorLanes = 4;
 typedef float Lanes __attribute__((vector_size(kVectorLanes * sizeof(float))));
 
-// Row y of the products of the zero-mean template with the region, positions [0, padded) in
-// chunks of kVectors vectors (padded is a multiple of the chunk).
+// Adds the products of one region row (from x0, kVectors vectors wide) with template rows t0 and
+// t1 (either may be null) to the sums of two output rows.
 template <int kVectors>
-void TemplateProducts(const cv::Mat& region, const cv::Mat& zero_mean, int y, int padded, float* out) {
+inline void AddRowProducts(const float* r, const float* t0, const float* t1, int width, Lanes* acc0, Lanes* acc1) {
+  for (int tx = 0; tx < width; ++tx) {
+    Lanes values[kVectors];
+    for (int v = 0; v < kVectors; ++v) std::memcpy(&values[v], r + tx + v * kVectorLanes, sizeof(Lanes));
+    if (t0)
+      for (int v = 0; v < kVectors; ++v) acc0[v] += t0[tx] * values[v];
+    if (t1)
+      for (int v = 0; v < kVectors; ++v) acc1[v] += t1[tx] * values[v];
+  }
+}
+
+// Rows y and y + 1 (the latter when `pair`) of the products of the zero-mean template with the
+// region, positions [0, padded) in chunks of kVectors vectors (padded is a multiple of the
+// chunk). Region row y + i serves template row i of output y and row i - 1 of output y + 1,
+// so the two rows share its loads.
+template <int kVectors>
+void TemplateProducts(const cv::Mat& region, const cv::Mat& zero_mean, int y, bool pair, int padded, float* out0,
+                      float* out1) {
   constexpr int kChunk = kVectors * kVectorLanes;
+  const int th = zero_mean.rows, tw = zero_mean.cols;
   for (int x0 = 0; x0 < padded; x0 += kChunk) {
-    Lanes acc[kVectors] = {};
-    for (int ty = 0; ty < zero_mean.rows; ++ty) {
-      const float* r = region.ptr<float>(y + ty) + x0;
-      const float* t = zero_mean.ptr<float>(ty);
-      for (int tx = 0; tx < zero_mean.cols; ++tx) {
-        const float w = t[tx];
-        for (int v = 0; v < kVectors; ++v) {
-          Lanes image_values;
-          std::memcpy(&image_values, r + tx + v * kVectorLanes, sizeof image_values);
-          acc[v] += w * image_values;
-        }
-      }
+    Lanes acc0[kVectors] = {}, acc1[kVectors] = {};
+    for (int i = 0; i <= th; ++i) {
+      const float* t0 = i < th ? zero_mean.ptr<float>(i) : nullptr;
+      const float* t1 = pair && i > 0 ? zero_mean.ptr<float>(i - 1) : nullptr;
+      if (!t0 && !t1) continue;
+      const float* r = region.ptr<float>(y + i) + x0;
+      if (t0 && t1)
+        AddRowProducts<kVectors>(r, t0, t1, tw, acc0, acc1);
+      else if (t0)
+        AddRowProducts<kVectors>(r, t0, nullptr, tw, acc0, acc1);
+      else
+        AddRowProducts<kVectors>(r, nullptr, t1, tw, acc0, acc1);
     }
-    std::memcpy(out + x0, acc, sizeof acc);
+    std::memcpy(out0 + x0, acc0, sizeof acc0);
+    if (pair) std::memcpy(out1 + x0, acc1, sizeof acc1);
   }
 }
 
@@ -190,6 +209,17 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
       sum[x] += v;
       square[x] += v * v;
     }
+  for (int y = 0; y < rows; y += 2) {
+    const bool pair = y + 1 < rows;
+    float* first = scores.ptr<float>(y);
+    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
+    switch (vectors) {
+      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
+      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
+      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
+      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
+    }
+  }
   for (int y = 0; y < rows; ++y) {
     if (y > 0)
       for (int x = 0; x < region.cols; ++x) {
@@ -198,12 +228,6 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
         square[x] += in * in - out * out;
       }
     float* row = scores.ptr<float>(y);
-    switch (vectors) {
-      case 1: TemplateProducts<1>(region, zero_mean, y, padded, row); break;
-      case 2: TemplateProducts<2>(region, zero_mean, y, padded, row); break;
-      case 3: TemplateProducts<3>(region, zero_mean, y, padded, row); break;
-      default: TemplateProducts<4>(region, zero_mean, y, padded, row); break;
-    }
     double s = 0, s2 = 0;
     for (int x = 0; x < tw; ++x) {
       s += sum[x];
