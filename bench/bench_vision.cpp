@@ -5,7 +5,8 @@
 //  - Ratio/<w>:         the two alternated in every iteration, and their ratio;
 //  - Track/<w>, Csrt/<w>, Kcf/<w>: tracking only, on the same frames already decoded, by our
 //    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed).
-// Counters: ms_per_frame, and rms_px / max_px of the tracked points against the scene's truth.
+// Counters: ms_per_frame (process CPU time: every thread), and rms_px / max_px of the tracked
+// points against the scene's truth.
 // The clip: vision/test_scene.h (moving articulated figure with joint markers, noise 2 grey
 // levels), encoded as MPEG-4/H.264 by OpenCV, 240 fps, 5 px/frame at 640 px width.
 #include <chrono>
@@ -240,12 +241,15 @@ void Kcf(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(Decode)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(DecodeTrack)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(Ratio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(4.0);
-BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1);
+// CPU time of the whole process: FFmpeg decodes in worker threads (the calling thread's own CPU
+// time, the library's default, leaves most of the decoding out and varies with how the work
+// happens to be shared), and OpenCV's trackers may run in its thread pool.
+BENCHMARK(Decode)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime();
+BENCHMARK(DecodeTrack)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime();
+BENCHMARK(Ratio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(4.0)->MeasureProcessCPUTime();
+BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
+BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
