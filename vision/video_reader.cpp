@@ -1,6 +1,7 @@
 #include "vision/video_reader.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include <opencv2/imgproc.hpp>
@@ -20,6 +21,14 @@ std::string FourccText(double value) {
     if (c > 32 && c < 127) text += c;
   }
   return text;
+}
+
+// Whether two grey images of one size are equal pixel for pixel, row by row (cv::norm with
+// NORM_INF costs about 0.3 ms per 640 x 480 frame, a quarter of decoding it).
+bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), a.cols * a.elemSize()) != 0) return false;
+  return true;
 }
 
 }  // namespace
@@ -100,8 +109,7 @@ void VideoReader::NoteTimestamp(int n, double pts_ms, const cv::Mat& frame) {
                            "frame " + std::to_string(n) + " has the timestamp of the frame before it"});
       }
     }
-    if (!previous_gray_.empty() && previous_gray_.size() == gray.size() &&
-        cv::norm(previous_gray_, gray, cv::NORM_INF) == 0)
+    if (!previous_gray_.empty() && previous_gray_.size() == gray.size() && SamePixels(previous_gray_, gray))
       issues_.push_back({n, "duplicate_image", "frame " + std::to_string(n) + " repeats frame " + std::to_string(n - 1) +
                                                    " pixel for pixel"});
   }
