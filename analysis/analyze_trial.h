@@ -23,12 +23,14 @@
 
 namespace skjump {
 
-// The analysis's kinematics: Winter's residual analysis picks each coordinate's cutoff. On
-// tracked landmarks the study's fixed 6 Hz moves the take-off posture by up to 3.5 deg (knee) at
-// the abrupt take-off (README, "Filtering"); `--cutoff 6` is the study's method.
+// The analysis's kinematics: Winter's residual analysis picks each coordinate's cutoff, and the
+// in-run and the flight are filtered apart (split at the take-off). On tracked landmarks the
+// study's fixed 6 Hz across the take-off moves the posture by up to 3.5 deg (knee) at the abrupt
+// take-off (README, "Filtering"); `--cutoff 6 --no-split` is the study's method.
 inline KinematicsOptions AnalysisKinematicsDefaults() {
   KinematicsOptions kinematics;
   kinematics.cutoff_mode = CutoffMode::kAuto;
+  kinematics.split_at_takeoff = true;
   return kinematics;
 }
 

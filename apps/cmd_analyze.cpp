@@ -25,7 +25,7 @@ struct AnalyzeCommandOptions {
   std::string cutoff = "auto";
   int slow_motion = 1;
   std::string crop;
-  bool no_overlay = false, no_report = false, json = false, force = false, quiet = false;
+  bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
 };
 
 // trial.json for a recording given by its files (written into the results as trial.json).
@@ -82,6 +82,7 @@ void Run(const AnalyzeCommandOptions& o) {
   if (o.slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
   AnalyzeOptions options;
   ParseCutoffOption(o.cutoff, options.kinematics);
+  options.kinematics.split_at_takeoff = !o.no_split;
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
@@ -143,6 +144,7 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--latency", o->latency, "New recording: trigger latency (s)")->capture_default_str();
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
                   "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
+  cmd->add_flag("--no-split", o->no_split, "Filter across the take-off (the study's method) instead of the in-run and the flight apart");
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");

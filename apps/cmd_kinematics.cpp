@@ -29,8 +29,8 @@ namespace fs = std::filesystem;
 struct KinematicsCommandOptions {
   std::string landmarks, calib, athlete, cutoff = "6", edge = "quadratic", out, append_posture, label, mapping,
       image_size, video;
-  bool world = false, no_complete = false, dual_pass = false, json = false, force = false, allow_missing_takeoff = false;
-  double fps = 240;
+  bool world = false, no_complete = false, dual_pass = false, split_at_takeoff = false, json = false, force = false, allow_missing_takeoff = false;
+  double fps = 240, cg_end_fit = 0.1;
   int order = 2, max_gap = 5;
   std::optional<double> t0, photocell_time, photocell_frame;
 };
@@ -107,6 +107,8 @@ void Run(const KinematicsCommandOptions& o) {
   k.dual_pass_correction = o.dual_pass;
   k.order = o.order;
   k.max_gap = o.max_gap;
+  k.cg_end_fit = o.cg_end_fit;
+  k.split_at_takeoff = o.split_at_takeoff;
   k.edge = ParseEdge(o.edge);
   k.t0 = o.t0.value_or(0.0);
   if (o.photocell_time) k.photocell_time = *o.photocell_time;
@@ -244,6 +246,12 @@ void AddKinematicsCommand(CLI::App& app) {
                   "defaults)")
       ->capture_default_str();
   cmd->add_option("--max-gap", o->max_gap, "Longest gap (frames) bridged by cubic interpolation")->capture_default_str();
+  cmd->add_flag("--split-at-takeoff", o->split_at_takeoff,
+                "Filter and differentiate the in-run and the flight apart, split at the take-off (the study filtered across)");
+  cmd->add_option("--cg-end-fit", o->cg_end_fit,
+                  "Span (s) of the quadratic whose slope gives the CoG velocity near the ends of its run (0: three-point "
+                  "differences)")
+      ->capture_default_str();
   cmd->add_option("--t0", o->t0, "Time of video frame 0 in s (default 0: t = frame / fps)");
   cmd->add_option("--photocell-time", o->photocell_time, "The 0 m photocell instant on the same clock as t (s)");
   cmd->add_option("--photocell-frame", o->photocell_frame, "The 0 m photocell instant as a (fractional) video frame");

@@ -1,5 +1,6 @@
 #include "kinematics/derivatives.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,41 @@ Derivative FirstDerivative(const std::vector<double>& x, double dt) {
     d.values[a] = (-3 * x[a] + 4 * x[a + 1] - x[a + 2]) / (2 * dt);
     d.values[b] = (3 * x[b] - 4 * x[b - 1] + x[b - 2]) / (2 * dt);
     d.one_sided[a] = d.one_sided[b] = true;
+  }
+  return d;
+}
+
+Derivative FirstDerivativeQuadraticEnds(const std::vector<double>& x, double dt, int end_window) {
+  Derivative d = FirstDerivative(x, dt);
+  if (end_window < 5) return d;
+  for (const SampleRun& run : FiniteRuns(x)) {
+    const size_t w = std::min(static_cast<size_t>(end_window), run.size());
+    if (w < 5) continue;
+    // One end at a time; `at(k)` is the k-th sample counted from that end, so the fit is the
+    // same code for both and the derivative changes sign at the far end.
+    for (const bool far_end : {false, true}) {
+      auto at = [&](size_t k) { return x[far_end ? run.end - 1 - k : run.begin + k]; };
+      // Least squares x(k) = c0 + c1 k + c2 k^2 about the window's centre, where the normal
+      // equations split into (c0, c2) and c1.
+      const double centre = (w - 1) / 2.0;
+      double s2 = 0, s4 = 0, sy = 0, sy1 = 0, sy2 = 0;
+      for (size_t k = 0; k < w; ++k) {
+        const double u = k - centre, u2 = u * u;
+        s2 += u2;
+        s4 += u2 * u2;
+        sy += at(k);
+        sy1 += u * at(k);
+        sy2 += u2 * at(k);
+      }
+      const double c1 = sy1 / s2;
+      const double c2 = (w * sy2 - s2 * sy) / (w * s4 - s2 * s2);
+      const double sign = far_end ? -1 : 1;
+      for (size_t k = 0; k < w / 2; ++k) {
+        const size_t i = far_end ? run.end - 1 - k : run.begin + k;
+        d.values[i] = sign * (c1 + 2 * c2 * (k - centre)) / dt;
+        d.one_sided[i] = true;
+      }
+    }
   }
   return d;
 }

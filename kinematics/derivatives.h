@@ -16,6 +16,15 @@ struct Derivative {
 // the plain difference; single samples: NaN).
 Derivative FirstDerivative(const std::vector<double>& x, double dt);
 
+// dx/dt like FirstDerivative, except within end_window / 2 samples of a run's ends: there the
+// derivative of the least-squares quadratic through the run's first (last) end_window samples
+// (Savitzky-Golay's end treatment, as scipy.signal.savgol_filter(x, end_window, 2, deriv=1,
+// mode='interp')), all flagged one-sided. For series that are near-parabolic over the window,
+// such as the CoG in flight, where a three-point difference at the end amplifies the noise of
+// the end samples. A run shorter than end_window is fitted whole; end_window < 5 gives
+// FirstDerivative.
+Derivative FirstDerivativeQuadraticEnds(const std::vector<double>& x, double dt, int end_window);
+
 // d2x/dt2: (x[i+1] - 2x[i] + x[i-1]) / dt^2 inside; (2x0 - 5x1 + 4x2 - x3) / dt^2 at the ends
 // (runs of three: the central value at both ends; shorter runs: NaN).
 Derivative SecondDerivative(const std::vector<double>& x, double dt);

@@ -41,6 +41,7 @@ void ValidateOptions(double fps, const KinematicsOptions& o) {
   if (o.max_gap < 0) throw UsageError("--max-gap must be 0 or more frames");
   if (!std::isfinite(o.t0)) throw UsageError("--t0 must be a number of seconds");
   if (o.photocell_time && !std::isfinite(*o.photocell_time)) throw UsageError("--photocell-time must be a number");
+  if (!(o.cg_end_fit >= 0 && o.cg_end_fit <= 1)) throw UsageError("--cg-end-fit must be between 0 and 1 s");
 }
 
 // The Butterworth design frequency of each pass for an overall cutoff.
@@ -63,6 +64,44 @@ struct Track {
   const std::vector<double>* x = nullptr;  // filtered, on the grid (held by the table)
   const std::vector<double>* y = nullptr;
 };
+
+// Whether `split` cuts `run` into two sides of at least `min_side` samples. A shorter side (the
+// feet come out from behind the barrier about a frame before the take-off) stays joined, else
+// it would be dropped as too short to filter and the take-off with it.
+bool CutsRun(const SampleRun& run, size_t split, size_t min_side) {
+  return run.begin + min_side <= split && split + min_side <= run.end;
+}
+
+// A derivative taken on each side of `split` on its own, so that no difference spans it, where
+// the split cuts the run of finite samples around it (CutsRun).
+template <typename Differentiate>
+Derivative SplitDerivative(const std::vector<double>& x, std::optional<size_t> split, size_t min_side,
+                           Differentiate differentiate) {
+  bool cuts = false;
+  if (split)
+    for (const SampleRun& run : FiniteRuns(x)) cuts = cuts || CutsRun(run, *split, min_side);
+  if (!cuts) return differentiate(x);
+  const auto at = x.begin() + static_cast<long>(*split);
+  Derivative d = differentiate(std::vector<double>(x.begin(), at));
+  const Derivative after = differentiate(std::vector<double>(at, x.end()));
+  d.values.insert(d.values.end(), after.values.begin(), after.values.end());
+  d.one_sided.insert(d.one_sided.end(), after.one_sided.begin(), after.one_sided.end());
+  return d;
+}
+
+// The runs with any that `split` cuts (CutsRun) cut into [begin, split) and [split, end).
+std::vector<SampleRun> SplitRuns(const std::vector<SampleRun>& runs, size_t split, size_t min_side) {
+  std::vector<SampleRun> out;
+  for (const SampleRun& run : runs) {
+    if (CutsRun(run, split, min_side)) {
+      out.push_back({run.begin, split});
+      out.push_back({split, run.end});
+    } else {
+      out.push_back(run);
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -140,7 +179,10 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       std::vector<double> raw(n, kNaN);
       for (size_t r = 0; r < world.rows(); ++r) {
         const double v = world.points[li][r][axis];
-        raw[(world.frames[r] - world.frames.front()) / step] = std::isfinite(v) ? v : kNaN;
+        // A flagged sample (the tracker's q < 0.5, a DeepLabCut likelihood below it) is not
+        // trusted: it is a gap like a missing one.
+        const bool flagged = world.quality[li][r] < options.completion.min_quality;
+        raw[(world.frames[r] - world.frames.front()) / step] = std::isfinite(v) && !flagged ? v : kNaN;
       }
       GapFilling filled = FillShortGaps(raw, options.max_gap);
       if (axis == 0)
@@ -151,6 +193,19 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       c.runs = FiniteRuns(c.values);
       coordinates.push_back(std::move(c));
     }
+  }
+  // split_at_takeoff: the first sample after the (unfiltered) ankle's X crosses 0 starts new runs.
+  std::optional<size_t> split;
+  if (options.split_at_takeoff)
+    for (const Coordinate& c : coordinates)
+      if (c.name == "ankle_x")
+        if (const LevelCrossing crossing = FirstUpwardCrossing(c.values, 0.0); crossing.found)
+          split = static_cast<size_t>(std::floor(crossing.index)) + 1;
+  // The shortest run that is filtered, and so the shortest side of a split.
+  const size_t min_side = static_cast<size_t>(MinimumFilterRun(options.order));
+  if (split) {
+    result.split_frame = frame_of(*split);
+    for (Coordinate& c : coordinates) c.runs = SplitRuns(c.runs, *split, min_side);
   }
   auto pieces_of = [](const Coordinate& c, std::vector<std::vector<double>>& pieces) {
     for (const SampleRun& run : c.runs) pieces.emplace_back(c.values.begin() + run.begin, c.values.begin() + run.end);
@@ -172,7 +227,6 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
     result.pooled_residual = residual_analysis(pieces, "all landmarks");
   }
   std::vector<Track> tracks;
-  const size_t shortest = static_cast<size_t>(MinimumFilterRun(options.order));
   for (size_t ci = 0; ci < coordinates.size(); ++ci) {
     const Coordinate& c = coordinates[ci];
     if (ci % 2 == 0) tracks.push_back({c.landmark, nullptr, nullptr});
@@ -193,11 +247,11 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       report.cutoff_hz = cutoff;
       report.per_pass_hz = PerPass(cutoff, result.sample_rate, options);
       for (const SampleRun& run : c.runs) {
-        if (run.size() < shortest) {
+        if (run.size() < min_side) {
           if (ci % 2 == 0)
             result.dropped.push_back({c.landmark, frame_of(run.begin), frame_of(run.end - 1),
                                       "a run of " + std::to_string(run.size()) + " frames is too short to filter (needs " +
-                                          std::to_string(shortest) + ")"});
+                                          std::to_string(min_side) + ")"});
           continue;
         }
         const std::vector<double> piece(c.values.begin() + run.begin, c.values.begin() + run.end);
@@ -245,7 +299,10 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       cgx[i] = cg.x();
       cgy[i] = cg.y();
     }
-    Derivative vx = FirstDerivative(cgx, dt), vy = FirstDerivative(cgy, dt);
+    const int end_window = 2 * static_cast<int>(std::lround(options.cg_end_fit * result.sample_rate / 2)) + 1;
+    auto velocity = [&](const std::vector<double>& x) { return FirstDerivativeQuadraticEnds(x, dt, end_window); };
+    auto acceleration = [&](const std::vector<double>& x) { return SecondDerivative(x, dt); };
+    Derivative vx = SplitDerivative(cgx, split, min_side, velocity), vy = SplitDerivative(cgy, split, min_side, velocity);
     mark_one_sided(vx);
     std::vector<double> v(n), beta(n);
     for (size_t i = 0; i < n; ++i) {
@@ -253,8 +310,8 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       beta[i] = DirectionDeg({vx.values[i], vy.values[i]});
     }
     UnwrapDeg(beta);
-    table.values["Ax"] = std::move(SecondDerivative(cgx, dt).values);
-    table.values["Ay"] = std::move(SecondDerivative(cgy, dt).values);
+    table.values["Ax"] = std::move(SplitDerivative(cgx, split, min_side, acceleration).values);
+    table.values["Ay"] = std::move(SplitDerivative(cgy, split, min_side, acceleration).values);
     table.values["CGx"] = std::move(cgx);
     table.values["CGy"] = std::move(cgy);
     table.values["Vx"] = std::move(vx.values);
@@ -320,7 +377,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
   interior("hip", "shoulder", "hip", "knee");
   for (const char* name : {"kappa", "tau", "thigh", "shank", "foot"}) {
     if (!table.Has(name)) continue;
-    Derivative d = FirstDerivative(table.values.at(name), dt);
+    Derivative d = SplitDerivative(table.values.at(name), split, min_side, [&](const std::vector<double>& x) { return FirstDerivative(x, dt); });
     mark_one_sided(d);
     table.values[std::string(name) + "_dot"] = std::move(d.values);
   }

@@ -41,6 +41,18 @@ struct KinematicsOptions {
   bool dual_pass_correction = false;  // SPEC 5: raise the per-pass cutoff so the overall one is fc
   EdgeHandling edge = EdgeHandling::kQuadratic;  // how runs are extended (zero_lag_filter.h)
   int max_gap = 5;                    // frames; longer gaps stay gaps
+  // s: near the ends of the CoG's run, Vx and Vy are the slopes of the quadratic fitted over
+  // this span of CoG samples (FirstDerivativeQuadraticEnds; 0: three-point differences). With
+  // the barrier hiding the feet, the CoG's run starts about a frame before the take-off, and
+  // its velocity there would otherwise rest on the first two, least filtered, samples; in flight
+  // the CoG is near-parabolic over 0.1 s.
+  double cg_end_fit = 0.1;
+  // Filter and differentiate the in-run and the flight apart, split at the first frame after
+  // the ankle's X crosses 0 (found on the unfiltered ankle). The contact force ends at the
+  // take-off, so accelerations jump there; a low-pass across the instant spreads the jump into
+  // both sides (the study's 6 Hz moves the knee by ~3 deg and Vy by ~0.15 m/s at the take-off).
+  // Off by default: the study filtered across.
+  bool split_at_takeoff = false;
   double t0 = 0;                      // s, time of video frame 0 (t = t0 + frame / fps)
   std::optional<double> photocell_time;  // s on the same clock as t: the 0 m photocell cut
   std::vector<double> distances = {0, 1, 2, 3, 4, 5};  // ankle X of the by-distance rows, m
@@ -48,6 +60,8 @@ struct KinematicsOptions {
   std::string source = "landmarks";   // named in messages (the landmark file)
   // Hidden ankle and ski tail placed from rigid-body geometry before gap filling
   // (landmark_completion.h); only when all seven SPEC landmarks are in the series.
+  // completion.min_quality also decides which samples are trusted at all: one with a lower
+  // quality is treated as missing (a gap), with or without completion.
   bool complete_landmarks = true;
   LandmarkCompletionOptions completion;
 };
@@ -118,6 +132,7 @@ struct KinematicsResult {
   double fps = 0;
   int frame_step = 1;       // frames between rows (2 when every second frame was digitised)
   double sample_rate = 0;   // fps / frame_step
+  std::optional<int> split_frame;  // split_at_takeoff: the first frame of the flight side
   std::vector<std::string> landmarks;  // names in the series, SPEC order first
   bool ski_trial = false;   // all seven landmarks: ski quantities, events and by-distance rows
   KinematicsTable frames;

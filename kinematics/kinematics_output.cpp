@@ -97,7 +97,8 @@ Json KinematicsJson(const KinematicsResult& r) {
                                                                         : "fixed";
   Json filter = {{"type", "butterworth"}, {"mode", mode}, {"order", r.options.order}, {"passes", 2},
                  {"dual_pass_correction", r.options.dual_pass_correction}, {"edge", EdgeHandlingName(r.options.edge)},
-                 {"max_gap", r.options.max_gap}};
+                 {"max_gap", r.options.max_gap}, {"cg_end_fit_s", r.options.cg_end_fit}};
+  filter["split_at_takeoff_frame"] = r.split_frame ? Json(*r.split_frame) : Json(nullptr);
   if (r.options.cutoff_mode == CutoffMode::kFixed) filter["cutoff"] = r.options.cutoff_hz;
   if (r.pooled_residual) {
     filter["cutoff"] = r.pooled_residual->cutoff_hz;

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "kinematics/angles.h"
 #include "kinematics/landmark_mapping.h"
@@ -79,6 +81,59 @@ TEST(Derivatives, ExactOnQuadraticsIncludingTheEnds) {
   EXPECT_FALSE(d.one_sided[1] || d.one_sided[13] || d.one_sided[17]);
   EXPECT_TRUE(std::isnan(FirstDerivative({1.0}, dt).values[0]));
   EXPECT_NEAR(FirstDerivative({1.0, 2.0}, 0.5).values[1], 2.0, 1e-15);
+}
+
+TEST(Derivatives, QuadraticEndsMatchScipySavgolInterp) {
+  const CsvTable t = CsvTable::Read(std::string(SKJUMP_TEST_DATA_DIR) + "/kinematics/derivative_end_fit.csv");
+  std::map<int, std::vector<size_t>> cases;
+  for (size_t r = 0; r < t.rows(); ++r) cases[static_cast<int>(t.Number(r, t.Column("case")))].push_back(r);
+  ASSERT_EQ(cases.size(), 4u);
+  for (const auto& [id, rows] : cases) {
+    std::vector<double> x;
+    for (const size_t r : rows) x.push_back(t.Number(r, t.Column("x")));
+    const int window = static_cast<int>(t.Number(rows[0], t.Column("window")));
+    const double dt = t.Number(rows[0], t.Column("dt"));
+    const Derivative d = FirstDerivativeQuadraticEnds(x, dt, window);
+    const Derivative central = FirstDerivative(x, dt);
+    int compared = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (t.Cell(rows[i], t.Column("dxdt")).empty()) {  // inside: central differences, unflagged
+        EXPECT_EQ(d.values[i], central.values[i]) << "case " << id << " sample " << i;
+        EXPECT_FALSE(d.one_sided[i]);
+        continue;
+      }
+      const double expected = t.Number(rows[i], t.Column("dxdt"));
+      EXPECT_NEAR(d.values[i], expected, 1e-9 * std::max(1.0, std::abs(expected))) << "case " << id << " sample " << i;
+      EXPECT_TRUE(d.one_sided[i]);
+      ++compared;
+    }
+    EXPECT_EQ(compared, 2 * (window / 2)) << "case " << id;
+  }
+}
+
+TEST(Derivatives, QuadraticEndsAreExactOnParabolasAndAveragedOverNoisyEnds) {
+  const double dt = 1.0 / 240;
+  std::vector<double> x(40), noisy(40);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.0005);
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double t = i * dt;
+    x[i] = 0.4 + 23.5 * t - 4.9 * t * t;
+    noisy[i] = x[i] + noise(rng);
+  }
+  const Derivative d = FirstDerivativeQuadraticEnds(x, dt, 25);
+  for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(d.values[i], 23.5 - 9.8 * i * dt, 1e-9) << i;
+  // Half a millimetre of noise: the three-point end difference is off by ~0.2 m/s, the fit
+  // over 25 samples by a few cm/s.
+  const double truth = 23.5;
+  EXPECT_LT(std::abs(FirstDerivativeQuadraticEnds(noisy, dt, 25).values[0] - truth), 0.05);
+  EXPECT_EQ(FirstDerivativeQuadraticEnds(noisy, dt, 3).values, FirstDerivative(noisy, dt).values);
+  // Runs are fitted each on their own, NaN stays NaN.
+  x[20] = kNaN;
+  const Derivative split = FirstDerivativeQuadraticEnds(x, dt, 25);
+  EXPECT_TRUE(std::isnan(split.values[20]));
+  EXPECT_NEAR(split.values[19], 23.5 - 9.8 * 19 * dt, 1e-9);
+  EXPECT_NEAR(split.values[21], 23.5 - 9.8 * 21 * dt, 1e-9);
 }
 
 TEST(Angles, DirectionsInteriorAnglesAndUnwrapping) {

@@ -131,8 +131,9 @@ TEST(Kinematics, UnfilteredAnglesCogAndVelocitiesMatchTheConstruction) {
   // No 360-degree jump anywhere in the foot angle, which passes 180 degrees.
   const auto& foot = k.Column("foot");
   for (size_t i = 1; i < k.rows(); ++i) EXPECT_LT(std::abs(foot[i] - foot[i - 1]), 1.0);
-  EXPECT_TRUE(k.one_sided.front() && k.one_sided.back());
-  EXPECT_FALSE(k.one_sided[1] || k.one_sided[90]);
+  // The CoG velocity's quadratic end fit spans 0.1 s: 25 samples, the 12 at each end flagged.
+  EXPECT_TRUE(k.one_sided.front() && k.one_sided[11] && k.one_sided[169] && k.one_sided.back());
+  EXPECT_FALSE(k.one_sided[12] || k.one_sided[90] || k.one_sided[168]);
   std::printf("unfiltered: worst angle error %.2e deg, worst Vy error %.2e m/s\n", worst_angle, worst_v);
 }
 
@@ -237,6 +238,56 @@ TEST(Kinematics, GapsAroundTheTakeoff) {
   EXPECT_FALSE(ws.takeoff);
   EXPECT_NE(ws.takeoff_problem.find("'shoulder' is missing"), std::string::npos) << ws.takeoff_problem;
   EXPECT_NE(ws.takeoff_problem.find("kappa"), std::string::npos) << ws.takeoff_problem;
+}
+
+TEST(Kinematics, FlaggedSamplesAreGapsNotData) {
+  const VideoSegmentModel model = Model();
+  const KinematicsOptions o;  // 6 Hz, max gap 5
+  LandmarkSeries missing = Series(0, 180), flagged = Series(0, 180);
+  for (int f = 78; f <= 80; ++f) {
+    missing.points[2][f] = Eigen::Vector2d(std::nan(""), std::nan(""));
+    flagged.points[2][f] += Eigen::Vector2d(0.3, -0.2);  // a tracker's guess, 30 cm off
+    flagged.quality[2][f] = 0.2;
+  }
+  flagged.quality[2][90] = 0.9;  // trusted samples keep their quality and their place
+  const KinematicsResult a = ComputeKinematics(missing, kFps, model, o);
+  const KinematicsResult b = ComputeKinematics(flagged, kFps, model, o);
+  ASSERT_EQ(b.gaps.size(), 1u);
+  EXPECT_EQ(b.gaps[0].landmark, "knee");
+  EXPECT_EQ(b.gaps[0].first_frame, 78);
+  EXPECT_TRUE(b.gaps[0].filled);
+  EXPECT_EQ(a.frames.Column("knee"), b.frames.Column("knee"));
+  EXPECT_EQ(a.frames.Column("CGy"), b.frames.Column("CGy"));
+}
+
+TEST(Kinematics, SplitAtTakeoffKeepsTheAccelerationJumpOutOfBothSides) {
+  // The construction with the whole body dropping at 20 m/s^2 more from the take-off on: the
+  // acceleration jumps at t = 0 as when the contact force ends.
+  const VideoSegmentModel model = Model();
+  LandmarkSeries s = Series(0, 180);
+  for (size_t r = 0; r < s.rows(); ++r) {
+    const double t = TimeOfFrame(s.frames[r]);
+    for (auto& track : s.points) track[r].y() -= t > 0 ? 10 * t * t : 0;
+  }
+  KinematicsOptions across;  // the study's 6 Hz across the take-off
+  KinematicsOptions split = across;
+  split.split_at_takeoff = true;
+  const KinematicsResult a = ComputeKinematics(s, kFps, model, across);
+  const KinematicsResult b = ComputeKinematics(s, kFps, model, split);
+  ASSERT_TRUE(a.takeoff && b.takeoff);
+  EXPECT_FALSE(a.split_frame);
+  EXPECT_EQ(b.split_frame, 81);  // the first frame after kTakeoffFrame 80.3
+  const double vy = ExactCgVelocity(model, 0).y();
+  const double error_across = a.takeoff->values.at("Vy") - vy, error_split = b.takeoff->values.at("Vy") - vy;
+  std::printf("Vy at the take-off, 6 Hz: across %+.4f m/s, split %+.4f m/s\n", error_across, error_split);
+  EXPECT_GT(std::abs(error_across), 0.1);
+  EXPECT_LT(std::abs(error_split), 0.02);
+  // A side shorter than a filterable run stays joined (the feet seen just before the take-off).
+  LandmarkSeries late = s;
+  for (int f = 0; f < 78; ++f) late.points[3][f] = Eigen::Vector2d(std::nan(""), std::nan(""));
+  const KinematicsResult c = ComputeKinematics(late, kFps, model, split);
+  ASSERT_TRUE(c.takeoff) << c.takeoff_problem;
+  EXPECT_TRUE(c.dropped.empty());
 }
 
 TEST(Kinematics, AWalkingTrialWithoutSkisOmitsTheSkiQuantities) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End to end: skjump synth (seed 3, --barrier off so the tracker keeps every landmark), then
+# End to end: skjump synth (the default trial: the barrier hides the feet until the edge), then
 # skjump analyze on the trial: the take-off posture and force metrics against the synthetic truth,
 # the sync check on the trial's trigger photocell, results.json against the committed schema
 # (data/schema/results.schema.json, and mutated copies refused), overlay.mp4 (frame count, rate,
@@ -19,7 +19,7 @@ artifacts="${SKJUMP_ARTIFACTS:-$(pwd)/artifacts}"
 mkdir -p "$artifacts"
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$skjump" synth --out "$work/trial" --seed 3 --barrier off >/dev/null 2>&1 || fail "synth"
+"$skjump" synth --out "$work/trial" >/dev/null 2>&1 || fail "synth"
 "$skjump" analyze "$work/trial/trial.json" --out "$work/results" --quiet > "$work/summary.txt" || fail "analyze exit $?"
 cat "$work/summary.txt"
 for f in results.json kinematics.csv by_distance.csv takeoff_posture.csv force.json force_curve.csv overlay.mp4 report.html calib.json landmarks.csv; do

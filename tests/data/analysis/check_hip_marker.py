@@ -6,8 +6,9 @@ Usage: check_hip_marker.py RESULTS_DIR INPUT_VIDEO [--tolerance PX]
 
 vision/overlay.h draws the hip as a filled magenta disc (BGR 255,0,255, radius 3 px at 640x480)
 centred on the landmark. The frame is decoded with OpenCV (FFmpeg), the marker's pixels are the
-strongly magenta ones (min(R, B) - G large) within 25 px of the landmark, and its centre is their
-weighted centroid. The same pixels must not be magenta in the input video (so the input itself
+strongly magenta ones (min(R, B) - G large) within 25 px of the landmark, grouped into connected
+blobs (the "hip" label is drawn in the same colour nearby), and the marker's centre is the weighted
+centroid of the blob nearest the landmark. The same pixels must not be magenta in the input video (so the input itself
 cannot pass the check). Exits 1 when the centre is more than --tolerance px (default 1) away.
 """
 import csv
@@ -63,8 +64,15 @@ def main(argv):
     if weight.sum() == 0:
         print(f"frame {frame}: no magenta marker within {window} px of the hip {hip}")
         return 1
+    count, labels = cv2.connectedComponents((weight > 0).astype(np.uint8), connectivity=8)
     vs, us = np.mgrid[0:roi.shape[0], 0:roi.shape[1]]
-    centre = np.array([(us * weight).sum() / weight.sum() + u0, (vs * weight).sum() / weight.sum() + v0])
+    best = None
+    for label in range(1, count):
+        w = np.where(labels == label, weight, 0)
+        c = np.array([(us * w).sum() / w.sum() + u0, (vs * w).sum() / w.sum() + v0])
+        if best is None or np.linalg.norm(c - hip) < np.linalg.norm(best[0] - hip):
+            best = (c, w)
+    centre, weight = best
     in_input = (magenta(original[v0:v0 + roi.shape[0], u0:u0 + roi.shape[1]]) >= 80).sum()
     error = float(np.linalg.norm(centre - hip))
     pixels = int((weight > 0).sum())

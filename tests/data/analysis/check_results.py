@@ -7,15 +7,19 @@ What the trial asks for decides what is checked: with a force file, force.json a
 force part against truth/takeoff.json's method values, the protocol and filters the trial names
 (force.protocol, force.cutoff_exp2), and the sync check on the trial's trigger photocell
 (force.trigger_photocell); without one, that results.json says the trial is video only and
-no force.json is written. The take-off posture always (through tracking or imported landmarks
-and the study's 6 Hz filter, the filter's own bias at the edge included in the bounds).
+no force.json is written. The take-off posture always, in results.json and takeoff_posture.csv
+(which must agree), within the kinematics issue's bounds of the truth: 1.0 deg for epsilon,
+theta, tau, kappa, gamma, 1.5 deg for alpha, knee, hip, 0.05 m/s for Vx, Vy (analyze's default
+filter, Winter's residual analysis), 1 cm for the CoG.
 """
+import csv
 import json
 import os
 import sys
 
-POSTURE_BOUNDS = [("epsilon", 1.0), ("tau", 1.0), ("kappa", 1.0), ("theta", 2.0), ("gamma", 2.0),
-                  ("Vx", 0.05), ("CGx", 0.01), ("CGy", 0.01)]
+POSTURE_BOUNDS = [("epsilon", 1.0), ("theta", 1.0), ("tau", 1.0), ("kappa", 1.0), ("gamma", 1.0),
+                  ("alpha", 1.5), ("knee", 1.5), ("hip", 1.5), ("Vx", 0.05), ("Vy", 0.05),
+                  ("CGx", 0.01), ("CGy", 0.01)]
 EXP2_BOUNDS = [("Fmax1", 0.2), ("Fmax2", 0.2), ("F2_F1", 0.01), ("Vmax", 0.03), ("DCG_min", 0.005),
                ("DCG_0m", 0.005), ("T1", 0.005), ("Ts_s", 0.05)]
 EXP1_BOUNDS = [("I_6_0", 0.02), ("F_mean_6_0", 0.05), ("Fz_peak", 0.2)]
@@ -48,6 +52,10 @@ def main(argv):
     if p is not None:
         for k, tol in POSTURE_BOUNDS:
             check(k, p.get(k), tp[k], tol)
+        rows = list(csv.DictReader(open(f"{results_dir}/takeoff_posture.csv")))
+        require(len(rows) == 1, f"takeoff_posture.csv has {len(rows)} rows")
+        differ = [k for k, _ in POSTURE_BOUNDS if rows and abs(float(rows[0][k]) - p[k]) > 1e-9 * max(1, abs(p[k]))]
+        require(not differ, f"takeoff_posture.csv differs from results.json in {differ}")
     if "landmarks" in trial:
         require(r["landmark_source"] in ("DeepLabCut", "landmarks file"), "landmark source " + r["landmark_source"])
         require(r["inputs"]["landmarks"]["path"].endswith(os.path.basename(trial["landmarks"])), "landmarks input path")
