@@ -425,6 +425,19 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
     for (const DroppedRun& d : result.dropped)
       if (f >= d.first_frame && f <= d.last_frame)
         add(" unusable in " + FrameRange(d.first_frame, d.last_frame) + " (" + d.reason + ")", d.landmark);
+    // Not seen yet or any more (e.g. out of the picture): neither a gap nor a dropped run.
+    if (reasons.empty())
+      for (const Track& t : tracks) {
+        const std::vector<double>& x = *t.x;
+        if (std::isfinite(x[i])) continue;
+        const auto seen = [](double v) { return std::isfinite(v); };
+        const auto before = std::find_if(x.rbegin() + static_cast<long>(x.size() - i), x.rend(), seen);
+        const auto after = std::find_if(x.begin() + static_cast<long>(i), x.end(), seen);
+        if (after == x.end() && before != x.rend())
+          add(" not seen after frame " + std::to_string(frame_of(static_cast<size_t>(x.rend() - before) - 1)), t.name);
+        else if (before == x.rend() && after != x.end())
+          add(" not seen before frame " + std::to_string(frame_of(static_cast<size_t>(after - x.begin()))), t.name);
+      }
     std::string text;
     for (const Reason& r : reasons) text += (text.empty() ? "" : "; ") + r.names + (r.count > 1 ? " are" : " is") + r.what;
     return text.empty() ? std::string("a landmark is missing there") : text;

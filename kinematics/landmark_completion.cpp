@@ -31,37 +31,41 @@ Eigen::Vector2d Perp(const Eigen::Vector2d& u) { return {-u.y(), u.x()}; }
 
 std::string Count(int n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); }
 
-// Tail from the rigid group toe -> ski_tip.
-CompletedLandmark CompleteTail(LandmarkSeries& s, int toe, int tip, int tail, const LandmarkCompletionOptions& o) {
-  CompletedLandmark c{"ski_tail", "rigid ski group (toe, ski_tip)", {}, 0, {}, {}, {}, ""};
-  const auto& P = s.points;
-  const Trust ok{s, o.min_quality};
+// One end of the ski (`target`) from the rigid ski group: its coordinates in the frame with
+// origin toe and x-axis along toe -> `axis` (the other end). References and inputs come from
+// `observed`, so a point completed into `s` never serves as either.
+CompletedLandmark CompleteSkiEnd(const LandmarkSeries& observed, LandmarkSeries& s, int toe, int axis, int target,
+                                 const LandmarkCompletionOptions& o) {
+  const std::string& target_name = observed.names[target];
+  CompletedLandmark c{target_name, "rigid ski group (toe, " + observed.names[axis] + ")", {}, 0, {}, {}, {}, ""};
+  const auto& P = observed.points;
+  const Trust ok{observed, o.min_quality};
   std::vector<double> along, across;
-  for (size_t r = 0; r < s.rows(); ++r) {
-    if (!ok(toe, r) || !ok(tip, r) || !ok(tail, r)) continue;
-    const Eigen::Vector2d axis = P[tip][r] - P[toe][r];
-    if (!(axis.norm() > 0)) continue;
-    const Eigen::Vector2d e = axis.normalized(), d = P[tail][r] - P[toe][r];
+  for (size_t r = 0; r < observed.rows(); ++r) {
+    if (!ok(toe, r) || !ok(axis, r) || !ok(target, r)) continue;
+    const Eigen::Vector2d x = P[axis][r] - P[toe][r];
+    if (!(x.norm() > 0)) continue;
+    const Eigen::Vector2d e = x.normalized(), d = P[target][r] - P[toe][r];
     along.push_back(d.dot(e));
     across.push_back(d.dot(Perp(e)));
   }
   c.reference_frames = static_cast<int>(along.size());
   if (c.reference_frames < o.min_reference_frames) {
     c.problem = "only " + Count(c.reference_frames) + " with toe, ski_tip and ski_tail seen (needs " +
-                std::to_string(o.min_reference_frames) + "): the ski tail is not completed";
+                std::to_string(o.min_reference_frames) + "): the " + target_name + " is not completed";
     return c;
   }
   const double a = Median(along), b = Median(across);
   c.geometry = {a, b};
-  for (size_t r = 0; r < s.rows(); ++r) {
-    if (ok(tail, r) || !ok(toe, r) || !ok(tip, r)) continue;
-    const Eigen::Vector2d axis = P[tip][r] - P[toe][r];
-    if (!(axis.norm() > 0)) continue;
-    const Eigen::Vector2d e = axis.normalized();
-    if (Seen(P[tail][r])) c.replaced_flagged.push_back(s.frames[r]);
-    s.points[tail][r] = P[toe][r] + a * e + b * Perp(e);
-    s.quality[tail][r] = kNaN;
-    c.frames.push_back(s.frames[r]);
+  for (size_t r = 0; r < observed.rows(); ++r) {
+    if (ok(target, r) || !ok(toe, r) || !ok(axis, r)) continue;
+    const Eigen::Vector2d x = P[axis][r] - P[toe][r];
+    if (!(x.norm() > 0)) continue;
+    const Eigen::Vector2d e = x.normalized();
+    if (Seen(P[target][r])) c.replaced_flagged.push_back(observed.frames[r]);
+    s.points[target][r] = P[toe][r] + a * e + b * Perp(e);
+    s.quality[target][r] = kNaN;
+    c.frames.push_back(observed.frames[r]);
   }
   return c;
 }
@@ -121,9 +125,13 @@ LandmarkCompletion CompleteHiddenLandmarks(const LandmarkSeries& world, const La
   for (auto& q : s.quality) q.resize(s.rows(), kNaN);
   const int knee = s.IndexOf("knee"), ankle = s.IndexOf("ankle"), toe = s.IndexOf("toe"), tip = s.IndexOf("ski_tip"),
             tail = s.IndexOf("ski_tail");
-  // The references come from the observed series only, so each group is measured on `world`
-  // (the tail's completion does not touch knee, ankle or toe).
-  if (toe >= 0 && tip >= 0 && tail >= 0) out.completed.push_back(CompleteTail(s, toe, tip, tail, options));
+  // The references come from the observed series only: the ski ends are measured on `observed`,
+  // and the ankle's inputs (knee, toe) are never completed.
+  LandmarkSeries observed = s;
+  if (toe >= 0 && tip >= 0 && tail >= 0) {
+    out.completed.push_back(CompleteSkiEnd(observed, s, toe, tip, tail, options));
+    out.completed.push_back(CompleteSkiEnd(observed, s, toe, tail, tip, options));
+  }
   if (knee >= 0 && ankle >= 0 && toe >= 0) out.completed.push_back(CompleteAnkle(s, knee, ankle, toe, options));
   return out;
 }

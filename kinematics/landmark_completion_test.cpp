@@ -65,12 +65,19 @@ TEST(LandmarkCompletion, ExactOnRigidGeometry) {
   Hide(observed, "ankle", 20, 32);
   Hide(observed, "ski_tail", 20, 40);
   Hide(observed, "toe", 38, 39);  // the tail cannot be placed without the toe
+  Hide(observed, "ski_tip", 50, 59);  // out of the picture
   const LandmarkCompletion c = CompleteHiddenLandmarks(observed, {});
-  ASSERT_EQ(c.completed.size(), 2u);
+  ASSERT_EQ(c.completed.size(), 3u);
   const CompletedLandmark& tail = Entry(c, "ski_tail");
+  const CompletedLandmark& tip = Entry(c, "ski_tip");
   const CompletedLandmark& ankle = Entry(c, "ankle");
   EXPECT_TRUE(tail.problem.empty());
-  EXPECT_EQ(tail.reference_frames, 60 - 21 - 0);  // toe hidden only where the tail is hidden too
+  EXPECT_EQ(tail.reference_frames, 60 - 21 - 10);  // toe hidden only where the tail is hidden too
+  EXPECT_EQ(tip.reference_frames, tail.reference_frames);
+  EXPECT_EQ(tip.method, "rigid ski group (toe, ski_tail)");
+  ASSERT_EQ(tip.frames.size(), 10u);
+  EXPECT_EQ(tip.frames.front(), 150);
+  EXPECT_NEAR(tip.geometry[0], (1.1 * -1.4 + 0.03 * 0.03) / std::hypot(1.4, 0.03), 1e-12);
   EXPECT_EQ(tail.frames.size(), 19u);              // 21 hidden minus the two without a toe
   EXPECT_EQ(tail.frames.front(), 120);
   EXPECT_EQ(tail.frames.back(), 140);
@@ -82,7 +89,9 @@ TEST(LandmarkCompletion, ExactOnRigidGeometry) {
   EXPECT_NEAR(ankle.geometry[0], Truth::shank, 1e-12);
   EXPECT_NEAR(ankle.geometry[1], Truth::foot, 1e-12);
   const int ia = Index(c.series, "ankle"), it = Index(c.series, "ski_tail"), io = Index(c.series, "toe");
+  const int ip = Index(c.series, "ski_tip");
   for (int r = 0; r < 60; ++r) {
+    EXPECT_NEAR((c.series.points[ip][r] - truth.series.points[ip][r]).norm(), 0, 1e-12) << "tip row " << r;
     EXPECT_NEAR((c.series.points[ia][r] - truth.series.points[ia][r]).norm(), 0, 1e-12) << "ankle row " << r;
     if (r == 38 || r == 39) {
       EXPECT_TRUE(std::isnan(c.series.points[it][r].x()));
@@ -93,7 +102,7 @@ TEST(LandmarkCompletion, ExactOnRigidGeometry) {
   }
   EXPECT_TRUE(std::isnan(c.series.quality[ia][25]));
   // The other landmarks are untouched.
-  for (const char* name : {"shoulder", "hip", "knee", "ski_tip"})
+  for (const char* name : {"shoulder", "hip", "knee"})
     for (int r = 0; r < 60; ++r)
       EXPECT_EQ(c.series.points[Index(c.series, name)][r], observed.points[Index(observed, name)][r]);
 }
@@ -216,7 +225,7 @@ TEST(LandmarkCompletion, ComputeKinematicsFindsTheTakeoffOnlyWithCompletion) {
       BuildVideoSegmentModel(AnthropometricTable::Winter1990(), ParseAthlete(athlete, ".", "test"));
   const KinematicsResult with = ComputeKinematics(observed, 240, model, o);
   ASSERT_TRUE(with.takeoff) << with.takeoff_problem;
-  ASSERT_EQ(with.completed.size(), 2u);
+  ASSERT_EQ(with.completed.size(), 3u);  // ski_tail, ski_tip (nothing to do), ankle
   EXPECT_NEAR(with.takeoff->frame, 180, 1e-6);
   o.complete_landmarks = false;
   const KinematicsResult without = ComputeKinematics(observed, 240, model, o);

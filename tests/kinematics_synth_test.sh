@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # skjump kinematics against `skjump synth` truth (truth/frames.csv world landmarks, no tracking):
 # every angle within 0.05 deg, CoG within 1 mm, Vx/Vy within 0.02 m/s away from the ends, the
-# take-off instant within 0.5 ms, for the three postures; the default 6 Hz filter's own bias
-# (reported); a 3-frame gap (same posture within 0.2 deg); a 40-frame gap around take-off (a
+# take-off instant within 0.5 ms, for the three postures; the default 6 Hz filter's own bias, across
+# the take-off and with --split-at-takeoff (reported); a 3-frame gap (same posture within 0.2 deg); a 40-frame gap around take-off (a
 # clear message, exit 2); Winter's residual analysis on truth + 0.5 px noise (median cutoff
 # within 1 Hz of 6 Hz). Checks: tests/data/kinematics/check_against_truth.py.
 set -u
@@ -32,6 +32,10 @@ for posture in hip_large hip_small mh; do
   run "$TMP/f_$posture" "$S/truth/frames.csv" "$S" || fail "$posture 6 Hz: exit $?"
   echo -n "$posture: "
   $PY "$CHECK" bias "$TMP/f_$posture" "$S/truth" || fail "$posture: bias report"
+  run "$TMP/s_$posture" "$S/truth/frames.csv" "$S" --split-at-takeoff || fail "$posture 6 Hz split: exit $?"
+  jq -e '.filter.split_at_takeoff_frame != null' "$TMP/s_$posture/kinematics.json" > /dev/null || fail "$posture: no split reported"
+  echo -n "$posture: "
+  $PY "$CHECK" bias "$TMP/s_$posture" "$S/truth" || fail "$posture: bias report (split)"
 done
 
 S="$TMP/hip_large"

@@ -87,9 +87,11 @@ def bias(kin_dir, truth_dir):
         parts += ["at 5 m: epsilon %+.2f theta %+.2f alpha %+.2f deg, dVx %+.3f dVy %+.3f m/s" % (
             five[0]["epsilon"] - five_t[0]["epsilon"], five[0]["theta"] - five_t[0]["theta"],
             five[0]["alpha"] - five_t[0]["alpha"], five[0]["dVx"] - five_t[0]["dVx"], five[0]["dVy"] - five_t[0]["dVy"])]
-    print("filter bias at take-off (%s): %s" % (k["filter"]["mode"] + (" %g Hz" % k["filter"]["cutoff"]
-                                                                       if "cutoff" in k["filter"] else ""),
-                                                ", ".join(parts)))
+    split = k["filter"].get("split_at_takeoff_frame")
+    print("filter bias at take-off (%s%s): %s" % (k["filter"]["mode"] + (" %g Hz" % k["filter"]["cutoff"]
+                                                                         if "cutoff" in k["filter"] else ""),
+                                                  ", split at frame %d" % split if split is not None else "",
+                                                  ", ".join(parts)))
 
 
 def same(a_dir, b_dir, tol):
