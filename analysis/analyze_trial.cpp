@@ -219,6 +219,10 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   results["by_distance"] = by_distance;
   results["delta_kappa"] = NumberOrNull(k.delta_kappa);
   results["delta_tau"] = NumberOrNull(k.delta_tau);
+  // How the posture was obtained: the filter, the completed landmarks and the gaps.
+  const Json kinematics = KinematicsJson(k);
+  results["kinematics"] = {{"filter", kinematics.at("filter")}, {"completed", kinematics.at("completed")},
+                           {"gaps", kinematics.at("gaps")}};
 
   if (analysis.force) {
     Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, analysis.force_options);

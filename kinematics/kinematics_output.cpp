@@ -140,7 +140,7 @@ Json KinematicsJson(const KinematicsResult& r) {
         i = j + 1;
       }
       entry["runs"] = runs;
-      if (c.landmark == "ski_tail" && c.geometry.size() == 2)
+      if ((c.landmark == "ski_tail" || c.landmark == "ski_tip") && c.geometry.size() == 2)
         entry["geometry"] = {{"along", c.geometry[0]}, {"across", c.geometry[1]}};
       if (c.landmark == "ankle" && c.geometry.size() == 3)
         entry["geometry"] = {{"shank", c.geometry[0]}, {"foot", c.geometry[1]}, {"side", c.geometry[2]}};

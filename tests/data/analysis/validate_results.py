@@ -36,6 +36,10 @@ def mutations(doc):
     mutate("no software_version", lambda d: d.pop("software_version"))
     mutate("video checksum too short", lambda d: d["inputs"]["video"].__setitem__("sha256", "abc"))
     mutate("unknown landmark source", lambda d: d.__setitem__("landmark_source", "guessed"))
+    mutate("no kinematics part", lambda d: d.pop("kinematics"))
+    mutate("kinematics filter mode unknown", lambda d: d["kinematics"]["filter"].__setitem__("mode", "magic"))
+    mutate("kinematics split frame as a string",
+           lambda d: d["kinematics"]["filter"].__setitem__("split_at_takeoff_frame", "124"))
     mutate("by_distance row without 'distance'", lambda d: d["by_distance"][0].pop("distance") if d["by_distance"] else d.__setitem__("by_distance", {}))
     if isinstance(doc.get("force"), dict):
         mutate("force without 'F2_F1'", lambda d: d["force"].pop("F2_F1"))
