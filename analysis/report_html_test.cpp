@@ -21,5 +21,22 @@ TEST(ReportHtml, AthleteNameAndDataCannotBreakOutOfThePage) {
   EXPECT_NE(html.find("126.0"), std::string::npos);
 }
 
+TEST(ReportHtml, SaysHowTheKinematicsWereObtained) {
+  TrialReportInput input;
+  input.results = {{"trial", {{"athlete", {{"name", "A"}}}}},
+                   {"takeoff_posture", nullptr},
+                   {"kinematics",
+                    {{"filter", {{"mode", "auto"}, {"median_cutoff", 20.84}, {"split_at_takeoff_frame", 124}}},
+                     {"completed", {{"ankle", {{"frames", 2}, {"first", 123}, {"last", 124}, {"method", "knee-toe circles"}}},
+                                    {"ski_tip", {{"frames", 0}, {"method", "rigid ski group (toe, ski_tail)"}}}}},
+                     {"gaps", Json::array()}}}};
+  input.series = {{"frames", Json::array()}};
+  const std::string html = RenderTrialReport(input);
+  EXPECT_NE(html.find("Winter's residual analysis (median 20.8 Hz)"), std::string::npos);
+  EXPECT_NE(html.find("filtered apart from frame 124"), std::string::npos);
+  EXPECT_NE(html.find("ankle completed in 2 frames (123-124) from the knee-toe circles"), std::string::npos);
+  EXPECT_EQ(html.find("ski_tip completed"), std::string::npos);  // nothing to complete: not mentioned
+}
+
 }  // namespace
 }  // namespace skjump
