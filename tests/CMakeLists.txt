@@ -3,6 +3,7 @@
 # "Not Run (Disabled)"): each line there says why; fixing them is open work, not done work.
 file(GLOB e2e_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh")
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/known_failing.txt" known_failing REGEX "^[a-z_]+_test")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/known_failing.txt")
 foreach(test_script ${e2e_tests})
   get_filename_component(test_name ${test_script} NAME_WE)
   add_test(NAME e2e.${test_name} COMMAND bash ${test_script} $<TARGET_FILE:skjump>)
