@@ -192,8 +192,12 @@ std::string CalibrationReport::ToText() const {
   text += "distortion: " + distortion;
   if (distortion != "none") text += StringPrintf(" (k1 %.5f, k2 %.5f%s)", k1, k2, centre_fitted ? ", centre fitted" : "");
   text += "\n";
-  text += perspective_fitted ? "mapping: homography (perspective terms fitted" : "mapping: affine (perspective terms not significant";
-  text += std::isfinite(perspective_p) ? StringPrintf(", F-test p = %.3g)\n", perspective_p) : std::string(")\n");
+  // Without a p-value the choice was the user's (--perspective on|off), not the F-test's.
+  if (std::isfinite(perspective_p))
+    text += StringPrintf("mapping: %s (perspective terms %s, F-test p = %.3g)\n", perspective_fitted ? "homography" : "affine",
+                         perspective_fitted ? "significant" : "not significant", perspective_p);
+  else
+    text += perspective_fitted ? "mapping: homography (perspective terms on)\n" : "mapping: affine (perspective terms off)\n";
   text += StringPrintf("reprojection: RMS %.3f px, max %.3f px; in the plane: RMS %.2f mm, max %.2f mm\n", rms_px, max_px, rms_mm, max_mm);
   text += "  point              u         v         x (m)     y (m)    du (px)  dv (px)  dx (mm)  dy (mm)\n";
   for (const auto& r : residuals) {

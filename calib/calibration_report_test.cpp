@@ -27,5 +27,20 @@ TEST(CalibrationReport, NoDistortionLineWithoutDistortion) {
   EXPECT_NE(report.ToText().find("distortion: none\n"), std::string::npos);
 }
 
+// The mapping line says who chose it: the F-test (with its p-value) or --perspective on|off.
+TEST(CalibrationReport, MappingLineNamesTheTestOrTheUsersChoice) {
+  CalibrationReport report;
+  report.perspective_fitted = false;
+  report.perspective_p = 0.238;
+  EXPECT_NE(report.ToText().find("mapping: affine (perspective terms not significant, F-test p = 0.238)\n"), std::string::npos);
+  report.perspective_fitted = true;
+  report.perspective_p = 1e-5;
+  EXPECT_NE(report.ToText().find("mapping: homography (perspective terms significant, F-test p = 1e-05)\n"), std::string::npos);
+  report.perspective_p = NAN;
+  EXPECT_NE(report.ToText().find("mapping: homography (perspective terms on)\n"), std::string::npos);
+  report.perspective_fitted = false;
+  EXPECT_NE(report.ToText().find("mapping: affine (perspective terms off)\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace skjump
