@@ -13,6 +13,13 @@ namespace skjump {
 // Per-pixel median (grey, CV_8UC1) of the given frames (grey or BGR, same size, at least 3).
 cv::Mat MedianBackground(const std::vector<cv::Mat>& frames);
 
+// The same in colour: the per-channel median (CV_8UC3) of BGR frames (grey ones are expanded).
+// What the model-based tracking of limbs without markers compares colours against.
+cv::Mat MedianBackgroundColour(const std::vector<cv::Mat>& frames);
+
+// The frames of [first, last] the empty scene is made of: 25 spread evenly (all when fewer).
+std::vector<int> BackgroundSampleFrames(int first, int last);
+
 // Mean absolute grey difference between `image` and `background` over the disc of `radius` px
 // around `point` (sub-pixel sampled). A point on the athlete differs by tens of grey levels;
 // one showing the empty scene differs by about the sensor noise.

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/background_model.h"
+#include "vision/limb_model_fit.h"
 #include "vision/marker_detector.h"
 #include "vision/patch_match.h"
 #include "vision/reacquisition.h"
@@ -76,20 +77,39 @@ class Tracker {
     if (options_.use_background && last_ - first_ + 1 >= 9) BuildBackground();
     InitialisePoints(seed_image);
     total_ = last_ - first_;
-    if (options_.direction != TrackDirection::kBackward) Sweep(+1);
-    if (options_.direction != TrackDirection::kForward) Sweep(-1);
+    if (result_.marked || !TrackByLimbModel()) {
+      if (options_.direction != TrackDirection::kBackward) Sweep(+1);
+      if (options_.direction != TrackDirection::kForward) Sweep(-1);
+    }
     Summarise();
     return std::move(result_);
   }
 
  private:
-  void BuildBackground() {
-    const int count = std::min(25, last_ - first_ + 1);
-    std::vector<cv::Mat> samples;
-    for (int i = 0; i < count; ++i) {
-      const int f = first_ + static_cast<int>(std::lround(double(i) * (last_ - first_) / std::max(1, count - 1)));
-      samples.push_back(frames_(f).clone());
+  // Without markers the limbs have no texture to follow: when all seven points are seeded on
+  // the body, they come from fitting the articulated limb model instead (vision/limb_model_fit.h).
+  bool TrackByLimbModel() {
+    std::array<int, 7> index{};
+    LimbLandmarks seeds;
+    for (size_t k = 0; k < kLandmarkNames.size(); ++k) {
+      const auto at = std::find(names_.begin(), names_.end(), kLandmarkNames[k]);
+      if (at == names_.end() || !seeds_[at - names_.begin()].allFinite()) return false;
+      index[k] = static_cast<int>(at - names_.begin());
+      seeds[k] = seeds_[index[k]];
     }
+    for (const PointTrackReport& report : result_.points)
+      if (report.seed_quality < 1) return false;
+    const auto step_done = [this] {
+      ++done_;
+      if (progress_) progress_(done_, total_);
+    };
+    return TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
+                              step_done);
+  }
+
+  void BuildBackground() {
+    std::vector<cv::Mat> samples;
+    for (int f : BackgroundSampleFrames(first_, last_)) samples.push_back(frames_(f).clone());
     background_ = MedianBackground(samples);
     // Sensor noise from the seed frame's difference to the empty scene (most pixels are scene).
     cv::Mat grey, diff;

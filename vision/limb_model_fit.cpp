@@ -1,0 +1,297 @@
+#include "vision/limb_model_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/background_model.h"
+
+namespace skjump {
+namespace {
+
+constexpr int kP = LimbPose::kParameters;
+using Vector = Eigen::Matrix<double, kP, 1>;
+using Matrix = Eigen::Matrix<double, kP, kP>;
+
+// 0 below lo, 1 above hi, linear between.
+double Ramp(double x, double lo, double hi) { return std::clamp((x - lo) / (hi - lo), 0.0, 1.0); }
+
+// The segments whose look surrounds each landmark (kLandmarkNames order).
+const std::array<std::vector<int>, 7> kAround = {{{kLimbTrunk},
+                                                  {kLimbTrunk, kLimbThigh},
+                                                  {kLimbThigh, kLimbShank},
+                                                  {kLimbShank, kLimbFoot},
+                                                  {kLimbFoot, kLimbSki},
+                                                  {kLimbSki},
+                                                  {kLimbSki}}};
+
+cv::Mat Region(const cv::Mat& frame, const cv::Rect& region, double sigma) {
+  cv::Mat out;
+  frame(region).convertTo(out, CV_32FC3);
+  if (sigma > 0) cv::GaussianBlur(out, out, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  return out;
+}
+
+// Geman-McClure: squared colour distance e2 costs e2 / (1 + e2 / c2), and pulls with weight
+// 1 / (1 + e2 / c2)^2 (what the frame shows far from the model pulls hardly at all).
+double Robust(double e2, double c2) { return e2 / (1 + e2 / c2); }
+double RobustWeight(double e2, double c2) {
+  const double d = 1 + e2 / c2;
+  return 1 / (d * d);
+}
+
+double Distance(const cv::Vec3f& a, const cv::Vec3f& b) { return cv::norm(a - b); }
+
+bool Inside(const Eigen::Vector2d& p, const cv::Size& size) {
+  return p.x() >= 0 && p.y() >= 0 && p.x() <= size.width - 1 && p.y() <= size.height - 1;
+}
+
+}  // namespace
+
+LimbFitter::LimbFitter(LimbModel model, const cv::Mat& background) : model_(std::move(model)) {
+  robust_ = std::max(20.0, 8 * model_.noise);
+  background.convertTo(background_, CV_32FC3);
+  const cv::Mat& scene = background_;
+  // The finest level keeps a pixel of blur: the looks are resampled pixels of one frame, and
+  // at full sharpness their bilinear outlines make the fit crawl.
+  for (double sigma : {2.0, 1.0}) {
+    Level level;
+    level.sigma = sigma;
+    level.model = BlurredLimbModel(model_, sigma);
+    if (sigma > 0)
+      cv::GaussianBlur(scene, level.background, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+    else
+      level.background = scene;
+    levels_.push_back(std::move(level));
+  }
+}
+
+std::array<double, kP> LimbFitter::HoldPrecision() const {
+  // About a thousandth of what one sharp outline pixel tells: nothing where the frame shows
+  // the part, everything where it does not. Angles by the length they swing.
+  const LimbModel& m = model();
+  const double per_px2 = 20;
+  return {per_px2, per_px2, per_px2 * m.trunk * m.trunk, per_px2 * m.thigh * m.thigh, per_px2 * m.shank * m.shank,
+          per_px2 * m.foot * m.foot, per_px2 * 0.25 * m.ski * m.ski};
+}
+
+double LimbFitter::Cost(const Level& level, const cv::Mat& image, const cv::Rect& region, const LimbPose& pose,
+                        const LimbPose& hold) const {
+  const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region);
+  const double c2 = robust_ * robust_;
+  double cost = 0;
+  for (int y = 0; y < region.height; ++y) {
+    const cv::Vec3f* a = image.ptr<cv::Vec3f>(y);
+    const cv::Vec3f* b = rendered.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < region.width; ++x) {
+      const cv::Vec3f r = a[x] - b[x];
+      cost += Robust(r.dot(r), c2);
+    }
+  }
+  const auto precision = HoldPrecision();
+  const Vector d = pose.Vector() - hold.Vector();
+  for (int j = 0; j < kP; ++j) cost += precision[j] * d(j) * d(j);
+  return cost;
+}
+
+LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbPose& hold) const {
+  LimbFit fit;
+  Vector theta = start.Vector();
+  const double margin = 6 + 3 * levels_.front().sigma;
+  const cv::Rect region = model().Extent(start, margin, frame.size());
+  const auto precision = HoldPrecision();
+  const double c2 = robust_ * robust_;
+  if (region.area() > 0) {
+    for (const Level& level : levels_) {
+      const cv::Mat image = Region(frame, region, level.sigma);
+      double lambda = 1e-3;
+      for (int iteration = 0; iteration < 12; ++iteration) {
+        const LimbPose pose = LimbPose::FromVector(theta);
+        std::vector<LimbPixelJacobian> jacobian;
+        const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region, &jacobian);
+        Matrix H = Matrix::Zero();
+        Vector g = Vector::Zero();
+        double cost = 0;
+        for (int y = 0; y < region.height; ++y) {
+          const cv::Vec3f* a = image.ptr<cv::Vec3f>(y);
+          const cv::Vec3f* b = rendered.ptr<cv::Vec3f>(y);
+          for (int x = 0; x < region.width; ++x) {
+            const cv::Vec3f r = a[x] - b[x];
+            const double e2 = r.dot(r);
+            cost += Robust(e2, c2);
+            const LimbPixelJacobian& J = jacobian[y * region.width + x];
+            if (J.isZero()) continue;
+            const double w = RobustWeight(e2, c2);
+            const Eigen::Matrix<double, 3, kP> Jd = J.cast<double>();
+            H.noalias() += w * Jd.transpose() * Jd;
+            g.noalias() += w * Jd.transpose() * Eigen::Vector3d(r[0], r[1], r[2]);
+          }
+        }
+        const Vector offset = theta - hold.Vector();
+        for (int j = 0; j < kP; ++j) {
+          H(j, j) += precision[j];
+          g(j) -= precision[j] * offset(j);
+          cost += precision[j] * offset(j) * offset(j);
+        }
+        bool accepted = false;
+        Vector step = Vector::Zero();
+        for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+          Matrix A = H;
+          A.diagonal() *= 1 + lambda;
+          step = A.ldlt().solve(g);
+          const double trial = Cost(level, image, region, LimbPose::FromVector(theta + step), hold);
+          if (trial < cost) {
+            accepted = true;
+            theta += step;
+            lambda = std::max(1e-6, lambda * 0.3);
+          } else {
+            lambda *= 10;
+          }
+        }
+        if (!accepted) break;
+        // Largest displacement the step causes anywhere on the model, in px.
+        const LimbModel& m = model();
+        double moved = step.head<2>().norm();
+        const std::array<double, kLimbSegments> lengths = {m.trunk, m.thigh, m.shank, m.foot, 0.5 * m.ski};
+        for (int s = 0; s < kLimbSegments; ++s) moved = std::max(moved, std::abs(step(2 + s)) * lengths[s]);
+        if (moved < 0.005) break;
+      }
+    }
+  }
+  fit.pose = LimbPose::FromVector(theta);
+  fit.landmarks = model().Landmarks(fit.pose);
+
+  // Quality: how much of the model's look near each landmark the frame shows. A pixel tells
+  // when the model there differs clearly from the empty scene; it is seen when the frame is
+  // nearer to the model than to the empty scene (beyond the border: not seen).
+  const LimbModel& m = model();
+  const cv::Mat& scene = background_;
+  const cv::Rect whole(0, 0, frame.cols, frame.rows);
+  const cv::Rect drawn = m.Extent(fit.pose, 2, frame.size());
+  const cv::Mat rendered = drawn.area() > 0 ? RenderLimbs(m, fit.pose, scene, drawn) : cv::Mat();
+  const double radius = 0.25 * m.thigh;
+  int telling_all = 0, seen_all = 0;
+  std::array<int, 7> telling{}, seen{};
+  for (int s = 0; s < kLimbSegments; ++s) {
+    const LimbSprite& sprite = m.sprites[s];
+    for (int y = 0; y < sprite.look.rows; ++y)
+      for (int x = 0; x < sprite.look.cols; ++x) {
+        if (sprite.look.at<cv::Vec4f>(y, x)[3] < 0.5f) continue;
+        const Eigen::Vector2d seed_point(sprite.box.x + x, sprite.box.y + y);
+        const Eigen::Vector2d p = m.Map(fit.pose, s, seed_point);
+        const cv::Point at(int(std::lround(p.x())), int(std::lround(p.y())));
+        const bool inside = whole.contains(at);
+        bool tells = true, shown = false;
+        if (inside) {
+          const cv::Vec3f model_look = drawn.contains(at) ? rendered.at<cv::Vec3f>(at - drawn.tl()) : scene.at<cv::Vec3f>(at);
+          const cv::Vec3f empty = scene.at<cv::Vec3f>(at);
+          const cv::Vec3b pixel = frame.at<cv::Vec3b>(at);
+          const cv::Vec3f seen_look(pixel[0], pixel[1], pixel[2]);
+          tells = Distance(model_look, empty) > m.foreground;
+          shown = Distance(seen_look, model_look) < Distance(seen_look, empty);
+        }
+        if (!tells) continue;
+        // What lies beyond the border says nothing about how well the model fits.
+        telling_all += inside;
+        seen_all += shown;
+        for (int k = 0; k < 7; ++k) {
+          if (std::find(kAround[k].begin(), kAround[k].end(), s) == kAround[k].end()) continue;
+          if ((seed_point - m.Landmarks(m.seed_pose)[k]).norm() > radius) continue;
+          ++telling[k];
+          seen[k] += shown;
+        }
+      }
+  }
+  fit.explained = telling_all ? double(seen_all) / telling_all : 0;
+  for (int k = 0; k < 7; ++k) {
+    // Its whole neighbourhood seen, as the study required of a marker: a couple of hidden
+    // pixels (more than chance) flag it, so does the border cutting into the neighbourhood.
+    const int hidden = telling[k] - seen[k];
+    const double share = telling[k] >= 3 ? double(seen[k]) / telling[k] : 0;
+    fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(fit.explained, 0.5, 0.8));
+    const Eigen::Vector2d& p = fit.landmarks[k];
+    const bool cut = p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
+    if (cut || hidden >= std::max(2.0, 0.05 * telling[k])) fit.quality[k] = std::min(fit.quality[k], 0.3);
+    if (!Inside(p, frame.size())) fit.quality[k] = 0;
+  }
+  return fit;
+}
+
+LimbPose LimbFitter::SearchTranslation(const cv::Mat& frame, const LimbPose& pose, double radius) const {
+  const Level& level = levels_.front();
+  const double step = std::max(1.0, level.sigma);
+  const int n = int(std::ceil(radius / step));
+  const double margin = 6 + 3 * level.sigma + radius;
+  const cv::Rect region = model().Extent(pose, margin, frame.size());
+  if (region.area() == 0) return pose;
+  const cv::Mat image = Region(frame, region, level.sigma);
+  LimbPose best = pose;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int iy = -n; iy <= n; ++iy)
+    for (int ix = -n; ix <= n; ++ix) {
+      LimbPose moved = pose;
+      moved.hip += Eigen::Vector2d(ix * step, iy * step);
+      const double cost = Cost(level, image, region, moved, moved);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = moved;
+      }
+    }
+  return best;
+}
+
+bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed_frame, TrackDirection direction,
+                        const std::array<int, 7>& landmark_index, const LimbLandmarks& seeds, LandmarkSeries& series,
+                        const std::function<void()>& step_done) {
+  if (last - first + 1 < 9) return false;
+  auto colour = [](const cv::Mat& frame) {
+    cv::Mat bgr;
+    if (frame.channels() == 1)
+      cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
+    else
+      bgr = frame.clone();
+    return bgr;
+  };
+  std::vector<cv::Mat> samples;
+  for (int f : BackgroundSampleFrames(first, last)) samples.push_back(colour(frames(f)));
+  const cv::Mat background = MedianBackgroundColour(samples);
+  const std::optional<LimbModel> built = BuildLimbModel(colour(frames(seed_frame)), background, seeds);
+  if (!built) return false;
+  const LimbFitter fitter(*built, background);
+  const LimbModel& model = fitter.model();
+  for (int step : {+1, -1}) {
+    if ((step > 0 && direction == TrackDirection::kBackward) || (step < 0 && direction == TrackDirection::kForward)) continue;
+    LimbPose previous = model.seed_pose;
+    Eigen::Vector2d motion = Eigen::Vector2d::Zero();
+    bool first_step = true;
+    for (int f = seed_frame + step; f >= first && f <= last; f += step) {
+      const cv::Mat frame = colour(frames(f));
+      LimbPose predicted = previous;
+      predicted.hip += motion;
+      // The athlete moves several pixels per frame: the first step finds how far.
+      if (first_step) predicted = fitter.SearchTranslation(frame, previous, 0.04 * frame.cols + 4);
+      first_step = false;
+      const LimbFit fit = fitter.Fit(frame, predicted, predicted);
+      // Only the athlete's travel is carried on: the segments turn by a fraction of a degree per
+      // frame, and carrying on their turns would carry a hidden part's misfit ever further.
+      motion = fit.pose.hip - previous.hip;
+      const int row = f - first;
+      for (int k = 0; k < 7; ++k) {
+        if (Inside(fit.landmarks[k], frame.size()))
+          series.points[landmark_index[k]][row] = fit.landmarks[k];
+        series.quality[landmark_index[k]][row] = fit.quality[k];
+      }
+      previous = fit.pose;
+      if (step_done) step_done();
+      // Gone from the view: nothing more to fit.
+      if (model.Extent(fit.pose, 0, frame.size()).area() == 0) break;
+    }
+  }
+  return true;
+}
+
+}  // namespace skjump

@@ -1,0 +1,73 @@
+#pragma once
+// Fitting the articulated limb model (vision/limb_model.h) to a frame, and tracking a clip
+// with it: how the markers-off case is tracked.
+//
+// Per frame: the pose that makes the model laid over the empty scene look most like the frame
+// (robust colour differences, Gauss-Newton with analytic derivatives, first on a blurred level
+// for a wide basin, then at full resolution), starting from and weakly held to the previous
+// pose moved on by the athlete's travel. Parts the frame does not show (behind the in-run's barrier, beyond the
+// border) cost the same wherever they are, so the hold keeps them where the motion carries them.
+// Each landmark's quality says how much of the model around it the frame really shows: a
+// joint whose neighbourhood shows the empty scene, or lies outside the image, is flagged.
+#include <array>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "core/landmarks.h"
+#include "vision/landmark_tracker.h"
+#include "vision/limb_model.h"
+
+namespace skjump {
+
+struct LimbFit {
+  LimbPose pose;
+  LimbLandmarks landmarks;
+  std::array<double, 7> quality{};  // per landmark, in [0, 1]
+  double explained = 0;  // share of the model's telling pixels that the frame shows
+};
+
+// The model and the empty scene at the fit's levels of blur (built once per clip).
+class LimbFitter {
+ public:
+  // `background`: BGR CV_8UC3, the frame size.
+  LimbFitter(LimbModel model, const cv::Mat& background);
+
+  // The pose in `frame` (BGR CV_8UC3) from `start`, held to `hold` (where the motion predicts).
+  LimbFit Fit(const cv::Mat& frame, const LimbPose& start, const LimbPose& hold) const;
+
+  // The best translation of `pose` within `radius` px (a coarse search on the blurred level,
+  // for the first step of a sweep when the motion is not yet known).
+  LimbPose SearchTranslation(const cv::Mat& frame, const LimbPose& pose, double radius) const;
+
+  const LimbModel& model() const { return model_; }
+
+ private:
+  struct Level {
+    double sigma = 0;
+    LimbModel model;
+    cv::Mat background;  // CV_32FC3, blurred like the model
+  };
+  double Cost(const Level& level, const cv::Mat& image, const cv::Rect& region, const LimbPose& pose,
+              const LimbPose& hold) const;
+  std::array<double, LimbPose::kParameters> HoldPrecision() const;
+  LimbModel model_;            // unblurred
+  cv::Mat background_;         // CV_32FC3, unblurred
+  std::vector<Level> levels_;  // coarse to fine
+  double robust_ = 30;         // colour distance at which a pixel's pull fades (Geman-McClure scale)
+};
+
+// Tracks the seven landmarks (kLandmarkNames order; landmark k is column landmark_index[k] of
+// `series`) through frames [first, last] from `seeds` on `seed_frame`, forward and/or
+// backward: the empty scene from frames spread over the clip, the model from the seed frame,
+// then a fit per frame from the previous one. Rows of `series` are frames first..last; the
+// seed frame's row is left as the caller wrote it; a landmark outside the image is missing.
+// `step_done` is called after every frame. Returns false, writing nothing, when the clip is
+// too short for an empty scene (under 9 frames) or the seeds do not make a model there.
+bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed_frame, TrackDirection direction,
+                        const std::array<int, 7>& landmark_index, const LimbLandmarks& seeds, LandmarkSeries& series,
+                        const std::function<void()>& step_done = {});
+
+}  // namespace skjump
