@@ -237,9 +237,7 @@ TEST(LandmarkTracker, FeetAndSkisReacquiredAfterTheBarrier) {
   EXPECT_LT(e.max, 0.6);
 }
 
-// Disabled: without markers the re-found feet are not yet within bounds (measured: ankle 3
-// hidden frames unflagged, toe up to 3.0 px off, ski tip 5 hidden frames unflagged).
-TEST(LandmarkTracker, DISABLED_LimbsOnlyFeetReacquiredOrFlagged) {
+TEST(LandmarkTracker, LimbsOnlyFeetReacquiredOrFlagged) {
   // Without markers the same clip: a re-found point must be as accurate as the tracked ones;
   // wherever it is not found it is missing, never guessed.
   const testing::SceneOptions options = BarrierScene(false);

@@ -14,20 +14,12 @@ namespace skjump {
 namespace {
 
 constexpr int kP = LimbPose::kParameters;
+constexpr int kIterations = 8;  // per level; the fit converges linearly (robust weights), 0.02 px steps by then
 using Vector = Eigen::Matrix<double, kP, 1>;
 using Matrix = Eigen::Matrix<double, kP, kP>;
 
 // 0 below lo, 1 above hi, linear between.
 double Ramp(double x, double lo, double hi) { return std::clamp((x - lo) / (hi - lo), 0.0, 1.0); }
-
-// The segments whose look surrounds each landmark (kLandmarkNames order).
-const std::array<std::vector<int>, 7> kAround = {{{kLimbTrunk},
-                                                  {kLimbTrunk, kLimbThigh},
-                                                  {kLimbThigh, kLimbShank},
-                                                  {kLimbShank, kLimbFoot},
-                                                  {kLimbFoot, kLimbSki},
-                                                  {kLimbSki},
-                                                  {kLimbSki}}};
 
 cv::Mat Region(const cv::Mat& frame, const cv::Rect& region, double sigma) {
   cv::Mat out;
@@ -48,6 +40,88 @@ double Distance(const cv::Vec3f& a, const cv::Vec3f& b) { return cv::norm(a - b)
 
 bool Inside(const Eigen::Vector2d& p, const cv::Size& size) {
   return p.x() >= 0 && p.y() >= 0 && p.x() <= size.width - 1 && p.y() <= size.height - 1;
+}
+
+// Quality of each landmark of `fit` (its pose set): how much of the model's look around it
+// the frame really shows, and whether the frame shows more of the athlete there than the model
+// explains. A pixel of the model tells when the model there differs clearly from the empty
+// scene; it is seen when the frame is nearer to the model than to the empty scene (beyond the
+// border: not seen). A pixel of the frame is unexplained when the athlete is clearly there but
+// the model, even grown by a couple of pixels (the outline's blur and compression), is not.
+void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, LimbFit& fit) {
+  const cv::Rect whole(0, 0, frame.cols, frame.rows);
+  const cv::Rect drawn = m.Extent(fit.pose, 3, frame.size());
+  const cv::Mat rendered = drawn.area() > 0 ? RenderLimbs(m, fit.pose, scene, drawn) : cv::Mat();
+  auto model_look = [&](const cv::Point& at) {
+    return drawn.contains(at) ? rendered.at<cv::Vec3f>(at - drawn.tl()) : scene.at<cv::Vec3f>(at);
+  };
+  auto seen_look = [&](const cv::Point& at) {
+    const cv::Vec3b pixel = frame.at<cv::Vec3b>(at);
+    return cv::Vec3f(pixel[0], pixel[1], pixel[2]);
+  };
+  // The joint's neighbourhood: a quarter of the thigh's length.
+  const double radius = 0.25 * m.thigh;
+  int telling_all = 0, seen_all = 0;
+  std::array<int, 7> telling{}, seen{};
+  for (int s = 0; s < kLimbSegments; ++s) {
+    const LimbSprite& sprite = m.sprites[s];
+    for (int y = 0; y < sprite.look.rows; ++y)
+      for (int x = 0; x < sprite.look.cols; ++x) {
+        if (sprite.look.at<cv::Vec4f>(y, x)[3] < 0.5f) continue;
+        const Eigen::Vector2d seed_point(sprite.box.x + x, sprite.box.y + y);
+        const Eigen::Vector2d p = m.Map(fit.pose, s, seed_point);
+        const cv::Point at(int(std::lround(p.x())), int(std::lround(p.y())));
+        const bool inside = whole.contains(at);
+        bool tells = true, shown = false, scene_shown = true;
+        if (inside) {
+          const cv::Vec3f look = model_look(at), empty = scene.at<cv::Vec3f>(at), pixel = seen_look(at);
+          tells = Distance(look, empty) > m.foreground;
+          shown = Distance(pixel, look) < Distance(pixel, empty);
+          scene_shown = Distance(pixel, empty) <= m.foreground;
+        }
+        if (!tells) continue;
+        // How well the model fits: what the frame shows of it against where it shows something
+        // else (hidden parts, behind the scene or beyond the border, say nothing about that).
+        if (shown || !scene_shown) {
+          ++telling_all;
+          seen_all += shown;
+        }
+        for (int k = 0; k < 7; ++k) {
+          if ((p - fit.landmarks[k]).norm() > radius) continue;
+          ++telling[k];
+          seen[k] += shown;
+        }
+      }
+  }
+  cv::Mat covered = cv::Mat::zeros(drawn.size(), CV_8UC1);
+  for (int y = 0; y < drawn.height; ++y)
+    for (int x = 0; x < drawn.width; ++x) {
+      const cv::Point at(drawn.x + x, drawn.y + y);
+      covered.at<uint8_t>(y, x) = Distance(rendered.at<cv::Vec3f>(y, x), scene.at<cv::Vec3f>(at)) > m.foreground ? 255 : 0;
+    }
+  if (!covered.empty()) cv::dilate(covered, covered, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  fit.explained = telling_all ? double(seen_all) / telling_all : 0;
+  for (int k = 0; k < 7; ++k) {
+    const Eigen::Vector2d& p = fit.landmarks[k];
+    int unexplained = 0;
+    const int r = int(std::ceil(radius));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const cv::Point at(int(std::lround(p.x())) + dx, int(std::lround(p.y())) + dy);
+        if (!whole.contains(at) || std::hypot(at.x - p.x(), at.y - p.y()) > radius) continue;
+        if (drawn.contains(at) && covered.at<uint8_t>(at - drawn.tl())) continue;
+        unexplained += Distance(seen_look(at), scene.at<cv::Vec3f>(at)) > 3 * m.foreground;
+      }
+    // Its whole neighbourhood seen, as the study required of a marker: a couple of hidden or
+    // unexplained pixels (more than chance) flag it, so does the border cutting into it.
+    const int hidden = telling[k] - seen[k];
+    const double share = telling[k] >= 3 ? double(seen[k]) / telling[k] : 0;
+    fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(fit.explained, 0.5, 0.8));
+    const bool cut = p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
+    const double chance = std::max(2.0, 0.05 * telling[k]);
+    if (cut || hidden >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
+    if (!Inside(p, frame.size())) fit.quality[k] = 0;
+  }
 }
 
 }  // namespace
@@ -109,7 +183,7 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
     for (const Level& level : levels_) {
       const cv::Mat image = Region(frame, region, level.sigma);
       double lambda = 1e-3;
-      for (int iteration = 0; iteration < 12; ++iteration) {
+      for (int iteration = 0; iteration < kIterations; ++iteration) {
         const LimbPose pose = LimbPose::FromVector(theta);
         std::vector<LimbPixelJacobian> jacobian;
         const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region, &jacobian);
@@ -158,66 +232,14 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
         double moved = step.head<2>().norm();
         const std::array<double, kLimbSegments> lengths = {m.trunk, m.thigh, m.shank, m.foot, 0.5 * m.ski};
         for (int s = 0; s < kLimbSegments; ++s) moved = std::max(moved, std::abs(step(2 + s)) * lengths[s]);
-        if (moved < 0.005) break;
+        if (moved < 0.02) break;
       }
     }
   }
   fit.pose = LimbPose::FromVector(theta);
   fit.landmarks = model().Landmarks(fit.pose);
 
-  // Quality: how much of the model's look near each landmark the frame shows. A pixel tells
-  // when the model there differs clearly from the empty scene; it is seen when the frame is
-  // nearer to the model than to the empty scene (beyond the border: not seen).
-  const LimbModel& m = model();
-  const cv::Mat& scene = background_;
-  const cv::Rect whole(0, 0, frame.cols, frame.rows);
-  const cv::Rect drawn = m.Extent(fit.pose, 2, frame.size());
-  const cv::Mat rendered = drawn.area() > 0 ? RenderLimbs(m, fit.pose, scene, drawn) : cv::Mat();
-  const double radius = 0.25 * m.thigh;
-  int telling_all = 0, seen_all = 0;
-  std::array<int, 7> telling{}, seen{};
-  for (int s = 0; s < kLimbSegments; ++s) {
-    const LimbSprite& sprite = m.sprites[s];
-    for (int y = 0; y < sprite.look.rows; ++y)
-      for (int x = 0; x < sprite.look.cols; ++x) {
-        if (sprite.look.at<cv::Vec4f>(y, x)[3] < 0.5f) continue;
-        const Eigen::Vector2d seed_point(sprite.box.x + x, sprite.box.y + y);
-        const Eigen::Vector2d p = m.Map(fit.pose, s, seed_point);
-        const cv::Point at(int(std::lround(p.x())), int(std::lround(p.y())));
-        const bool inside = whole.contains(at);
-        bool tells = true, shown = false;
-        if (inside) {
-          const cv::Vec3f model_look = drawn.contains(at) ? rendered.at<cv::Vec3f>(at - drawn.tl()) : scene.at<cv::Vec3f>(at);
-          const cv::Vec3f empty = scene.at<cv::Vec3f>(at);
-          const cv::Vec3b pixel = frame.at<cv::Vec3b>(at);
-          const cv::Vec3f seen_look(pixel[0], pixel[1], pixel[2]);
-          tells = Distance(model_look, empty) > m.foreground;
-          shown = Distance(seen_look, model_look) < Distance(seen_look, empty);
-        }
-        if (!tells) continue;
-        // What lies beyond the border says nothing about how well the model fits.
-        telling_all += inside;
-        seen_all += shown;
-        for (int k = 0; k < 7; ++k) {
-          if (std::find(kAround[k].begin(), kAround[k].end(), s) == kAround[k].end()) continue;
-          if ((seed_point - m.Landmarks(m.seed_pose)[k]).norm() > radius) continue;
-          ++telling[k];
-          seen[k] += shown;
-        }
-      }
-  }
-  fit.explained = telling_all ? double(seen_all) / telling_all : 0;
-  for (int k = 0; k < 7; ++k) {
-    // Its whole neighbourhood seen, as the study required of a marker: a couple of hidden
-    // pixels (more than chance) flag it, so does the border cutting into the neighbourhood.
-    const int hidden = telling[k] - seen[k];
-    const double share = telling[k] >= 3 ? double(seen[k]) / telling[k] : 0;
-    fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(fit.explained, 0.5, 0.8));
-    const Eigen::Vector2d& p = fit.landmarks[k];
-    const bool cut = p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
-    if (cut || hidden >= std::max(2.0, 0.05 * telling[k])) fit.quality[k] = std::min(fit.quality[k], 0.3);
-    if (!Inside(p, frame.size())) fit.quality[k] = 0;
-  }
+  Assess(model(), background_, frame, fit);
   return fit;
 }
 
