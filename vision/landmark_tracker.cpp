@@ -87,8 +87,10 @@ class Tracker {
 
  private:
   // Without markers the limbs have no texture to follow: when all seven points are seeded on
-  // the body, they come from fitting the articulated limb model instead (vision/limb_model_fit.h).
+  // the body, they come from fitting the articulated limb model instead (vision/limb_model_fit.h),
+  // which needs the empty scene.
   bool TrackByLimbModel() {
+    if (!options_.use_background) return false;
     std::array<int, 7> index{};
     LimbLandmarks seeds;
     for (size_t k = 0; k < kLandmarkNames.size(); ++k) {

@@ -23,6 +23,10 @@
 // marked: a seed that is not on a marker is a bad seed (all its q capped at 0.3), a seed a
 // pixel or two off its marker is moved onto the marker's centre (reported), and a hidden marker
 // is lost until it reappears.
+//
+// Without markers the limbs are uniform and a patch has nothing to lock onto: when all seven
+// points are seeded cleanly on the body, they come from fitting an articulated model of the
+// athlete to every frame instead (vision/limb_model_fit.h); otherwise from the steps above.
 #include <functional>
 #include <string>
 #include <utility>

@@ -66,23 +66,26 @@ Eigen::Vector2d LimbModel::Map(const LimbPose& pose, int segment, const Eigen::V
          Rotate(seed_point - Joint(seed_pose, segment), pose.angle[segment] - seed_pose.angle[segment]);
 }
 
-cv::Rect LimbModel::Extent(const LimbPose& pose, double margin, const cv::Size& size) const {
+cv::Rect2d LimbModel::Footprint(const LimbPose& pose, int segment) const {
+  const cv::Rect& box = sprites[segment].box;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (int s = 0; s < kLimbSegments; ++s) {
-    const cv::Rect& box = sprites[s].box;
-    for (const Eigen::Vector2d corner : {Eigen::Vector2d(box.x, box.y), Eigen::Vector2d(box.br().x, box.y),
-                                         Eigen::Vector2d(box.x, box.br().y), Eigen::Vector2d(box.br().x, box.br().y)}) {
-      const Eigen::Vector2d p = Map(pose, s, corner);
-      x0 = std::min(x0, p.x());
-      y0 = std::min(y0, p.y());
-      x1 = std::max(x1, p.x());
-      y1 = std::max(y1, p.y());
-    }
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(box.x, box.y), Eigen::Vector2d(box.br().x, box.y),
+                                        Eigen::Vector2d(box.x, box.br().y), Eigen::Vector2d(box.br().x, box.br().y)}) {
+    const Eigen::Vector2d p = Map(pose, segment, corner);
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
   }
-  if (!std::isfinite(x0)) return {};
-  const int left = std::max(0, int(std::floor(x0 - margin))), top = std::max(0, int(std::floor(y0 - margin)));
-  const int right = std::min(size.width, int(std::ceil(x1 + margin)) + 1);
-  const int bottom = std::min(size.height, int(std::ceil(y1 + margin)) + 1);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+cv::Rect LimbModel::Extent(const LimbPose& pose, double margin, const cv::Size& size) const {
+  cv::Rect2d all = Footprint(pose, 0);
+  for (int s = 1; s < kLimbSegments; ++s) all |= Footprint(pose, s);
+  const int left = std::max(0, int(std::floor(all.x - margin))), top = std::max(0, int(std::floor(all.y - margin)));
+  const int right = std::min(size.width, int(std::ceil(all.br().x + margin)) + 1);
+  const int bottom = std::min(size.height, int(std::ceil(all.br().y + margin)) + 1);
   if (right <= left || bottom <= top) return {};
   return {left, top, right - left, bottom - top};
 }
@@ -128,8 +131,9 @@ std::optional<LimbModel> BuildLimbModel(const cv::Mat& seed_frame, const cv::Mat
     y1 = std::max(y1, p.y());
   }
   const double grow = model.trunk + 4;
-  const cv::Rect region = cv::Rect(cv::Point(int(x0 - grow), int(y0 - grow)), cv::Point(int(x1 + grow) + 1, int(y1 + grow) + 1)) &
-                          cv::Rect(0, 0, seed_frame.cols, seed_frame.rows);
+  const cv::Rect region =
+      cv::Rect(cv::Point(int(x0 - grow), int(y0 - grow)), cv::Point(int(x1 + grow) + 1, int(y1 + grow) + 1)) &
+      cv::Rect(0, 0, seed_frame.cols, seed_frame.rows);
   if (region.empty()) return std::nullopt;
   const cv::Mat d = distance(region);
   cv::Mat mask = d > model.foreground;
@@ -187,7 +191,8 @@ std::optional<LimbModel> BuildLimbModel(const cv::Mat& seed_frame, const cv::Mat
       const double nearest_axis = *std::min_element(to_axis.begin(), to_axis.end());
       // Near-ties go to both segments, so that no gap opens at a joint when it bends.
       for (int s = 0; s < kLimbSegments; ++s)
-        if (to_axis[s] <= nearest_axis + 1.0) assigned[s].push_back({{x + region.x, y + region.y}, colour, float(alpha)});
+        if (to_axis[s] <= nearest_axis + 1.0)
+          assigned[s].push_back({{x + region.x, y + region.y}, colour, float(alpha)});
     }
   for (int s = 0; s < kLimbSegments; ++s) {
     if (assigned[s].empty()) return std::nullopt;
@@ -198,12 +203,10 @@ std::optional<LimbModel> BuildLimbModel(const cv::Mat& seed_frame, const cv::Mat
     LimbSprite& sprite = model.sprites[s];
     sprite.box = box;
     sprite.look = cv::Mat::zeros(box.size(), CV_32FC4);
-    const Eigen::Vector2d joint = model.Joint(model.seed_pose, s);
     for (const Pixel& p : assigned[s]) {
       const cv::Point local = p.at - box.tl();
       const cv::Vec3f c = p.colour;
       sprite.look.at<cv::Vec4f>(local) = cv::Vec4f(p.alpha * c[0], p.alpha * c[1], p.alpha * c[2], p.alpha);
-      model.reach[s] = std::max(model.reach[s], (Eigen::Vector2d(p.at.x, p.at.y) - joint).norm());
     }
   }
   return model;
@@ -217,9 +220,9 @@ LimbModel BlurredLimbModel(const LimbModel& model, double sigma) {
     cv::Mat padded;
     cv::copyMakeBorder(sprite.look, padded, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar::all(0));
     cv::GaussianBlur(padded, sprite.look, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
-    sprite.box = cv::Rect(sprite.box.x - pad, sprite.box.y - pad, sprite.box.width + 2 * pad, sprite.box.height + 2 * pad);
+    sprite.box =
+        cv::Rect(sprite.box.x - pad, sprite.box.y - pad, sprite.box.width + 2 * pad, sprite.box.height + 2 * pad);
   }
-  for (double& r : blurred.reach) r += pad;
   return blurred;
 }
 
@@ -243,20 +246,14 @@ cv::Mat RenderLimbs(const LimbModel& model, const LimbPose& pose, const cv::Mat&
         Eigen::Matrix<double, kP, 1> plus = theta, minus = theta;
         plus(j) += h;
         minus(j) -= h;
-        joint_d.col(j) = (model.Joint(LimbPose::FromVector(plus), s) - model.Joint(LimbPose::FromVector(minus), s)) / (2 * h);
+        joint_d.col(j) =
+            (model.Joint(LimbPose::FromVector(plus), s) - model.Joint(LimbPose::FromVector(minus), s)) / (2 * h);
       }
-    double bx0 = 1e18, by0 = 1e18, bx1 = -1e18, by1 = -1e18;
-    for (const Eigen::Vector2d corner :
-         {Eigen::Vector2d(sprite.box.x, sprite.box.y), Eigen::Vector2d(sprite.box.br().x, sprite.box.y),
-          Eigen::Vector2d(sprite.box.x, sprite.box.br().y), Eigen::Vector2d(sprite.box.br().x, sprite.box.br().y)}) {
-      const Eigen::Vector2d p = model.Map(pose, s, corner);
-      bx0 = std::min(bx0, p.x());
-      by0 = std::min(by0, p.y());
-      bx1 = std::max(bx1, p.x());
-      by1 = std::max(by1, p.y());
-    }
-    const int xa = std::max(region.x, int(std::floor(bx0))), xb = std::min(region.br().x - 1, int(std::ceil(bx1)));
-    const int ya = std::max(region.y, int(std::floor(by0))), yb = std::min(region.br().y - 1, int(std::ceil(by1)));
+    const cv::Rect2d footprint = model.Footprint(pose, s);
+    const int xa = std::max(region.x, int(std::floor(footprint.x)));
+    const int xb = std::min(region.br().x - 1, int(std::ceil(footprint.br().x)));
+    const int ya = std::max(region.y, int(std::floor(footprint.y)));
+    const int yb = std::min(region.br().y - 1, int(std::ceil(footprint.br().y)));
     // Image pixel x shows seed pixel seed_joint + R(-turn) (x - joint), here relative to the look's box.
     const double ox = seed_joint.x() - sprite.box.x, oy = seed_joint.y() - sprite.box.y;
     const int w = sprite.look.cols, h = sprite.look.rows;

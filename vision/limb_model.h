@@ -44,10 +44,9 @@ struct LimbSprite {
 
 struct LimbModel {
   double trunk = 0, thigh = 0, shank = 0, foot = 0, ski = 0;  // px
-  Eigen::Vector2d toe_on_ski = Eigen::Vector2d::Zero();  // toe in the ski's frame (along from the tail, across)
+  Eigen::Vector2d toe_on_ski = Eigen::Vector2d::Zero();       // toe in the ski's frame (along from the tail, across)
   LimbPose seed_pose;
   std::array<LimbSprite, kLimbSegments> sprites;
-  std::array<double, kLimbSegments> reach{};  // px, farthest pixel of each look from its proximal joint
   double noise = 2;        // grey levels, the seed frame's difference to the empty scene on the scene
   double foreground = 10;  // colour distance from the empty scene above which a pixel is on the athlete
 
@@ -56,6 +55,8 @@ struct LimbModel {
   Eigen::Vector2d Joint(const LimbPose& pose, int segment) const;
   // Where seed-frame pixel `seed_point` of segment s lies in `pose`.
   Eigen::Vector2d Map(const LimbPose& pose, int segment, const Eigen::Vector2d& seed_point) const;
+  // Where segment s's look (its whole box) lies in `pose`: the bounding box, px.
+  cv::Rect2d Footprint(const LimbPose& pose, int segment) const;
   // The region (clipped to `size`) the model covers in `pose`, grown by `margin` px.
   cv::Rect Extent(const LimbPose& pose, double margin, const cv::Size& size) const;
 };

@@ -21,6 +21,10 @@ using Matrix = Eigen::Matrix<double, kP, kP>;
 // 0 below lo, 1 above hi, linear between.
 double Ramp(double x, double lo, double hi) { return std::clamp((x - lo) / (hi - lo), 0.0, 1.0); }
 
+// How far (px) a turn of each segment by one radian moves the model: its length (the ski's
+// half: it turns about the toe near its middle).
+std::array<double, kLimbSegments> Swing(const LimbModel& m) { return {m.trunk, m.thigh, m.shank, m.foot, 0.5 * m.ski}; }
+
 cv::Mat Region(const cv::Mat& frame, const cv::Rect& region, double sigma) {
   cv::Mat out;
   frame(region).convertTo(out, CV_32FC3);
@@ -42,12 +46,14 @@ bool Inside(const Eigen::Vector2d& p, const cv::Size& size) {
   return p.x() >= 0 && p.y() >= 0 && p.x() <= size.width - 1 && p.y() <= size.height - 1;
 }
 
-// Quality of each landmark of `fit` (its pose set): how much of the model's look around it
-// the frame really shows, and whether the frame shows more of the athlete there than the model
-// explains. A pixel of the model tells when the model there differs clearly from the empty
-// scene; it is seen when the frame is nearer to the model than to the empty scene (beyond the
-// border: not seen). A pixel of the frame is unexplained when the athlete is clearly there but
-// the model, even grown by a couple of pixels (the outline's blur and compression), is not.
+// Quality of each landmark of `fit` (its pose set): how well the model fits at all (the share
+// of its telling pixels the frame shows, among those where the frame shows it or something
+// other than the empty scene), how much of the model's look around the landmark the frame
+// really shows, and whether the frame shows more of the athlete there than the model explains.
+// A pixel of the model tells when the model there differs clearly from the empty scene; it is
+// seen when the frame is nearer to the model than to the empty scene (beyond the border: not
+// seen). A pixel of the frame is unexplained when the athlete is clearly there but the model,
+// even grown by a couple of pixels (the outline's blur and compression), is not.
 void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, LimbFit& fit) {
   const cv::Rect whole(0, 0, frame.cols, frame.rows);
   const cv::Rect drawn = m.Extent(fit.pose, 3, frame.size());
@@ -97,10 +103,11 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
   for (int y = 0; y < drawn.height; ++y)
     for (int x = 0; x < drawn.width; ++x) {
       const cv::Point at(drawn.x + x, drawn.y + y);
-      covered.at<uint8_t>(y, x) = Distance(rendered.at<cv::Vec3f>(y, x), scene.at<cv::Vec3f>(at)) > m.foreground ? 255 : 0;
+      covered.at<uint8_t>(y, x) =
+          Distance(rendered.at<cv::Vec3f>(y, x), scene.at<cv::Vec3f>(at)) > m.foreground ? 255 : 0;
     }
   if (!covered.empty()) cv::dilate(covered, covered, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
-  fit.explained = telling_all ? double(seen_all) / telling_all : 0;
+  const double explained = telling_all ? double(seen_all) / telling_all : 0;
   for (int k = 0; k < 7; ++k) {
     const Eigen::Vector2d& p = fit.landmarks[k];
     int unexplained = 0;
@@ -116,8 +123,9 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
     // unexplained pixels (more than chance) flag it, so does the border cutting into it.
     const int hidden = telling[k] - seen[k];
     const double share = telling[k] >= 3 ? double(seen[k]) / telling[k] : 0;
-    fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(fit.explained, 0.5, 0.8));
-    const bool cut = p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
+    fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(explained, 0.5, 0.8));
+    const bool cut =
+        p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
     const double chance = std::max(2.0, 0.05 * telling[k]);
     if (cut || hidden >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
     if (!Inside(p, frame.size())) fit.quality[k] = 0;
@@ -129,17 +137,13 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
 LimbFitter::LimbFitter(LimbModel model, const cv::Mat& background) : model_(std::move(model)) {
   robust_ = std::max(20.0, 8 * model_.noise);
   background.convertTo(background_, CV_32FC3);
-  const cv::Mat& scene = background_;
   // The finest level keeps a pixel of blur: the looks are resampled pixels of one frame, and
   // at full sharpness their bilinear outlines make the fit crawl.
   for (double sigma : {2.0, 1.0}) {
     Level level;
     level.sigma = sigma;
     level.model = BlurredLimbModel(model_, sigma);
-    if (sigma > 0)
-      cv::GaussianBlur(scene, level.background, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
-    else
-      level.background = scene;
+    cv::GaussianBlur(background_, level.background, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
     levels_.push_back(std::move(level));
   }
 }
@@ -147,28 +151,46 @@ LimbFitter::LimbFitter(LimbModel model, const cv::Mat& background) : model_(std:
 std::array<double, kP> LimbFitter::HoldPrecision() const {
   // About a thousandth of what one sharp outline pixel tells: nothing where the frame shows
   // the part, everything where it does not. Angles by the length they swing.
-  const LimbModel& m = model();
   const double per_px2 = 20;
-  return {per_px2, per_px2, per_px2 * m.trunk * m.trunk, per_px2 * m.thigh * m.thigh, per_px2 * m.shank * m.shank,
-          per_px2 * m.foot * m.foot, per_px2 * 0.25 * m.ski * m.ski};
+  const auto swing = Swing(model());
+  std::array<double, kP> precision{per_px2, per_px2};
+  for (int s = 0; s < kLimbSegments; ++s) precision[2 + s] = per_px2 * swing[s] * swing[s];
+  return precision;
 }
 
 double LimbFitter::Cost(const Level& level, const cv::Mat& image, const cv::Rect& region, const LimbPose& pose,
-                        const LimbPose& hold) const {
-  const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region);
+                        const LimbPose& hold, Matrix* normal, Vector* gradient) const {
+  std::vector<LimbPixelJacobian> jacobian;
+  const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region, normal ? &jacobian : nullptr);
   const double c2 = robust_ * robust_;
   double cost = 0;
+  Matrix H = Matrix::Zero();
+  Vector g = Vector::Zero();
   for (int y = 0; y < region.height; ++y) {
     const cv::Vec3f* a = image.ptr<cv::Vec3f>(y);
     const cv::Vec3f* b = rendered.ptr<cv::Vec3f>(y);
     for (int x = 0; x < region.width; ++x) {
       const cv::Vec3f r = a[x] - b[x];
-      cost += Robust(r.dot(r), c2);
+      const double e2 = r.dot(r);
+      cost += Robust(e2, c2);
+      if (!normal) continue;
+      const LimbPixelJacobian& J = jacobian[y * region.width + x];
+      if (J.isZero()) continue;
+      const double w = RobustWeight(e2, c2);
+      const Eigen::Matrix<double, 3, kP> Jd = J.cast<double>();
+      H.noalias() += w * Jd.transpose() * Jd;
+      g.noalias() += w * Jd.transpose() * Eigen::Vector3d(r[0], r[1], r[2]);
     }
   }
   const auto precision = HoldPrecision();
-  const Vector d = pose.Vector() - hold.Vector();
-  for (int j = 0; j < kP; ++j) cost += precision[j] * d(j) * d(j);
+  const Vector offset = pose.Vector() - hold.Vector();
+  for (int j = 0; j < kP; ++j) {
+    H(j, j) += precision[j];
+    g(j) -= precision[j] * offset(j);
+    cost += precision[j] * offset(j) * offset(j);
+  }
+  if (normal) *normal = H;
+  if (gradient) *gradient = g;
   return cost;
 }
 
@@ -177,40 +199,14 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
   Vector theta = start.Vector();
   const double margin = 6 + 3 * levels_.front().sigma;
   const cv::Rect region = model().Extent(start, margin, frame.size());
-  const auto precision = HoldPrecision();
-  const double c2 = robust_ * robust_;
   if (region.area() > 0) {
     for (const Level& level : levels_) {
       const cv::Mat image = Region(frame, region, level.sigma);
       double lambda = 1e-3;
       for (int iteration = 0; iteration < kIterations; ++iteration) {
-        const LimbPose pose = LimbPose::FromVector(theta);
-        std::vector<LimbPixelJacobian> jacobian;
-        const cv::Mat rendered = RenderLimbs(level.model, pose, level.background, region, &jacobian);
-        Matrix H = Matrix::Zero();
-        Vector g = Vector::Zero();
-        double cost = 0;
-        for (int y = 0; y < region.height; ++y) {
-          const cv::Vec3f* a = image.ptr<cv::Vec3f>(y);
-          const cv::Vec3f* b = rendered.ptr<cv::Vec3f>(y);
-          for (int x = 0; x < region.width; ++x) {
-            const cv::Vec3f r = a[x] - b[x];
-            const double e2 = r.dot(r);
-            cost += Robust(e2, c2);
-            const LimbPixelJacobian& J = jacobian[y * region.width + x];
-            if (J.isZero()) continue;
-            const double w = RobustWeight(e2, c2);
-            const Eigen::Matrix<double, 3, kP> Jd = J.cast<double>();
-            H.noalias() += w * Jd.transpose() * Jd;
-            g.noalias() += w * Jd.transpose() * Eigen::Vector3d(r[0], r[1], r[2]);
-          }
-        }
-        const Vector offset = theta - hold.Vector();
-        for (int j = 0; j < kP; ++j) {
-          H(j, j) += precision[j];
-          g(j) -= precision[j] * offset(j);
-          cost += precision[j] * offset(j) * offset(j);
-        }
+        Matrix H;
+        Vector g;
+        const double cost = Cost(level, image, region, LimbPose::FromVector(theta), hold, &H, &g);
         bool accepted = false;
         Vector step = Vector::Zero();
         for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
@@ -228,10 +224,9 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
         }
         if (!accepted) break;
         // Largest displacement the step causes anywhere on the model, in px.
-        const LimbModel& m = model();
         double moved = step.head<2>().norm();
-        const std::array<double, kLimbSegments> lengths = {m.trunk, m.thigh, m.shank, m.foot, 0.5 * m.ski};
-        for (int s = 0; s < kLimbSegments; ++s) moved = std::max(moved, std::abs(step(2 + s)) * lengths[s]);
+        const auto swing = Swing(model());
+        for (int s = 0; s < kLimbSegments; ++s) moved = std::max(moved, std::abs(step(2 + s)) * swing[s]);
         if (moved < 0.02) break;
       }
     }
@@ -286,7 +281,8 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
   const LimbFitter fitter(*built, background);
   const LimbModel& model = fitter.model();
   for (int step : {+1, -1}) {
-    if ((step > 0 && direction == TrackDirection::kBackward) || (step < 0 && direction == TrackDirection::kForward)) continue;
+    if ((step > 0 && direction == TrackDirection::kBackward) || (step < 0 && direction == TrackDirection::kForward))
+      continue;
     LimbPose previous = model.seed_pose;
     Eigen::Vector2d motion = Eigen::Vector2d::Zero();
     bool first_step = true;
@@ -303,8 +299,7 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
       motion = fit.pose.hip - previous.hip;
       const int row = f - first;
       for (int k = 0; k < 7; ++k) {
-        if (Inside(fit.landmarks[k], frame.size()))
-          series.points[landmark_index[k]][row] = fit.landmarks[k];
+        if (Inside(fit.landmarks[k], frame.size())) series.points[landmark_index[k]][row] = fit.landmarks[k];
         series.quality[landmark_index[k]][row] = fit.quality[k];
       }
       previous = fit.pose;

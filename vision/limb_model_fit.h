@@ -3,12 +3,14 @@
 // with it: how the markers-off case is tracked.
 //
 // Per frame: the pose that makes the model laid over the empty scene look most like the frame
-// (robust colour differences, Gauss-Newton with analytic derivatives, first on a blurred level
-// for a wide basin, then at full resolution), starting from and weakly held to the previous
-// pose moved on by the athlete's travel. Parts the frame does not show (behind the in-run's barrier, beyond the
-// border) cost the same wherever they are, so the hold keeps them where the motion carries them.
+// (robust colour differences, Gauss-Newton with analytic derivatives, first on a level blurred
+// by 2 px for a wide basin, then on one blurred by 1 px), starting from and weakly held to the
+// previous pose moved on by the athlete's travel. Parts the frame does not show (behind the
+// in-run's barrier, beyond the border) cost about the same wherever they are (the robust
+// weights), so the hold keeps them near where the travel carries them.
 // Each landmark's quality says how much of the model around it the frame really shows: a
-// joint whose neighbourhood shows the empty scene, or lies outside the image, is flagged.
+// joint whose neighbourhood shows the empty scene, shows more of the athlete than the model
+// explains there, or is cut by the image border, is flagged.
 #include <array>
 #include <functional>
 #include <vector>
@@ -26,7 +28,6 @@ struct LimbFit {
   LimbPose pose;
   LimbLandmarks landmarks;
   std::array<double, 7> quality{};  // per landmark, in [0, 1]
-  double explained = 0;  // share of the model's telling pixels that the frame shows
 };
 
 // The model and the empty scene at the fit's levels of blur (built once per clip).
@@ -50,8 +51,12 @@ class LimbFitter {
     LimbModel model;
     cv::Mat background;  // CV_32FC3, blurred like the model
   };
+  // The robust cost of `pose` against `image` (the frame's `region`, blurred like the level)
+  // plus the hold; with `normal`, also the Gauss-Newton normal equations (H, g).
   double Cost(const Level& level, const cv::Mat& image, const cv::Rect& region, const LimbPose& pose,
-              const LimbPose& hold) const;
+              const LimbPose& hold,
+              Eigen::Matrix<double, LimbPose::kParameters, LimbPose::kParameters>* normal = nullptr,
+              Eigen::Matrix<double, LimbPose::kParameters, 1>* gradient = nullptr) const;
   std::array<double, LimbPose::kParameters> HoldPrecision() const;
   LimbModel model_;            // unblurred
   cv::Mat background_;         // CV_32FC3, unblurred

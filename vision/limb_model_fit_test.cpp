@@ -121,7 +121,8 @@ TEST(LimbModelFit, TracksAClipAndFlagsTheFeetBehindTheBarrier) {
   for (int f = 0; f < count; ++f) rows.push_back(f);
   LandmarkSeries series = LandmarkSeries::Empty(names, rows, LandmarkUnit::kPixels);
   const FrameSource source = [&scene](int n) -> const cv::Mat& { return scene.frames.at(n); };
-  ASSERT_TRUE(TrackWithLimbModel(source, 0, count - 1, 0, TrackDirection::kForward, {0, 1, 2, 3, 4, 5, 6}, start, series));
+  ASSERT_TRUE(
+      TrackWithLimbModel(source, 0, count - 1, 0, TrackDirection::kForward, {0, 1, 2, 3, 4, 5, 6}, start, series));
   int hidden = 0;
   for (int f = 1; f < count; ++f) {
     const auto truth = testing::ScenePose(options, f);
@@ -129,8 +130,12 @@ TEST(LimbModelFit, TracksAClipAndFlagsTheFeetBehindTheBarrier) {
     // keeps its offset from the shoulder while the trunk turns, which the rigid model does not
     // expect: the shoulder may be flagged late in the clip.)
     for (int k : {0, 1, 2}) {
-      if (k > 0) EXPECT_GE(series.quality[k][f], kFlaggedQuality) << k << " frame " << f;
-      if (series.quality[k][f] >= kFlaggedQuality) EXPECT_LT((series.points[k][f] - truth[k]).norm(), 1.0) << k << " frame " << f;
+      if (k > 0) {
+        EXPECT_GE(series.quality[k][f], kFlaggedQuality) << k << " frame " << f;
+      }
+      if (series.quality[k][f] >= kFlaggedQuality) {
+        EXPECT_LT((series.points[k][f] - truth[k]).norm(), 1.0) << k << " frame " << f;
+      }
     }
     if (truth[3].x() > options.barrier_start_u + 1) {  // the ankle behind the barrier
       ++hidden;
