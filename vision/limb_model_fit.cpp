@@ -53,7 +53,7 @@ bool Inside(const Eigen::Vector2d& p, const cv::Size& size) {
 // A pixel of the model tells when the model there differs clearly from the empty scene; it is
 // seen when the frame is nearer to the model than to the empty scene (beyond the border: not
 // seen). A pixel of the frame is unexplained when the athlete is clearly there but the model,
-// even grown by a couple of pixels (the outline's blur and compression), is not.
+// even grown by a pixel (the outline's blur), is not: e.g. the end of a ski the fit fell short of.
 void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, LimbFit& fit) {
   const cv::Rect whole(0, 0, frame.cols, frame.rows);
   const cv::Rect drawn = m.Extent(fit.pose, 3, frame.size());
@@ -68,7 +68,7 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
   // The joint's neighbourhood: a quarter of the thigh's length.
   const double radius = 0.25 * m.thigh;
   int telling_all = 0, seen_all = 0;
-  std::array<int, 7> telling{}, seen{};
+  std::array<int, 7> telling{}, seen{}, hidden{};
   for (int s = 0; s < kLimbSegments; ++s) {
     const LimbSprite& sprite = m.sprites[s];
     for (int y = 0; y < sprite.look.rows; ++y)
@@ -96,6 +96,7 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
           if ((p - fit.landmarks[k]).norm() > radius) continue;
           ++telling[k];
           seen[k] += shown;
+          hidden[k] += !shown && scene_shown;
         }
       }
   }
@@ -106,7 +107,7 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
       covered.at<uint8_t>(y, x) =
           Distance(rendered.at<cv::Vec3f>(y, x), scene.at<cv::Vec3f>(at)) > m.foreground ? 255 : 0;
     }
-  if (!covered.empty()) cv::dilate(covered, covered, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  if (!covered.empty()) cv::dilate(covered, covered, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   const double explained = telling_all ? double(seen_all) / telling_all : 0;
   for (int k = 0; k < 7; ++k) {
     const Eigen::Vector2d& p = fit.landmarks[k];
@@ -119,15 +120,15 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
         if (drawn.contains(at) && covered.at<uint8_t>(at - drawn.tl())) continue;
         unexplained += Distance(seen_look(at), scene.at<cv::Vec3f>(at)) > 3 * m.foreground;
       }
-    // Its whole neighbourhood seen, as the study required of a marker: a couple of hidden or
-    // unexplained pixels (more than chance) flag it, so does the border cutting into it.
-    const int hidden = telling[k] - seen[k];
+    // Its whole neighbourhood seen, as the study required of a marker: a couple of hidden
+    // (the scene shown where the model is) or unexplained pixels (more than chance) flag it, so
+    // does the border cutting into it.
     const double share = telling[k] >= 3 ? double(seen[k]) / telling[k] : 0;
     fit.quality[k] = std::min(Ramp(share, 0.8, 0.97), Ramp(explained, 0.5, 0.8));
     const bool cut =
         p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
     const double chance = std::max(2.0, 0.05 * telling[k]);
-    if (cut || hidden >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
+    if (cut || hidden[k] >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
     if (!Inside(p, frame.size())) fit.quality[k] = 0;
   }
 }
