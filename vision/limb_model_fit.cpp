@@ -14,7 +14,8 @@ namespace skjump {
 namespace {
 
 constexpr int kP = LimbPose::kParameters;
-constexpr int kIterations = 8;  // per level; the fit converges linearly (robust weights), 0.02 px steps by then
+// Evaluations per level: the fit converges linearly (robust weights), to steps of 0.02 px by then.
+constexpr int kEvaluations = 9;
 using Vector = Eigen::Matrix<double, kP, 1>;
 using Matrix = Eigen::Matrix<double, kP, kP>;
 
@@ -203,32 +204,35 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
   if (region.area() > 0) {
     for (const Level& level : levels_) {
       const cv::Mat image = Region(frame, region, level.sigma);
-      double lambda = 1e-3;
-      for (int iteration = 0; iteration < kIterations; ++iteration) {
-        Matrix H;
-        Vector g;
+      // Levenberg-Marquardt, each step judged by the next evaluation (which also gives the next
+      // normal equations): a step that made the cost worse is taken back and damped more.
+      double lambda = 1e-3, best_cost = std::numeric_limits<double>::infinity();
+      Vector best = theta;
+      Matrix H, best_H;
+      Vector g, best_g;
+      for (int iteration = 0; iteration < kEvaluations; ++iteration) {
         const double cost = Cost(level, image, region, LimbPose::FromVector(theta), hold, &H, &g);
-        bool accepted = false;
-        Vector step = Vector::Zero();
-        for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-          Matrix A = H;
-          A.diagonal() *= 1 + lambda;
-          step = A.ldlt().solve(g);
-          const double trial = Cost(level, image, region, LimbPose::FromVector(theta + step), hold);
-          if (trial < cost) {
-            accepted = true;
-            theta += step;
-            lambda = std::max(1e-6, lambda * 0.3);
-          } else {
-            lambda *= 10;
-          }
+        if (cost < best_cost) {
+          if (std::isfinite(best_cost)) lambda = std::max(1e-6, lambda * 0.3);
+          best_cost = cost;
+          best = theta;
+          best_H = H;
+          best_g = g;
+        } else {
+          lambda *= 10;
         }
-        if (!accepted) break;
+        Matrix A = best_H;
+        A.diagonal() *= 1 + lambda;
+        const Vector step = A.ldlt().solve(best_g);
         // Largest displacement the step causes anywhere on the model, in px.
         double moved = step.head<2>().norm();
         const auto swing = Swing(model());
         for (int s = 0; s < kLimbSegments; ++s) moved = std::max(moved, std::abs(step(2 + s)) * swing[s]);
-        if (moved < 0.02) break;
+        theta = best + step;
+        if (moved < 0.02 || iteration + 1 == kEvaluations) {
+          if (Cost(level, image, region, LimbPose::FromVector(theta), hold) >= best_cost) theta = best;
+          break;
+        }
       }
     }
   }
@@ -241,7 +245,7 @@ LimbFit LimbFitter::Fit(const cv::Mat& frame, const LimbPose& start, const LimbP
 
 LimbPose LimbFitter::SearchTranslation(const cv::Mat& frame, const LimbPose& pose, double radius) const {
   const Level& level = levels_.front();
-  const double step = std::max(1.0, level.sigma);
+  const double step = std::max(1.0, 2 * level.sigma);  // the fit that follows reaches that far
   const int n = int(std::ceil(radius / step));
   const double margin = 6 + 3 * level.sigma + radius;
   const cv::Rect region = model().Extent(pose, margin, frame.size());
