@@ -198,6 +198,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
                   {"fps", trial.fps}, {"frame0_time", analysis.frame0_time}};
   if (k.takeoff) {
     results["takeoff_posture"] = Sample(*k.takeoff);
+    results["takeoff_posture"]["extrapolated_frames"] = k.takeoff->extrapolated_frames;
   } else {
     results["takeoff_posture"] = nullptr;
     results["takeoff_posture_error"] =

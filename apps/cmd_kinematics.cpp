@@ -74,7 +74,10 @@ void PrintSummary(const KinematicsResult& r) {
   if (!r.ski_trial) return;
   if (r.takeoff) {
     const auto& v = r.takeoff->values;
-    std::printf("take-off (ankle X = 0): t %.4f s, frame %.2f\n", r.takeoff->t, r.takeoff->frame);
+    std::printf("take-off (ankle X = 0): t %.4f s, frame %.2f", r.takeoff->t, r.takeoff->frame);
+    if (r.takeoff->extrapolated_frames > 0)
+      std::printf(" (%.2f frames before the ankle's first sample: extrapolated)", r.takeoff->extrapolated_frames);
+    std::printf("\n");
     std::printf("  tau %.2f kappa %.2f epsilon %.2f theta %.2f gamma %.2f alpha %.2f beta %.2f knee %.2f hip %.2f deg\n",
                 v.at("tau"), v.at("kappa"), v.at("epsilon"), v.at("theta"), v.at("gamma"), v.at("alpha"), v.at("beta"),
                 v.at("knee"), v.at("hip"));

@@ -19,11 +19,32 @@ double Cubic(double p0, double p1, double p2, double p3, double u) {
   return l0 * p0 + l1 * p1 + l2 * p2 + l3 * p3;
 }
 
+// The quadratic through (0, p0), (1, p1), (2, p2) at u (here u < 0: beyond p0).
+double Quadratic(double p0, double p1, double p2, double u) {
+  return p0 * (u - 1) * (u - 2) / 2 - p1 * u * (u - 2) + p2 * u * (u - 1) / 2;
+}
+
+// x at `index` within `reach` outside a run's ends, or NaN.
+double ExtrapolateNear(const std::vector<double>& x, double index, double reach) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const long first = static_cast<long>(std::ceil(index)), last = static_cast<long>(std::floor(index));
+  if (first - index <= reach && Finite(x, first) && !Finite(x, first - 1) && Finite(x, first + 1) && Finite(x, first + 2))
+    return Quadratic(x[first], x[first + 1], x[first + 2], index - first);
+  if (index - last <= reach && Finite(x, last) && !Finite(x, last + 1) && Finite(x, last - 1) && Finite(x, last - 2))
+    return Quadratic(x[last], x[last - 1], x[last - 2], last - index);
+  return nan;
+}
+
 }  // namespace
 
-double SampleAt(const std::vector<double>& x, double index) {
+double SampleAt(const std::vector<double>& x, double index, double reach) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!std::isfinite(index) || index < 0 || index > static_cast<double>(x.size()) - 1) return nan;
+  if (!std::isfinite(index)) return nan;
+  if (reach > 0) {
+    const double near = ExtrapolateNear(x, index, reach);
+    if (std::isfinite(near)) return near;
+  }
+  if (index < 0 || index > static_cast<double>(x.size()) - 1) return nan;
   long i = static_cast<long>(std::floor(index));
   if (i == static_cast<long>(x.size()) - 1) i -= (i > 0);  // index at the last sample
   const double u = index - static_cast<double>(i);
@@ -39,11 +60,20 @@ double SampleAt(const std::vector<double>& x, double index) {
   return x[i] + u * (x[i + 1] - x[i]);
 }
 
-LevelCrossing FirstUpwardCrossing(const std::vector<double>& x, double level) {
+LevelCrossing FirstUpwardCrossing(const std::vector<double>& x, double level, double reach) {
   LevelCrossing crossing;
   long previous = -1;  // last finite sample
   for (long i = 0; i < static_cast<long>(x.size()); ++i) {
     if (!std::isfinite(x[i])) continue;
+    if (previous < 0 && x[i] >= level && reach > 0 && Finite(x, i + 1) && x[i + 1] > x[i]) {
+      const double before = (x[i] - level) / (x[i + 1] - x[i]);
+      if (before <= reach) {
+        crossing.found = true;
+        crossing.index = static_cast<double>(i) - before;
+        crossing.extrapolated = before;
+        return crossing;
+      }
+    }
     if (previous >= 0 && x[previous] < level && x[i] >= level) {
       if (i != previous + 1) {
         crossing.in_gap = true;

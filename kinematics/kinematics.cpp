@@ -42,6 +42,7 @@ void ValidateOptions(double fps, const KinematicsOptions& o) {
   if (!std::isfinite(o.t0)) throw UsageError("--t0 must be a number of seconds");
   if (o.photocell_time && !std::isfinite(*o.photocell_time)) throw UsageError("--photocell-time must be a number");
   if (!(o.cg_end_fit >= 0 && o.cg_end_fit <= 1)) throw UsageError("--cg-end-fit must be between 0 and 1 s");
+  if (!(o.event_reach >= 0 && o.event_reach <= 1)) throw std::invalid_argument("event_reach must be between 0 and 1 sample");
 }
 
 // The Butterworth design frequency of each pass for an overall cutoff.
@@ -199,7 +200,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
   if (options.split_at_takeoff)
     for (const Coordinate& c : coordinates)
       if (c.name == "ankle_x")
-        if (const LevelCrossing crossing = FirstUpwardCrossing(c.values, 0.0); crossing.found)
+        if (const LevelCrossing crossing = FirstUpwardCrossing(c.values, 0.0, options.event_reach); crossing.found)
           split = static_cast<size_t>(std::floor(crossing.index)) + 1;
   // The shortest run that is filtered, and so the shortest side of a split.
   const size_t min_side = static_cast<size_t>(MinimumFilterRun(options.order));
@@ -396,7 +397,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
     EventSample s;
     s.frame = table.frames.front() + index * step;
     s.t = options.t0 + s.frame / fps;
-    for (const auto& [name, series] : table.values) s.values[name] = SampleAt(series, index);
+    for (const auto& [name, series] : table.values) s.values[name] = SampleAt(series, index, options.event_reach);
     return s;
   };
   // Landmarks missing at a grid index: the unfilled gaps and dropped runs that cover it.
@@ -444,7 +445,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
   };
   // The first crossing of ankle X = level, or a reason why there is none.
   auto crossing_at = [&](double level, std::string& problem) -> std::optional<EventSample> {
-    const LevelCrossing c = FirstUpwardCrossing(ankle_x, level);
+    const LevelCrossing c = FirstUpwardCrossing(ankle_x, level, options.event_reach);
     char where[64];
     std::snprintf(where, sizeof where, "%g m", level);
     if (c.in_gap) {
@@ -471,6 +472,7 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       return std::nullopt;
     }
     EventSample s = sample(c.index);
+    s.extrapolated_frames = c.extrapolated * step;
     std::string missing;
     for (const std::string& q : kQuantityOrder)
       if (table.Has(q) && !std::isfinite(s.values.at(q))) missing += (missing.empty() ? "" : ", ") + q;
@@ -518,8 +520,8 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
     PhotocellSample pc;
     pc.t = *options.photocell_time;
     pc.frame = frame;
-    pc.knee_0m = SampleAt(table.values.at("knee"), index);
-    pc.hip_0m = SampleAt(table.values.at("hip"), index);
+    pc.knee_0m = SampleAt(table.values.at("knee"), index, options.event_reach);
+    pc.hip_0m = SampleAt(table.values.at("hip"), index, options.event_reach);
     pc.minus_takeoff = result.takeoff ? pc.t - result.takeoff->t : kNaN;
     if (std::isfinite(pc.knee_0m) && std::isfinite(pc.hip_0m)) {
       result.photocell_0m = pc;

@@ -53,6 +53,10 @@ struct KinematicsOptions {
   // both sides (the study's 6 Hz moves the knee by ~3 deg and Vy by ~0.15 m/s at the take-off).
   // Off by default: the study filtered across.
   bool split_at_takeoff = false;
+  // Samples: how far outside a run's ends an event may lie and still be sampled (quadratic
+  // through the three end samples). The barrier hides the feet until about the edge, so the
+  // ankle may be first seen a fraction of a frame after it crossed X = 0.
+  double event_reach = 1.0;
   double t0 = 0;                      // s, time of video frame 0 (t = t0 + frame / fps)
   std::optional<double> photocell_time;  // s on the same clock as t: the 0 m photocell cut
   std::vector<double> distances = {0, 1, 2, 3, 4, 5};  // ankle X of the by-distance rows, m
@@ -112,6 +116,8 @@ struct KinematicsTable {
 struct EventSample {
   double frame = 0;  // fractional video frame number
   double t = 0;      // s
+  double extrapolated_frames = 0;  // how far before the ankle's first sample the crossing was
+                                   // found (KinematicsOptions::event_reach), 0: inside the data
   std::map<std::string, double> values;  // every column of the table (landmarks included)
 };
 

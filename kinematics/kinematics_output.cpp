@@ -169,6 +169,7 @@ Json KinematicsJson(const KinematicsResult& r) {
   out["ski_trial"] = r.ski_trial;
   if (!r.ski_trial) return out;
   out["takeoff"] = r.takeoff ? SampleJson(*r.takeoff) : Json(nullptr);
+  if (r.takeoff) out["takeoff"]["extrapolated_frames"] = r.takeoff->extrapolated_frames;
   if (!r.takeoff_problem.empty()) out["takeoff_problem"] = r.takeoff_problem;
   if (r.options.photocell_time) {
     if (r.photocell_0m) {

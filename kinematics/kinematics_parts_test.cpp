@@ -179,6 +179,26 @@ TEST(Events, CrossingsAreExactForCubicsAndGapsAreReported) {
   EXPECT_FALSE(FirstUpwardCrossing(x, 100).found);
 }
 
+TEST(Events, WithinReachTheRunsEndsAreExtrapolated) {
+  // The ankle first seen 0.3 samples after it crossed 0, moving 0.1 per sample.
+  auto f = [](double i) { return 0.1 * (i - 19.7) + 0.001 * (i - 19.7) * (i - 19.7); };
+  std::vector<double> x(40, kNaN);
+  for (size_t i = 20; i < x.size(); ++i) x[i] = f(static_cast<double>(i));
+  EXPECT_FALSE(FirstUpwardCrossing(x, 0.0).found);  // no reach: no crossing
+  const LevelCrossing c = FirstUpwardCrossing(x, 0.0, 1.0);
+  ASSERT_TRUE(c.found);
+  EXPECT_NEAR(c.index, 19.7, 0.005);  // the line through the first two samples
+  EXPECT_NEAR(c.extrapolated, 20 - c.index, 1e-12);
+  EXPECT_FALSE(FirstUpwardCrossing(x, 0.0, 0.2).found);  // beyond a reach of 0.2
+  EXPECT_TRUE(std::isnan(SampleAt(x, 19.7)));
+  EXPECT_NEAR(SampleAt(x, 19.7, 1.0), f(19.7), 1e-12);  // the quadratic through the end samples
+  EXPECT_NEAR(SampleAt(x, 39.6, 1.0), f(39.6), 1e-12);
+  EXPECT_TRUE(std::isnan(SampleAt(x, 18.9, 1.0)));  // more than the reach before
+  EXPECT_NEAR(SampleAt(x, 25.5, 1.0), SampleAt(x, 25.5), 0);  // inside: unchanged
+  // A level the series starts far above is not a crossing.
+  EXPECT_FALSE(FirstUpwardCrossing(x, -1.0, 1.0).found);
+}
+
 // A smooth movement plus white noise: the residual analysis finds the noise level and a cutoff
 // between the signal's highest frequency and the noise.
 TEST(ResidualAnalysis, FindsNoiseLevelAndAPlausibleCutoff) {

@@ -7,7 +7,9 @@
 #     of tracking; the force protocol "both" and the 10 m photocell as the camera trigger (with the
 #     latency that keeps the true video clock): the trial's force options and trigger cell are used;
 #  3. no take-off posture (a landmark file whose ankle, toe and skis are lost 20 frames before the
-#     edge): exit 0, a clear message in the summary, results.json and the report.
+#     edge): exit 0, a clear message in the summary, results.json and the report;
+#  4. no joint markers (the default trial drawn as limbs only): tracked by the limb model, the feet
+#     first seen a fraction of a frame after the take-off (the instant is extrapolated to).
 # Each: the posture and force bounds of check_results.py, results.json against the schema.
 set -euo pipefail
 skjump="$1"
@@ -113,4 +115,11 @@ PY
 grep -q "the take-off posture cannot be computed" "$work/lost/report.html" || fail "lost ankle: no message in the report"
 grep -q "Sync not checked" "$work/lost/report.html" || fail "lost ankle: no sync message in the report"
 check_report "$work/lost" lost
+
+echo "== 4. no joint markers (limbs only, the default barrier)"
+"$skjump" synth --out "$work/limbs_trial" --markers off >/dev/null 2>&1 || fail "synth --markers off"
+"$skjump" analyze "$work/limbs_trial/trial.json" --out "$work/limbs" --quiet --no-report > "$work/limbs.txt" || fail "limbs: exit $?"
+cat "$work/limbs.txt"
+$py "$checks/check_results.py" "$work/limbs" "$work/limbs_trial/trial.json" "$work/limbs_trial/truth" || fail "limbs: results"
+$py "$checks/validate_results.py" "$schema" "$work/limbs/results.json" || fail "limbs: schema"
 echo "analyze variants: all checks passed"
