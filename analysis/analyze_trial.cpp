@@ -198,6 +198,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
                   {"fps", trial.fps}, {"frame0_time", analysis.frame0_time}};
   if (k.takeoff) {
     results["takeoff_posture"] = Sample(*k.takeoff);
+    results["takeoff_posture"]["extrapolated_frames"] = k.takeoff->extrapolated_frames;
   } else {
     results["takeoff_posture"] = nullptr;
     results["takeoff_posture_error"] =
@@ -219,6 +220,10 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   results["by_distance"] = by_distance;
   results["delta_kappa"] = NumberOrNull(k.delta_kappa);
   results["delta_tau"] = NumberOrNull(k.delta_tau);
+  // How the posture was obtained: the filter, the completed landmarks and the gaps.
+  const Json kinematics = KinematicsJson(k);
+  results["kinematics"] = {{"filter", kinematics.at("filter")}, {"completed", kinematics.at("completed")},
+                           {"gaps", kinematics.at("gaps")}};
 
   if (analysis.force) {
     Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, analysis.force_options);

@@ -25,7 +25,7 @@ struct AnalyzeCommandOptions {
   std::string cutoff = "auto";
   int slow_motion = 1;
   std::string crop;
-  bool no_overlay = false, no_report = false, json = false, force = false, quiet = false;
+  bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
 };
 
 // trial.json for a recording given by its files (written into the results as trial.json).
@@ -65,6 +65,18 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   if (results["sync"].is_object())
     std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
                 results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
+  const Json& filter = results["kinematics"]["filter"];
+  std::printf("Filter: %s", filter["mode"].get<std::string>().c_str());
+  if (filter.contains("median_cutoff")) std::printf(" (median cutoff %.1f Hz)", filter["median_cutoff"].get<double>());
+  if (filter.contains("cutoff")) std::printf(" %.1f Hz", filter["cutoff"].get<double>());
+  if (filter["split_at_takeoff_frame"].is_number())
+    std::printf(", in-run and flight apart from frame %d", filter["split_at_takeoff_frame"].get<int>());
+  std::printf("\n");
+  if (const Json& completed = results["kinematics"]["completed"]; completed.is_object())
+    for (const auto& [name, c] : completed.items())
+      if (c["frames"].get<int>() > 0)
+        std::printf("Completed: %s in %d frames (%d-%d) from the %s\n", name.c_str(), c["frames"].get<int>(),
+                    c["first"].get<int>(), c["last"].get<int>(), c["method"].get<std::string>().c_str());
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   std::printf("Time per stage:");
@@ -82,6 +94,7 @@ void Run(const AnalyzeCommandOptions& o) {
   if (o.slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
   AnalyzeOptions options;
   ParseCutoffOption(o.cutoff, options.kinematics);
+  options.kinematics.split_at_takeoff = !o.no_split;
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
@@ -143,6 +156,7 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--latency", o->latency, "New recording: trigger latency (s)")->capture_default_str();
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
                   "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
+  cmd->add_flag("--no-split", o->no_split, "Filter across the take-off (the study's method) instead of the in-run and the flight apart");
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");

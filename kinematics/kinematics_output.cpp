@@ -97,7 +97,8 @@ Json KinematicsJson(const KinematicsResult& r) {
                                                                         : "fixed";
   Json filter = {{"type", "butterworth"}, {"mode", mode}, {"order", r.options.order}, {"passes", 2},
                  {"dual_pass_correction", r.options.dual_pass_correction}, {"edge", EdgeHandlingName(r.options.edge)},
-                 {"max_gap", r.options.max_gap}};
+                 {"max_gap", r.options.max_gap}, {"cg_end_fit_s", r.options.cg_end_fit}};
+  filter["split_at_takeoff_frame"] = r.split_frame ? Json(*r.split_frame) : Json(nullptr);
   if (r.options.cutoff_mode == CutoffMode::kFixed) filter["cutoff"] = r.options.cutoff_hz;
   if (r.pooled_residual) {
     filter["cutoff"] = r.pooled_residual->cutoff_hz;
@@ -139,7 +140,7 @@ Json KinematicsJson(const KinematicsResult& r) {
         i = j + 1;
       }
       entry["runs"] = runs;
-      if (c.landmark == "ski_tail" && c.geometry.size() == 2)
+      if ((c.landmark == "ski_tail" || c.landmark == "ski_tip") && c.geometry.size() == 2)
         entry["geometry"] = {{"along", c.geometry[0]}, {"across", c.geometry[1]}};
       if (c.landmark == "ankle" && c.geometry.size() == 3)
         entry["geometry"] = {{"shank", c.geometry[0]}, {"foot", c.geometry[1]}, {"side", c.geometry[2]}};
@@ -168,6 +169,7 @@ Json KinematicsJson(const KinematicsResult& r) {
   out["ski_trial"] = r.ski_trial;
   if (!r.ski_trial) return out;
   out["takeoff"] = r.takeoff ? SampleJson(*r.takeoff) : Json(nullptr);
+  if (r.takeoff) out["takeoff"]["extrapolated_frames"] = r.takeoff->extrapolated_frames;
   if (!r.takeoff_problem.empty()) out["takeoff_problem"] = r.takeoff_problem;
   if (r.options.photocell_time) {
     if (r.photocell_0m) {

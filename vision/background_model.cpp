@@ -1,9 +1,11 @@
 #include "vision/background_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,29 +13,23 @@
 
 namespace skjump {
 
-cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
-  if (frames.size() < 3) throw std::invalid_argument("MedianBackground needs at least 3 frames");
-  if (frames.size() > 255) throw std::invalid_argument("MedianBackground takes at most 255 frames");
-  std::vector<cv::Mat> grey(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (frames[i].channels() == 3)
-      cv::cvtColor(frames[i], grey[i], cv::COLOR_BGR2GRAY);
-    else
-      grey[i] = frames[i];
-    if (grey[i].size() != grey[0].size()) throw std::invalid_argument("MedianBackground: frames of different sizes");
-  }
-  // The median (the (n/2)-th smallest grey, 0-based) is the largest level m with fewer than
+namespace {
+
+// Per-pixel median of single-channel CV_8UC1 images of one size (3 to 255 of them): of an even
+// count, the upper of the two middle values.
+cv::Mat PerPixelMedian(const std::vector<cv::Mat>& planes) {
+  // The median (the (n/2)-th smallest value, 0-based) is the largest level m with fewer than
   // n/2 + 1 values below it, found bit by bit from the top for 16 pixels at once (a GCC/Clang
   // byte vector: one SSE register), instead of a partial sort per pixel.
   typedef uint8_t Bytes __attribute__((vector_size(16)));
   constexpr int kWidth = sizeof(Bytes);
-  const size_t n = grey.size();
+  const size_t n = planes.size();
   const uint8_t k = static_cast<uint8_t>(n / 2);
-  cv::Mat median(grey[0].size(), CV_8UC1);
+  cv::Mat median(planes[0].size(), CV_8UC1);
   std::vector<const uint8_t*> rows(n);
   const int cols = median.cols;
   for (int y = 0; y < median.rows; ++y) {
-    for (size_t i = 0; i < n; ++i) rows[i] = grey[i].ptr<uint8_t>(y);
+    for (size_t i = 0; i < n; ++i) rows[i] = planes[i].ptr<uint8_t>(y);
     uint8_t* out = median.ptr<uint8_t>(y);
     // Whole vectors, then the row's last 16 pixels (overlapping, computed again: same result).
     for (int x0 = 0; x0 < cols; x0 += kWidth) {
@@ -66,6 +62,52 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
     }
   }
   return median;
+}
+
+void CheckFrames(const std::vector<cv::Mat>& frames, const char* what) {
+  if (frames.size() < 3) throw std::invalid_argument(std::string(what) + " needs at least 3 frames");
+  if (frames.size() > 255) throw std::invalid_argument(std::string(what) + " takes at most 255 frames");
+  for (const cv::Mat& frame : frames)
+    if (frame.size() != frames[0].size()) throw std::invalid_argument(std::string(what) + ": frames of different sizes");
+}
+
+}  // namespace
+
+cv::Mat MedianBackground(const std::vector<cv::Mat>& frames) {
+  CheckFrames(frames, "MedianBackground");
+  std::vector<cv::Mat> grey(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (frames[i].channels() == 3)
+      cv::cvtColor(frames[i], grey[i], cv::COLOR_BGR2GRAY);
+    else
+      grey[i] = frames[i];
+  }
+  return PerPixelMedian(grey);
+}
+
+cv::Mat MedianBackgroundColour(const std::vector<cv::Mat>& frames) {
+  CheckFrames(frames, "MedianBackgroundColour");
+  std::array<std::vector<cv::Mat>, 3> planes;
+  for (const cv::Mat& frame : frames) {
+    cv::Mat bgr = frame;
+    if (frame.channels() == 1) cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
+    std::vector<cv::Mat> split;
+    cv::split(bgr, split);
+    for (int c = 0; c < 3; ++c) planes[c].push_back(split[c]);
+  }
+  std::vector<cv::Mat> medians;
+  for (const auto& plane : planes) medians.push_back(PerPixelMedian(plane));
+  cv::Mat out;
+  cv::merge(medians, out);
+  return out;
+}
+
+std::vector<int> BackgroundSampleFrames(int first, int last) {
+  const int count = std::min(25, last - first + 1);
+  std::vector<int> frames;
+  for (int i = 0; i < count; ++i)
+    frames.push_back(first + static_cast<int>(std::lround(double(i) * (last - first) / std::max(1, count - 1))));
+  return frames;
 }
 
 double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background, const Eigen::Vector2d& point,
