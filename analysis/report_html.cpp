@@ -42,28 +42,6 @@ std::string KeyValueTable(const Json& object, const std::vector<std::string>& ke
   return html + "</table>";
 }
 
-// The filter and the landmarks completed from rigid geometry, in one sentence each.
-std::string KinematicsNote(const Json& kinematics) {
-  if (!kinematics.is_object()) return "";
-  std::ostringstream note;
-  const Json& filter = kinematics.at("filter");
-  note << "<p class=\"note\">Filter: Butterworth forward and backward, "
-       << (filter.contains("median_cutoff") ? StringPrintf("cutoff per coordinate by Winter's residual analysis (median %.1f Hz)",
-                                                           filter.at("median_cutoff").get<double>())
-           : filter.contains("cutoff")      ? StringPrintf("%.1f Hz", filter.at("cutoff").get<double>())
-                                            : std::string("none"));
-  if (filter.value("split_at_takeoff_frame", Json()).is_number())
-    note << "; the in-run and the flight filtered apart from frame " << filter.at("split_at_takeoff_frame").get<int>();
-  note << ".";
-  if (const Json& completed = kinematics.at("completed"); completed.is_object())
-    for (const auto& [name, c] : completed.items())
-      if (c.value("frames", 0) > 0)
-        note << " " << EscapeHtml(name) << " completed in " << c.at("frames").get<int>() << " frames (" << c.at("first").get<int>()
-             << "-" << c.at("last").get<int>() << ") from the " << EscapeHtml(c.at("method").get<std::string>()) << ".";
-  note << "</p>\n";
-  return note.str();
-}
-
 std::string ByDistanceTable(const Json& rows) {
   if (!rows.is_array() || rows.empty()) return "<p>No by-distance values (the ankle did not pass the marks).</p>";
   std::string html = "<table class=\"grid\"><tr><th>distance (m)</th>";
@@ -129,6 +107,27 @@ Json StickChart() {
 
 }  // namespace
 
+std::string KinematicsMethodText(const Json& kinematics, std::string (*quote)(const std::string&)) {
+  if (!kinematics.is_object()) return "";
+  auto quoted = [quote](const std::string& text) { return quote ? quote(text) : text; };
+  const Json& filter = kinematics.at("filter");
+  std::string text = "Filter: Butterworth forward and backward, ";
+  text += filter.contains("median_cutoff") ? StringPrintf("cutoff per coordinate by Winter's residual analysis (median %.1f Hz)",
+                                                          filter.at("median_cutoff").get<double>())
+          : filter.contains("cutoff")      ? StringPrintf("%.1f Hz", filter.at("cutoff").get<double>())
+                                           : std::string("none");
+  if (filter.value("split_at_takeoff_frame", Json()).is_number())
+    text += StringPrintf("; the in-run and the flight filtered apart from frame %d", filter.at("split_at_takeoff_frame").get<int>());
+  text += ".";
+  if (const Json& completed = kinematics.at("completed"); completed.is_object())
+    for (const auto& [name, c] : completed.items())
+      if (c.value("frames", 0) > 0)
+        text += StringPrintf(" %s completed in %d frames (%d-%d) from the %s.", quoted(name).c_str(), c.at("frames").get<int>(),
+                             c.at("first").get<int>(), c.at("last").get<int>(),
+                             quoted(c.at("method").get<std::string>()).c_str());
+  return text;
+}
+
 std::string RenderTrialReport(const TrialReportInput& input) {
   const Json& results = input.results;
   const Json trial = results.value("trial", Json::object());
@@ -157,7 +156,8 @@ std::string RenderTrialReport(const TrialReportInput& input) {
   }
   if (results.contains("photocell_0m") && results.at("photocell_0m").is_object())
     html << KeyValueTable(results.at("photocell_0m"), {"t", "knee_0m", "hip_0m"});
-  html << KinematicsNote(results.value("kinematics", Json()));
+  if (const std::string method = KinematicsMethodText(results.value("kinematics", Json()), EscapeHtml); !method.empty())
+    html << "<p class=\"note\">" << method << "</p>\n";
   html << "\n<h2>From 0 to 5 m after the edge</h2>\n" << ByDistanceTable(results.value("by_distance", Json::array()));
   html << KeyValueTable(results, {"delta_kappa", "delta_tau"}) << "\n";
   if (results.contains("force") && results.at("force").is_object()) {

@@ -24,6 +24,12 @@ struct TrialReportInput {
   std::string overlay_video_base64;  // empty: no video element
 };
 
+// How the kinematics were obtained, from results.json's "kinematics" part: the filter in one
+// sentence, then one per completed landmark ("" without that part). The values taken from the
+// document (landmark names, methods) go through `quote` (EscapeHtml in the report; as they are
+// in analyze's summary).
+std::string KinematicsMethodText(const Json& kinematics, std::string (*quote)(const std::string&) = nullptr);
+
 // The page as text. Throws InputError when the plotting libraries are missing (run
 // scripts/install-deps.sh).
 std::string RenderTrialReport(const TrialReportInput& input);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis/analyze_trial.h"
+#include "analysis/report_html.h"
 #include "apps/commands.h"
 #include "core/error.h"
 #include "core/output_files.h"
@@ -65,18 +66,7 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   if (results["sync"].is_object())
     std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
                 results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
-  const Json& filter = results["kinematics"]["filter"];
-  std::printf("Filter: %s", filter["mode"].get<std::string>().c_str());
-  if (filter.contains("median_cutoff")) std::printf(" (median cutoff %.1f Hz)", filter["median_cutoff"].get<double>());
-  if (filter.contains("cutoff")) std::printf(" %.1f Hz", filter["cutoff"].get<double>());
-  if (filter["split_at_takeoff_frame"].is_number())
-    std::printf(", in-run and flight apart from frame %d", filter["split_at_takeoff_frame"].get<int>());
-  std::printf("\n");
-  if (const Json& completed = results["kinematics"]["completed"]; completed.is_object())
-    for (const auto& [name, c] : completed.items())
-      if (c["frames"].get<int>() > 0)
-        std::printf("Completed: %s in %d frames (%d-%d) from the %s\n", name.c_str(), c["frames"].get<int>(),
-                    c["first"].get<int>(), c["last"].get<int>(), c["method"].get<std::string>().c_str());
+  std::printf("%s\n", KinematicsMethodText(results["kinematics"]).c_str());
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   std::printf("Time per stage:");

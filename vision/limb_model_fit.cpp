@@ -270,12 +270,11 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
                         const std::array<int, 7>& landmark_index, const LimbLandmarks& seeds, LandmarkSeries& series,
                         const std::function<void()>& step_done) {
   if (last - first + 1 < 9) return false;
+  // Colour frames are shared as they are (a source does not write into a frame it returned).
   auto colour = [](const cv::Mat& frame) {
+    if (frame.channels() != 1) return frame;
     cv::Mat bgr;
-    if (frame.channels() == 1)
-      cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
-    else
-      bgr = frame.clone();
+    cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
     return bgr;
   };
   std::vector<cv::Mat> samples;
