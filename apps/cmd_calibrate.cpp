@@ -12,6 +12,7 @@
 #include "core/json_file.h"
 #include "core/output_files.h"
 #include "core/trial.h"
+#include "vision/point_picker.h"
 
 namespace skjump::apps {
 namespace {
@@ -28,6 +29,16 @@ Eigen::Vector2d ParsePair(const std::string& text, char separator, const std::st
   } catch (const std::exception&) {
     throw UsageError(option + " must be given as A" + std::string(1, separator) + "B (numbers), not '" + text + "'");
   }
+}
+
+// --pick-origin: the take-off edge clicked on the calibration image (IMAGE or the trial's).
+Eigen::Vector2d PickedOrigin(const std::string& origin, const std::string& input, const std::optional<Trial>& trial) {
+  if (!origin.empty()) throw UsageError("give either --origin U,V or --pick-origin, not both");
+  PickPointOptions pick;
+  if (!input.empty()) pick.image = input;
+  else if (trial && trial->calibration.image) pick.image = *trial->calibration.image;
+  else throw UsageError("--pick-origin needs the calibration IMAGE (or --trial with calibration.image) to click on");
+  return PickPoint(pick);
 }
 
 }  // namespace
@@ -48,7 +59,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string input, trial, points, image_size, origin, intrinsics, out, debug_image, distortion, perspective = "auto";
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
-    bool json = false, force = false;
+    bool json = false, force = false, pick_origin = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("input", o->input, "Still image or clip of the calibration frame");
@@ -56,6 +67,8 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--points", o->points, "Control points CSV u,v,x,y[,label][,system] (clicked corners, posts, the edge)");
   cmd->add_option("--image-size", o->image_size, "WxH in pixels, for --points without an image");
   cmd->add_option("--origin", o->origin, "U,V: pixel of the take-off edge (the world origin)");
+  cmd->add_flag("--pick-origin", o->pick_origin,
+                "Click the take-off edge in a window on IMAGE (zoom with + -, Enter confirms, Esc cancels; needs a display)");
   auto* rotation = cmd->add_option("--rotation", o->rotation, "Frame tilt in degrees, counter-clockwise (0: bottom edge horizontal)");
   auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
   auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
@@ -98,6 +111,7 @@ void AddCalibrateCommand(CLI::App& app) {
     // Refuse before working: nothing is written on error, nothing replaced without --force.
     CheckWritable(out, o->force);
     if (!o->debug_image.empty()) CheckWritable(o->debug_image, o->force);
+    if (o->pick_origin) options.origin_px = PickedOrigin(o->origin, o->input, trial);
 
     CalibrationResult result;
     if (trial) {

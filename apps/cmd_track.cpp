@@ -11,8 +11,10 @@
 #include "core/landmarks.h"
 #include "core/output_files.h"
 #include "vision/landmark_file.h"
+#include "vision/image_window.h"
 #include "vision/landmark_tracker.h"
 #include "vision/marker_detector.h"
+#include "vision/seed_digitizer.h"
 #include "vision/seed_points.h"
 #include "vision/video_reader.h"
 
@@ -20,10 +22,10 @@ namespace skjump::apps {
 namespace {
 
 struct TrackOptions {
-  std::string video, seeds, out, calib, direction = "both", markers = "auto";
+  std::string video, seeds, out, calib, direction = "both", markers = "auto", seeds_out;
   double fps = 0;
   int seed_frame = -1, first = 0, last = -1;
-  bool auto_seed = false, allow_truncated = false, json = false, force = false, quiet = false;
+  bool auto_seed = false, digitize = false, allow_truncated = false, json = false, force = false, quiet = false;
   double length_tolerance = 0.12;
 };
 
@@ -36,10 +38,25 @@ Json VideoJson(VideoReader& reader) {
           {"frames", reader.FramesKnown()}, {"codec", info.codec}, {"truncated", reader.truncated()}, {"issues", issues}};
 }
 
+// --digitize: the seeds clicked in a window (vision/seed_digitizer.h); --seed-frame opens it on
+// that frame instead of the one chosen automatically.
+SeedPoints DigitizedSeeds(const TrackOptions& o) {
+  SeedDigitizerOptions options;
+  options.video = o.video;
+  options.fps = o.fps;
+  options.frame = o.seed_frame;
+  return DigitizeSeeds(options);
+}
+
 void Run(const TrackOptions& o) {
-  if (o.seeds.empty() && !o.auto_seed) throw UsageError("give the seed points with --seeds FILE, or use --auto-seed");
+  if (o.seeds.empty() && !o.auto_seed && !o.digitize)
+    throw UsageError("give the seed points with --seeds FILE, or use --auto-seed or --digitize");
+  if (o.digitize && (!o.seeds.empty() || o.auto_seed)) throw UsageError("--digitize clicks the seeds: give it without --seeds or --auto-seed");
+  if (!o.seeds_out.empty() && !o.digitize) throw UsageError("--seeds-out writes the clicked seeds: it needs --digitize");
+  if (o.digitize) RequireDisplay(kNoDisplayForDigitize);  // before the long decoding
   if (o.length_tolerance <= 0 || o.length_tolerance > 1) throw UsageError("--length-tolerance must be in (0, 1]");
   CheckWritable(o.out, o.force);  // fail before the long work, and write nothing on error
+  if (!o.seeds_out.empty()) CheckWritable(o.seeds_out, o.force);
   std::optional<PlaneCalibration> calibration;
   if (!o.calib.empty()) calibration = PlaneCalibration::Load(o.calib);
 
@@ -56,6 +73,7 @@ void Run(const TrackOptions& o) {
 
   std::vector<std::string> names;
   std::vector<Eigen::Vector2d> seeds;
+  std::string seeds_csv;  // --seeds-out
   int seed_frame = o.seed_frame;
   if (o.auto_seed) {
     if (seed_frame < 0) seed_frame = 0;
@@ -71,7 +89,9 @@ void Run(const TrackOptions& o) {
     names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
     seeds = *assigned;
   } else {
-    const SeedPoints seed_points = ReadSeedPoints(o.seeds, seed_frame, reader.info().width, reader.info().height, frames);
+    const SeedPoints seed_points =
+        o.digitize ? DigitizedSeeds(o) : ReadSeedPoints(o.seeds, seed_frame, reader.info().width, reader.info().height, frames);
+    if (!o.seeds_out.empty()) seeds_csv = SeedPointsCsv(seed_points);
     seed_frame = seed_points.frame;
     names = seed_points.names;
     seeds = seed_points.points;
@@ -98,6 +118,7 @@ void Run(const TrackOptions& o) {
   const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
   const TrackResult result = TrackLandmarks(source, frames, seed_frame, names, seeds, tracker, progress);
   WriteFileAtomically(o.out, LandmarkFileText(result.series, calibration ? &*calibration : nullptr), o.force);
+  if (!o.seeds_out.empty()) WriteFileAtomically(o.seeds_out, seeds_csv, o.force);
 
   for (const auto& warning : result.warnings)
     if (!o.quiet) std::cerr << "track: warning: " << warning << "\n";
@@ -137,6 +158,10 @@ void AddTrackCommand(CLI::App& app) {
   cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
   cmd->add_option("--seed-frame", o->seed_frame, "Use the seeds of this frame (default: the first row with seeds)");
   cmd->add_flag("--auto-seed", o->auto_seed, "Find the seven joint markers on the seed frame (default 0) automatically");
+  cmd->add_flag("--digitize", o->digitize,
+                "Click the seven seeds in a window (needs a display), on a frame chosen automatically (or --seed-frame); "
+                "Esc cancels and writes nothing");
+  cmd->add_option("--seeds-out", o->seeds_out, "With --digitize: also write the clicked seeds as a landmark file (for --seeds)");
   cmd->add_option("--markers", o->markers, "Joint markers in the video: auto (detect), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
   cmd->add_option("--first", o->first, "First frame to track")->capture_default_str();

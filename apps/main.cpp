@@ -7,6 +7,7 @@
 #include "apps/commands.h"
 #include "core/data_path.h"
 #include "core/error.h"
+#include "vision/click_points.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"skjump " + skjump::SoftwareVersion() +
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  } catch (const skjump::DigitizingCancelled& e) {  // the user's choice, not a mistake: no usage hint
+    std::cerr << "skjump: " << e.what() << "\n";
     return 2;
   } catch (const skjump::InputError& e) {
     std::cerr << "skjump: error: " << e.what() << "\n";

@@ -17,6 +17,7 @@
 #include "core/json_file.h"
 #include "core/landmarks.h"
 #include "core/output_files.h"
+#include "vision/image_window.h"
 #include "vision/landmark_tracker.h"
 #include "vision/video_reader.h"
 
@@ -27,21 +28,10 @@ namespace {
 
 const double kNaN = std::nan("");
 constexpr int kPanelWidth = 300;
-constexpr int kMagnifierSource = 25;  // image px shown in the magnifier
-constexpr int kMagnifierZoom = 7;
-
-// BGR colour per landmark (kLandmarkNames order).
-const std::array<cv::Scalar, 7> kColours = {cv::Scalar(255, 80, 80),  cv::Scalar(80, 220, 80),  cv::Scalar(60, 160, 255),
-                                            cv::Scalar(255, 80, 255), cv::Scalar(40, 230, 230), cv::Scalar(255, 255, 80),
-                                            cv::Scalar(150, 150, 255)};
 
 // Set by SIGTERM / SIGINT: the loop ends and the work is flushed as on Esc.
 volatile std::sig_atomic_t g_stop_requested = 0;
 extern "C" void RequestStop(int) { g_stop_requested = 1; }
-
-bool IsKey(int key, std::initializer_list<int> codes) {
-  return std::find(codes.begin(), codes.end(), key) != codes.end();
-}
 
 struct Snapshot {
   std::vector<std::vector<Eigen::Vector2d>> points;
@@ -52,18 +42,17 @@ struct Snapshot {
 class Digitizer {
  public:
   explicit Digitizer(const DigitizerOptions& options)
-      : options_(options), reader_(options.video, options.fps, VideoReader::Pixels::kColor, size_t(2) << 30) {
+      : options_(options),
+        reader_(options.video, options.fps, VideoReader::Pixels::kColor, size_t(2) << 30),
+        view_(cv::Size(reader_.info().width, reader_.info().height), options.scale) {
     autosave_ = options.out.string() + ".autosave.csv";
     session_ = options.out.string() + ".session.json";
-    log_ = std::getenv("SKJUMP_DIGITIZE_LOG") != nullptr;
     std::cerr << "digitize: reading " << options.video.string() << " ...\n";
     frame_count_ = reader_.CountFrames();
     for (const auto& issue : reader_.issues())
       std::cerr << "digitize: warning: " << options.video.string() << ": " << issue.detail << "\n";
-    const int w = reader_.info().width, h = reader_.info().height;
-    scale_ = options.scale > 0 ? options.scale : std::min({2.0, 1280.0 / w, 960.0 / h});
-    view_w_ = static_cast<int>(std::lround(w * scale_));
-    view_h_ = static_cast<int>(std::lround(h * scale_));
+    view_w_ = view_.view_size().width;
+    view_h_ = view_.view_size().height;
     std::vector<int> frames(frame_count_);
     for (int i = 0; i < frame_count_; ++i) frames[i] = i;
     data_ = LandmarkSeries::Empty({kLandmarkNames.begin(), kLandmarkNames.end()}, frames, LandmarkUnit::kPixels);
@@ -75,26 +64,26 @@ class Digitizer {
     g_stop_requested = 0;
     auto previous_term = std::signal(SIGTERM, RequestStop);
     auto previous_int = std::signal(SIGINT, RequestStop);
-    cv::namedWindow(options_.window_name, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-    cv::setMouseCallback(options_.window_name, &Digitizer::MouseThunk, this);
+    GuiWindow window(options_.window_name, [this](int event, int x, int y, int flags) { OnMouse(event, x, y, flags); });
+    window_ = &window;
     Redraw();
     cv::waitKey(1);
     Log("ready frame " + std::to_string(frame_) + " landmark " + data_.names[selected_]);
     bool running = true;
     std::string why = "Esc";
     while (running) {
-      const int key = cv::waitKeyEx(15);
+      const int key = window.WaitKey(15);
       if (key != -1) {
         running = HandleKey(key);
         dirty_ = true;
         Log("key " + std::to_string(key) + " frame " + std::to_string(frame_) + " landmark " + data_.names[selected_] +
-            " zoom " + std::to_string(zoom_));
+            " zoom " + std::to_string(view_.zoom()));
       }
       if (dirty_) Redraw();
       if (g_stop_requested) {
         running = false;
         why = "signal";
-      } else if (running && cv::getWindowProperty(options_.window_name, cv::WND_PROP_VISIBLE) < 1) {
+      } else if (running && window.Closed()) {
         running = false;
         why = "window closed";
       }
@@ -104,19 +93,13 @@ class Digitizer {
     dragging_ = -1;
     Autosave();
     Log("quit (" + why + "), autosaved " + std::to_string(PointCount()) + " points, frame " + std::to_string(frame_));
-    cv::destroyWindow(options_.window_name);
-    cv::waitKey(1);
+    window_ = nullptr;
     std::signal(SIGTERM, previous_term);
     std::signal(SIGINT, previous_int);
   }
 
  private:
-  // With SKJUMP_DIGITIZE_LOG set, every handled event is acknowledged on stderr with a
-  // running number, so a script driving the window can wait for each one instead of sleeping.
-  void Log(const std::string& text) {
-    if (!log_) return;
-    std::cerr << "digitize: event " << ++events_ << ": " << text << std::endl;
-  }
+  void Log(const std::string& text) { log_(text); }
 
   int PointCount() const {
     int n = 0;
@@ -126,30 +109,8 @@ class Digitizer {
   }
 
   // ---- coordinates -------------------------------------------------------------------------
-  double S() const { return scale_ * zoom_; }
-  Eigen::Vector2d ToImage(double x, double y) const {
-    return {(x + 0.5) / S() + origin_.x() - 0.5, (y + 0.5) / S() + origin_.y() - 0.5};
-  }
-  cv::Point2d ToCanvas(const Eigen::Vector2d& p) const {
-    return {(p.x() - origin_.x() + 0.5) * S() - 0.5, (p.y() - origin_.y() + 0.5) * S() - 0.5};
-  }
-  static cv::Point Fixed(const cv::Point2d& p) {
-    return cv::Point(static_cast<int>(std::lround(p.x * 16)), static_cast<int>(std::lround(p.y * 16)));
-  }
-  void ClampOrigin() {
-    const double w = reader_.info().width, h = reader_.info().height;
-    const double vw = view_w_ / S(), vh = view_h_ / S();
-    origin_.x() = std::clamp(origin_.x(), 0.0, std::max(0.0, w - vw));
-    origin_.y() = std::clamp(origin_.y(), 0.0, std::max(0.0, h - vh));
-  }
-  void Zoom(double factor) {
-    const double new_zoom = std::clamp(zoom_ * factor, 1.0, 16.0);
-    const double cx = std::clamp(cursor_.x, 0, view_w_ - 1), cy = std::clamp(cursor_.y, 0, view_h_ - 1);
-    const Eigen::Vector2d under = ToImage(cx, cy);  // keep the point under the cursor in place
-    zoom_ = new_zoom;
-    origin_ = under + Eigen::Vector2d(0.5, 0.5) - Eigen::Vector2d(cx + 0.5, cy + 0.5) / S();
-    ClampOrigin();
-  }
+  Eigen::Vector2d ToImage(double x, double y) const { return view_.ToImage(x, y); }
+  cv::Point2d ToCanvas(const Eigen::Vector2d& p) const { return view_.ToCanvas(p); }
 
   // ---- data --------------------------------------------------------------------------------
   void LoadStart() {
@@ -316,7 +277,7 @@ class Digitizer {
     }
     Status(std::string("tracking ") + (direction > 0 ? "forward" : "backward") + " ...");
     Redraw();
-    cv::waitKey(1);
+    window_->WaitKey(1);
     PushUndo();
     TrackerOptions options;
     options.direction = direction > 0 ? TrackDirection::kForward : TrackDirection::kBackward;
@@ -354,22 +315,17 @@ class Digitizer {
 
   // ---- input -------------------------------------------------------------------------------
   bool HandleKey(int key) {
-    // Arrow, Home and End codes of the GTK and Win32 backends; OpenCV's Qt window keeps the
-    // arrows for itself, hence the letter keys in the help.
-    const bool left = IsKey(key, {0xff51, 0x1000012, 2424832, 65361});
-    const bool right = IsKey(key, {0xff53, 0x1000014, 2555904, 65363});
-    const bool up = IsKey(key, {0xff52, 0x1000013, 2490368, 65362});
-    const bool down = IsKey(key, {0xff54, 0x1000015, 2621440, 65364});
-    const bool home = IsKey(key, {0xff50, 0x1000010, 2359296});
-    const bool end = IsKey(key, {0xff57, 0x1000011, 2293760});
-    const bool del = IsKey(key, {0xffff, 0x1000007, 3014656, 127});
-    const bool enter = IsKey(key, {10, 13, 0xff0d, 0xff8d, 0x1000004, 0x1000005});
-    const bool escape = IsKey(key, {27, 0xff1b, 0x1000000});
-    const int c = (key >= 0 && key < 256) ? std::tolower(key) : -1;
+    // OpenCV's Qt window keeps the arrows for itself, hence the letter keys in the help.
+    const NavigationKey nav = Navigation(key);
+    const bool left = nav == NavigationKey::kLeft, right = nav == NavigationKey::kRight;
+    const bool up = nav == NavigationKey::kUp, down = nav == NavigationKey::kDown;
+    const bool home = nav == NavigationKey::kHome, end = nav == NavigationKey::kEnd;
+    const bool del = IsDeleteKey(key), enter = IsEnterKey(key), escape = IsEscapeKey(key);
+    const int c = KeyChar(key);
     if (jumping_) {
       if (c >= '0' && c <= '9') {
         jump_text_ += static_cast<char>(c);
-      } else if (IsKey(key, {8, 0xff08, 0x1000003})) {
+      } else if (IsBackspaceKey(key)) {
         if (!jump_text_.empty()) jump_text_.pop_back();
       } else if (enter) {
         if (!jump_text_.empty()) GoTo(std::stoi(jump_text_));
@@ -415,12 +371,11 @@ class Digitizer {
       help_ = !help_;
       Log(std::string("help ") + (help_ ? "shown" : "hidden"));
     } else if (c == '+' || c == '=') {
-      Zoom(2);
+      view_.Zoom(2, cursor_);
     } else if (c == '-') {
-      Zoom(0.5);
+      view_.Zoom(0.5, cursor_);
     } else if (c == '0') {
-      zoom_ = 1;
-      origin_ = Eigen::Vector2d::Zero();
+      view_.Reset();
     } else if (c == 'p') {
       const std::string path = options_.out.string() + ".screenshot-" + std::to_string(frame_) + ".png";
       cv::imwrite(path, canvas_);
@@ -430,14 +385,10 @@ class Digitizer {
     return true;
   }
 
-  static void MouseThunk(int event, int x, int y, int flags, void* self) {
-    static_cast<Digitizer*>(self)->OnMouse(event, x, y, flags);
-  }
-
   void OnMouse(int event, int x, int y, int) {
     cursor_ = cv::Point(x, y);
     dirty_ = true;
-    const bool in_view = x >= 0 && y >= 0 && x < view_w_ && y < view_h_;
+    const bool in_view = view_.Contains(cursor_);
     if (event == cv::EVENT_LBUTTONDOWN) {
       if (!in_view) {
         // The landmark list in the panel selects.
@@ -491,21 +442,19 @@ class Digitizer {
     canvas_.create(height, view_w_ + kPanelWidth, CV_8UC3);
     canvas_.setTo(cv::Scalar(40, 40, 40));
     cv::Mat view = canvas_(cv::Rect(0, 0, view_w_, view_h_));
-    const double s = S();
-    const cv::Matx23d m(s, 0, (0.5 - origin_.x()) * s - 0.5, 0, s, (0.5 - origin_.y()) * s - 0.5);
-    cv::warpAffine(frame, view, m, view.size(), s >= 3 ? cv::INTER_NEAREST : cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    view_.Render(frame, view);
     if (trajectories_) DrawTrajectories(view);
     DrawPoints(view);
     DrawPanel();
-    if (help_) DrawHelp(view);
-    cv::imshow(options_.window_name, canvas_);
+    if (help_) DrawHelpOverlay(view, DigitizerKeyHelp());
+    window_->Show(canvas_);
   }
 
   void DrawTrajectories(cv::Mat& view) {
     for (int l = 0; l < 7; ++l) {
       std::vector<cv::Point> run;
       auto flush = [&] {
-        if (run.size() > 1) cv::polylines(view, run, false, kColours[l] * 0.7, 1, cv::LINE_AA, 4);
+        if (run.size() > 1) cv::polylines(view, run, false, LandmarkColour(l) * 0.7, 1, cv::LINE_AA, 4);
         run.clear();
       };
       for (int f = std::max(0, frame_ - 120); f <= std::min(frame_count_ - 1, frame_ + 120); ++f) {
@@ -514,7 +463,7 @@ class Digitizer {
           flush();
           continue;
         }
-        run.push_back(Fixed(ToCanvas(p)));
+        run.push_back(FixedPoint(ToCanvas(p)));
       }
       flush();
     }
@@ -527,29 +476,21 @@ class Digitizer {
       const cv::Point2d c = ToCanvas(p);
       const double q = data_.quality[l][frame_];
       const bool flagged = std::isfinite(q) && q < kFlaggedQuality;
-      const int radius = l == selected_ ? 7 : 5;
-      cv::circle(view, Fixed(c), radius * 16, kColours[l], l == selected_ ? 2 : 1, cv::LINE_AA, 4);
-      cv::line(view, Fixed(c - cv::Point2d(3, 0)), Fixed(c + cv::Point2d(3, 0)), kColours[l], 1, cv::LINE_AA, 4);
-      cv::line(view, Fixed(c - cv::Point2d(0, 3)), Fixed(c + cv::Point2d(0, 3)), kColours[l], 1, cv::LINE_AA, 4);
+      DrawMarker(view, c, LandmarkColour(l), l == selected_ ? 7 : 5, l == selected_ ? 2 : 1);
       std::string label = data_.names[l] + (flagged ? " ?" : "");
-      cv::putText(view, label, cv::Point(int(c.x) + 8, int(c.y) - 6), cv::FONT_HERSHEY_SIMPLEX, 0.4, kColours[l], 1, cv::LINE_AA);
+      cv::putText(view, label, cv::Point(int(c.x) + 8, int(c.y) - 6), cv::FONT_HERSHEY_SIMPLEX, 0.4, LandmarkColour(l), 1, cv::LINE_AA);
     }
   }
 
   void DrawPanel() {
-    const int x0 = view_w_ + 10;
-    int y = 24;
-    auto text = [&](const std::string& line, const cv::Scalar& colour = cv::Scalar(230, 230, 230), double size = 0.5) {
-      cv::putText(canvas_, line, cv::Point(x0, y), cv::FONT_HERSHEY_SIMPLEX, size, colour, 1, cv::LINE_AA);
-      y += 22;
-    };
+    PanelText text(canvas_, view_w_ + 10, 24);
     char line[128];
     std::snprintf(line, sizeof line, "frame %d / %d", frame_, frame_count_ - 1);
-    text(line, cv::Scalar(255, 255, 255), 0.6);
-    std::snprintf(line, sizeof line, "t = %.4f s (%.0f fps)  zoom %gx", frame_ / reader_.info().fps, reader_.info().fps, zoom_);
-    text(line, cv::Scalar(200, 200, 200), 0.42);
-    y += 6;
-    list_top_ = y - 16;
+    text.Line(line, cv::Scalar(255, 255, 255), 0.6);
+    std::snprintf(line, sizeof line, "t = %.4f s (%.0f fps)  zoom %gx", frame_ / reader_.info().fps, reader_.info().fps, view_.zoom());
+    text.Line(line, cv::Scalar(200, 200, 200), 0.42);
+    text.Skip(6);
+    list_top_ = text.y() - 16;
     for (int l = 0; l < 7; ++l) {
       const Eigen::Vector2d p = data_.points[l][frame_];
       const double q = data_.quality[l][frame_];
@@ -559,68 +500,32 @@ class Digitizer {
         state += std::string(" ") + line;
       }
       std::snprintf(line, sizeof line, "%s %d %-9s %s", l == selected_ ? ">" : " ", l + 1, data_.names[l].c_str(), state.c_str());
-      if (l == selected_) cv::rectangle(canvas_, cv::Rect(view_w_ + 4, y - 16, kPanelWidth - 8, 22), cv::Scalar(90, 90, 90), cv::FILLED);
-      cv::putText(canvas_, line, cv::Point(x0, y), cv::FONT_HERSHEY_SIMPLEX, 0.5, kColours[l], 1, cv::LINE_AA);
-      y += 24;
+      if (l == selected_) cv::rectangle(canvas_, cv::Rect(view_w_ + 4, text.y() - 16, kPanelWidth - 8, 22), cv::Scalar(90, 90, 90), cv::FILLED);
+      text.Line(line, LandmarkColour(l));
+      text.Skip(2);
     }
-    y += 4;
-    if (jumping_) text("jump to frame: " + jump_text_ + "_", cv::Scalar(80, 255, 255));
+    text.Skip(4);
+    if (jumping_) text.Line("jump to frame: " + jump_text_ + "_", cv::Scalar(80, 255, 255));
     const Eigen::Vector2d under = ToImage(cursor_.x, cursor_.y);
     if (cursor_.x >= 0 && cursor_.x < view_w_) {
       std::snprintf(line, sizeof line, "cursor u %.2f  v %.2f", under.x(), under.y());
-      text(line, cv::Scalar(200, 200, 200), 0.45);
+      text.Line(line, cv::Scalar(200, 200, 200), 0.45);
     }
-    if (!status_.empty()) text(status_.substr(0, 40), cv::Scalar(120, 255, 120), 0.42);
-    text("h: help", cv::Scalar(160, 160, 160), 0.42);
-    DrawMagnifier(under);
-  }
-
-  void DrawMagnifier(const Eigen::Vector2d& centre) {
-    const int size = kMagnifierSource * kMagnifierZoom;
-    const int x0 = view_w_ + (kPanelWidth - size) / 2, y0 = canvas_.rows - size - 12;
-    cv::Mat box = canvas_(cv::Rect(x0, y0, size, size));
-    if (!(cursor_.x >= 0 && cursor_.x < view_w_ && cursor_.y >= 0 && cursor_.y < view_h_)) {
-      cv::putText(canvas_, "magnifier", cv::Point(x0, y0 - 6), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(160, 160, 160), 1, cv::LINE_AA);
-      cv::rectangle(canvas_, cv::Rect(x0 - 1, y0 - 1, size + 2, size + 2), cv::Scalar(120, 120, 120), 1);
-      return;
-    }
-    // Image point `centre` sits at the box's centre pixel; each image pixel is a z x z block.
-    const double z = kMagnifierZoom, c0 = (size - 1) / 2.0;
-    const cv::Matx23d m(z, 0, c0 - z * centre.x(), 0, z, c0 - z * centre.y());
-    cv::warpAffine(reader_.Frame(frame_), box, m, box.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
-    const cv::Point c(static_cast<int>(c0), static_cast<int>(c0));
-    cv::line(box, c - cv::Point(12, 0), c + cv::Point(12, 0), cv::Scalar(0, 255, 255), 1);
-    cv::line(box, c - cv::Point(0, 12), c + cv::Point(0, 12), cv::Scalar(0, 255, 255), 1);
-    for (int l = 0; l < 7; ++l) {
-      const Eigen::Vector2d p = data_.points[l][frame_];
-      if (!p.allFinite()) continue;
-      const cv::Point2d q((p.x() - centre.x()) * z + c0, (p.y() - centre.y()) * z + c0);
-      cv::circle(box, Fixed(q), 4 * 16, kColours[l], 1, cv::LINE_AA, 4);
-    }
-    cv::rectangle(canvas_, cv::Rect(x0 - 1, y0 - 1, size + 2, size + 2), cv::Scalar(200, 200, 200), 1);
-  }
-
-  void DrawHelp(cv::Mat& view) {
-    const auto lines = DigitizerKeyHelp();
-    const int h = 20 * static_cast<int>(lines.size()) + 20, w = std::min(view.cols - 20, 470);
-    cv::Mat area = view(cv::Rect(10, 10, w, std::min(h, view.rows - 20)));
-    cv::Mat shade(area.size(), area.type(), cv::Scalar(20, 20, 20));
-    cv::addWeighted(area, 0.3, shade, 0.7, 0, area);
-    int y = 30;
-    for (const auto& line : lines) {
-      cv::putText(view, line, cv::Point(20, y), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-      y += 20;
-    }
+    if (!status_.empty()) text.Line(status_.substr(0, 40), cv::Scalar(120, 255, 120), 0.42);
+    text.Line("h: help", cv::Scalar(160, 160, 160), 0.42);
+    std::vector<MagnifierMark> marks;
+    for (int l = 0; l < 7; ++l) marks.push_back({data_.points[l][frame_], LandmarkColour(l)});
+    const cv::Point corner(view_w_ + (kPanelWidth - kMagnifierSize) / 2, canvas_.rows - kMagnifierSize - 12);
+    DrawMagnifier(canvas_, corner, reader_.Frame(frame_), view_.Contains(cursor_) ? &under : nullptr, marks);
   }
 
   DigitizerOptions options_;
   VideoReader reader_;
   fs::path autosave_, session_;
-  bool log_ = false;
-  long events_ = 0;
+  GuiEventLog log_;
+  ZoomView view_;
+  GuiWindow* window_ = nullptr;  // while Run() shows it
   int frame_count_ = 0, frame_ = 0, selected_ = 0;
-  double scale_ = 1, zoom_ = 1;
-  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int view_w_ = 0, view_h_ = 0, list_top_ = 0;
   LandmarkSeries data_;
   std::vector<std::vector<char>> manual_;
@@ -651,10 +556,7 @@ std::vector<std::string> DigitizerKeyHelp() {
 }
 
 void RunDigitizer(const DigitizerOptions& options) {
-  const char* display = std::getenv("DISPLAY");
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if ((!display || !*display) && (!wayland || !*wayland))
-    throw UsageError("digitize needs a display: set DISPLAY (e.g. run under Xvfb :99 with DISPLAY=:99)");
+  RequireDisplay("digitize needs a display: set DISPLAY (e.g. run under Xvfb :99 with DISPLAY=:99)");
   if (options.out.empty()) throw UsageError("digitize needs --out FILE");
   CheckWritable(options.out, true);  // the folder must be writable (existing OUT is handled with the session)
   Digitizer digitizer(options);
