@@ -6,25 +6,13 @@
 # pixel coordinates must equal the clicked ones (canvas -> image: u = (X + 0.5) / S + origin - 0.5)
 # to 0.5 px.
 #
-# Synchronisation: with SKJUMP_DIGITIZE_LOG=1 the digitiser acknowledges every handled event on
-# stderr ("digitize: event N: ..."); each action below sends ONE X event and waits for its
-# acknowledgement (the work it triggers, autosave included, is done before the line is
-# printed). No sleep stands in for a condition, so a loaded machine only makes the test slower.
+# Synchronisation (tests/gui_driver.sh): each action sends ONE X event and waits for the
+# digitiser's acknowledgement, printed once the work it triggers (autosave included) is done.
 set -euo pipefail
 SKJUMP=${1:?usage: digitize_gui_test.sh path/to/skjump}
-PY=/usr/bin/python3
-for tool in Xvfb xdotool ffmpeg $PY; do command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed"; exit 1; }; done
+command -v ffmpeg >/dev/null || { echo "FAIL: ffmpeg is not installed"; exit 1; }
 tmp=$(mktemp -d)
-XVFB_PID=""
-APP_PID=""
-cleanup() {
-  [ -n "$APP_PID" ] && kill "$APP_PID" 2>/dev/null || true
-  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*"; echo "--- digitize log (tail)"; tail -n 40 "$tmp/app.log" 2>/dev/null || true; exit 1; }
-TIMEOUT=${DIGITIZE_TEST_TIMEOUT:-90}  # s to wait for any one acknowledgement (generous: loaded machines)
+. "$(dirname "$0")/gui_driver.sh"
 
 # A smooth random texture (the "athlete") sliding 2 px per frame to the left over a plain
 # background: a feature at u in frame n is at u - 2 (m - n) in frame m, which checks the
@@ -46,92 +34,13 @@ for k in "1-7" "drag" "delete" "next / previous frame" "10 frames" "jump to a fr
   grep -q -- "$k" "$tmp/help.txt" || fail "digitize --help does not list '$k'"
 done
 
-# A display of our own (-displayfd picks a free number, so parallel tests do not collide).
-Xvfb -displayfd 3 -screen 0 1800x1100x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/xvfb.log" &
-XVFB_PID=$!
-for _ in $(seq 600); do [ -s "$tmp/display" ] && break; kill -0 "$XVFB_PID" || fail "Xvfb died"; sleep 0.1; done
-[ -s "$tmp/display" ] || fail "Xvfb gave no display"
-export DISPLAY=":$(head -n1 "$tmp/display")"
-export SKJUMP_DIGITIZE_LOG=1
-export QT_QPA_PLATFORM=xcb
-: >"$tmp/app.log"
-exec {LOGFD}<"$tmp/app.log"
-
-WID=""
-PX=-1
-PY_=-1
-PARTIAL=""
-LAST_LINE=""
-# wait_ack REGEX: reads the log on from where the last wait stopped until a line matches REGEX
-# (bash builtins only, so polling a loaded machine costs little).
-wait_ack() {
-  local regex=$1 waited=0 line
-  while :; do
-    while IFS= read -r line <&"$LOGFD"; do
-      line="$PARTIAL$line"
-      PARTIAL=""
-      if [[ $line =~ $regex ]]; then LAST_LINE=$line; return 0; fi
-    done
-    PARTIAL+=$line  # a line still being written
-    [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null && fail "digitize exited while waiting for '$regex'"
-    [ "$waited" -ge $((TIMEOUT * 20)) ] && fail "no acknowledgement '$regex' within ${TIMEOUT}s"
-    sleep 0.05
-    waited=$((waited + 1))
-  done
-}
+gui_start_display
 start_app() {  # start_app OUT [options...]
-  "$SKJUMP" digitize "$tmp/clip.mp4" --out "$@" --scale 2 >>"$tmp/app.log" 2>&1 &
-  APP_PID=$!
+  app_start "$SKJUMP" digitize "$tmp/clip.mp4" --out "$@" --scale 2
   wait_ack "event [0-9]+: ready"
-  WID=$(timeout "$TIMEOUT" xdotool search --sync --onlyvisible --name '^skjump digitize$' | head -n1) || true
-  [ -n "$WID" ] || fail "no digitize window"
-  # The pointer into the window (the side panel): without a window manager, keys go there. Two
-  # moves, so the acknowledged one is a real motion even if the pointer was already at 1400,900.
-  xdotool mousemove --window "$WID" 1400 900
-  PX=-1
-  move 1401 901
-  xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID" || true
+  find_window '^skjump digitize$' 1400 900
 }
-key() {  # one key per call and acknowledgement
-  local k
-  for k in "$@"; do
-    xdotool key "$k"
-    wait_ack "event [0-9]+: key "
-  done
-}
-move() {
-  [ "$1" = "$PX" ] && [ "$2" = "$PY_" ] && return 0
-  xdotool mousemove --window "$WID" "$1" "$2"
-  wait_ack "event [0-9]+: move $1,$2\$"
-  PX=$1
-  PY_=$2
-}
-click() {
-  move "$1" "$2"
-  xdotool click 1
-  wait_ack "event [0-9]+: click $1,$2 "
-}
-rclick() {
-  move "$1" "$2"
-  xdotool click 3
-  wait_ack "event [0-9]+: right click $1,$2 "
-}
-drag() {
-  move "$1" "$2"
-  xdotool mousedown 1
-  wait_ack "event [0-9]+: click $1,$2 "
-  move "$3" "$4"
-  xdotool mouseup 1
-  wait_ack "event [0-9]+: drop $3,$4 "
-}
-# The state the digitiser reported after the last key.
-expect_state() { [[ $LAST_LINE == *"$1"* ]] || fail "after the last key expected '$1', got: $LAST_LINE"; }
-finish_app() {  # waits for the process to end after Esc or a signal
-  local code=0
-  wait "$APP_PID" || code=$?
-  APP_PID=""
-  [ "$code" -eq 0 ] || fail "digitize exited with code $code"
-}
+finish_app() { app_wait 0; }  # after Esc or a signal
 quit_app() {
   xdotool key Escape
   wait_ack "event [0-9]+: quit \(Esc\)"
