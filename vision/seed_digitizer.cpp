@@ -1,6 +1,7 @@
 #include "vision/seed_digitizer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -28,6 +29,22 @@ cv::Mat Grey(const cv::Mat& image) {
   return grey;
 }
 
+// Median grey level of a CV_8UC1 image (of the absolute difference to the empty scene: the
+// noise, since most of the picture is the scene), from its histogram.
+int MedianLevel(const cv::Mat& image) {
+  std::array<size_t, 256> histogram{};
+  for (int y = 0; y < image.rows; ++y) {
+    const uchar* row = image.ptr<uchar>(y);
+    for (int x = 0; x < image.cols; ++x) ++histogram[row[x]];
+  }
+  size_t below = 0;
+  for (int level = 0; level < 256; ++level) {
+    below += histogram[level];
+    if (2 * below > image.total()) return level;
+  }
+  return 255;
+}
+
 struct Blob {
   double area = 0;
   bool inside = false;
@@ -38,10 +55,7 @@ struct Blob {
 Blob LargestForeground(const cv::Mat& grey, const cv::Mat& background) {
   cv::Mat difference;
   cv::absdiff(grey, background, difference);
-  // Noise from the median absolute difference (most of the picture is the scene).
-  cv::Mat sorted = difference.reshape(1, 1).clone();
-  std::nth_element(sorted.begin<uchar>(), sorted.begin<uchar>() + sorted.cols / 2, sorted.end<uchar>());
-  const double noise = 1.4826 * sorted.at<uchar>(0, sorted.cols / 2);
+  const double noise = 1.4826 * MedianLevel(difference);
   cv::Mat mask = difference > std::max(15.0, 4 * noise);
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, centroids;
