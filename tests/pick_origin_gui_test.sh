@@ -4,7 +4,8 @@
 # (trial.json calibration.origin_px, the truth camera's projection of the world origin), a first
 # click off the edge, then zoom 4x around the edge with = (as +) and a click on its true pixel (which
 # moves the point), Enter. calib.json's origin must be the clicked point (0.001 px) and within
-# 0.5 px of the truth; the world error at the edge is printed. Also: Esc -> exit 2 with nothing
+# 0.5 px of the truth; the world error at the edge is printed. The same with --trial (its
+# calibration image). Also: Esc -> exit 2 with nothing
 # written, no display -> exit 2, --origin with --pick-origin -> exit 2.
 set -euo pipefail
 SKJUMP=${1:?usage: pick_origin_gui_test.sh path/to/skjump}
@@ -29,9 +30,11 @@ code=0
 [ ! -e "$tmp/none.json" ] || fail "an output was written"
 
 gui_start_display
-# start_pick OUT: the calibrate command, waiting for its window.
+# start_pick OUT [INPUT...]: the calibrate command (on IMAGE by default), waiting for its window.
 start_pick() {
-  app_start "$SKJUMP" calibrate "$IMAGE" --pick-origin --out "$1"
+  local out=$1
+  shift
+  app_start "$SKJUMP" calibrate "${@:-$IMAGE}" --pick-origin --out "$out"
   wait_ack "event [0-9]+: ready frame 0 view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the take-off edge$"
   read_view
   find_window '^skjump pick point$' "$($PY -c "print(round(640 * $S) + 150)")" 900
@@ -71,7 +74,22 @@ PY
 read -r _ rms _ _ < <($PY "$HERE/data/calib/check_synth.py" errors "$tmp/calib.json" "$tmp/trial/truth/camera.json" --points "0,0")
 echo "  world error at the take-off edge: $rms mm"
 
-echo "session 2: Esc -> exit 2, nothing written"
+echo "session 2: --trial: the trial's calibration image, one click at 2x, Enter"
+start_pick "$tmp/calib_trial.json" --trial "$tmp/trial/trial.json"
+read -r X Y < <(canvas "$TU" "$TV")
+click "$X" "$Y"
+xdotool key Return
+wait_ack "event [0-9]+: accepted frame 0:"
+app_wait 0
+$PY - "$tmp/calib_trial.json" "$TU" "$TV" <<'PY' || fail "origin picked with --trial"
+import json, math, sys
+got = json.load(open(sys.argv[1]))["report"]["world_frame"]["origin_px"]
+e = math.dist(got, (float(sys.argv[2]), float(sys.argv[3])))
+print(f"  calib.json origin ({got[0]:.4f}, {got[1]:.4f}) px: {e:.4f} px from the truth (0.25 px quantisation per axis at 2x)")
+sys.exit(0 if e <= 0.5 else 1)
+PY
+
+echo "session 3: Esc -> exit 2, nothing written"
 start_pick "$tmp/cancel.json"
 xdotool key Escape
 wait_ack "event [0-9]+: cancelled \(Esc\)"

@@ -114,12 +114,8 @@ class ClickSession {
       GoTo(frame_ + 10);
     } else if (request_.frame_count > 1 && (c == 'q' || nav == NavigationKey::kDown)) {
       GoTo(frame_ - 10);
-    } else if (c == '+' || c == '=') {
-      view_.Zoom(2, cursor_);
-    } else if (c == '-') {
-      view_.Zoom(0.5, cursor_);
-    } else if (c == '0') {
-      view_.Reset();
+    } else {
+      view_.ZoomKey(c, cursor_);
     }
   }
 

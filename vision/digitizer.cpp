@@ -370,17 +370,13 @@ class Digitizer {
     } else if (c == 'h') {
       help_ = !help_;
       Log(std::string("help ") + (help_ ? "shown" : "hidden"));
-    } else if (c == '+' || c == '=') {
-      view_.Zoom(2, cursor_);
-    } else if (c == '-') {
-      view_.Zoom(0.5, cursor_);
-    } else if (c == '0') {
-      view_.Reset();
     } else if (c == 'p') {
       const std::string path = options_.out.string() + ".screenshot-" + std::to_string(frame_) + ".png";
       cv::imwrite(path, canvas_);
       Status("screenshot " + path);
       std::cerr << "digitize: screenshot " << path << "\n";
+    } else {
+      view_.ZoomKey(c, cursor_);
     }
     return true;
   }

@@ -95,6 +95,14 @@ void ZoomView::Reset() {
   origin_ = Eigen::Vector2d::Zero();
 }
 
+bool ZoomView::ZoomKey(int c, const cv::Point& cursor) {
+  if (c == '+' || c == '=') Zoom(2, cursor);
+  else if (c == '-') Zoom(0.5, cursor);
+  else if (c == '0') Reset();
+  else return false;
+  return true;
+}
+
 void ZoomView::Render(const cv::Mat& image, cv::Mat& view) const {
   const double s = scale();
   const cv::Matx23d m(s, 0, (0.5 - origin_.x()) * s - 0.5, 0, s, (0.5 - origin_.y()) * s - 0.5);

@@ -66,6 +66,8 @@ class ZoomView {
   // Multiplies the zoom (1x to 16x), keeping the image point under `cursor` in place.
   void Zoom(double factor, const cv::Point& cursor);
   void Reset();
+  // The zoom keys (KeyChar codes): + or = zooms in 2x, - out, 0 resets. False for other keys.
+  bool ZoomKey(int c, const cv::Point& cursor);
   // Draws `image` as the view shows it into `view` (of view_size()).
   void Render(const cv::Mat& image, cv::Mat& view) const;
 
