@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
 #include "core/data_path.h"
 #include "core/error.h"
@@ -89,6 +90,53 @@ Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Js
 
 }  // namespace
 
+void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::string& landmark_file,
+                            const AnalyzeProgress& progress) {
+  const Trial& trial = analysis.trial;
+  double trigger_time = 0;
+  if (trial.force) {
+    StageTimer timer(analysis.times, "force");
+    if (progress) progress("force", "force plate and photocells");
+    analysis.recording = ReadAnalogRecording(trial.force->file.string(), ImportSettingsOf(trial));
+    const InrunProfile hill = InrunProfile::Load(trial.hill);
+    analysis.force_options = ForceOptionsOfTrial(trial, options.force);
+    analysis.force = AnalyzeForce(*analysis.recording, trial.athlete, hill, analysis.force_options);
+    analysis.trigger_photocell = TriggerPhotocellName(trial, hill);
+    trigger_time = analysis.force->PhotocellTimeOf(analysis.trigger_photocell);
+    if (!std::isfinite(trigger_time))
+      throw InputError(trial.force->file.string(), "column '" + analysis.trigger_photocell + "'",
+                       "the camera's trigger photocell is not in the recording",
+                       "map the trigger photocell's column in trial.json (force.columns), or set force.trigger_photocell");
+    analysis.frame0_time = trigger_time + trial.trigger_latency;
+  }
+
+  {
+    StageTimer timer(analysis.times, "kinematics");
+    if (progress) progress("kinematics", "filtering, centre of gravity, angles, events");
+    const LandmarkSeries world = WorldLandmarks(analysis.pixels, analysis.calibration.calibration);
+    KinematicsOptions kinematics = options.kinematics;
+    kinematics.source = landmark_file;
+    if (analysis.force) {
+      kinematics.t0 = analysis.frame0_time;
+      kinematics.photocell_time = 0.0;  // the trial clock's origin is the 0 m photocell
+      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+    } else {
+      // Without a force recording, t = 0 is the video's take-off instant (SPEC 2).
+      kinematics.t0 = 0;
+      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+      if (analysis.kinematics.takeoff) {
+        kinematics.t0 = -analysis.kinematics.takeoff->frame / trial.fps;
+        analysis.frame0_time = kinematics.t0;
+        analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
+      }
+    }
+  }
+  if (analysis.force && analysis.kinematics.takeoff)
+    analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
+  else if (analysis.force)
+    analysis.sync_problem = "no video take-off instant to compare with the 0 m photocell (" + analysis.kinematics.takeoff_problem + ")";
+}
+
 TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress) {
   TrialAnalysis analysis;
   analysis.trial = trial;
@@ -132,48 +180,7 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     analysis.pixels = TrialLandmarks(trial, video, analysis.video_frames, analysis, options, progress);
   }
 
-  double trigger_time = 0;
-  if (trial.force) {
-    StageTimer timer(analysis.times, "force");
-    if (progress) progress("force", "force plate and photocells");
-    analysis.recording = ReadAnalogRecording(trial.force->file.string(), ImportSettingsOf(trial));
-    const InrunProfile hill = InrunProfile::Load(trial.hill);
-    analysis.force_options = ForceOptionsOfTrial(trial, options.force);
-    analysis.force = AnalyzeForce(*analysis.recording, trial.athlete, hill, analysis.force_options);
-    analysis.trigger_photocell = TriggerPhotocellName(trial, hill);
-    trigger_time = analysis.force->PhotocellTimeOf(analysis.trigger_photocell);
-    if (!std::isfinite(trigger_time))
-      throw InputError(trial.force->file.string(), "column '" + analysis.trigger_photocell + "'",
-                       "the camera's trigger photocell is not in the recording",
-                       "map the trigger photocell's column in trial.json (force.columns), or set force.trigger_photocell");
-    analysis.frame0_time = trigger_time + trial.trigger_latency;
-  }
-
-  {
-    StageTimer timer(analysis.times, "kinematics");
-    if (progress) progress("kinematics", "filtering, centre of gravity, angles, events");
-    const LandmarkSeries world = WorldLandmarks(analysis.pixels, analysis.calibration.calibration);
-    KinematicsOptions kinematics = options.kinematics;
-    kinematics.source = trial.landmarks ? trial.landmarks->string() : trial.video->string();
-    if (analysis.force) {
-      kinematics.t0 = analysis.frame0_time;
-      kinematics.photocell_time = 0.0;  // the trial clock's origin is the 0 m photocell
-      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
-    } else {
-      // Without a force recording, t = 0 is the video's take-off instant (SPEC 2).
-      kinematics.t0 = 0;
-      analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
-      if (analysis.kinematics.takeoff) {
-        kinematics.t0 = -analysis.kinematics.takeoff->frame / trial.fps;
-        analysis.frame0_time = kinematics.t0;
-        analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
-      }
-    }
-  }
-  if (analysis.force && analysis.kinematics.takeoff)
-    analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
-  else if (analysis.force)
-    analysis.sync_problem = "no video take-off instant to compare with the 0 m photocell (" + analysis.kinematics.takeoff_problem + ")";
+  ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
   return analysis;
 }
 
@@ -265,6 +272,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
                         {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}, {"seed_problem", p.seed_problem}});
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
   }
+  results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();
   Json cpu = Json::object();
   for (const auto& stage : analysis.times) times[stage.stage] = stage.seconds, cpu[stage.stage] = stage.cpu_seconds;

@@ -72,6 +72,24 @@ struct TrialAnalysis {
 // landmark file for another video, a calibration for another image size, ...).
 TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress = {});
 
+// The stages after the landmarks (analysis.pixels and .calibration set): the force from the
+// trial's recording, the kinematics on the trial's clock (`landmark_file` named in messages) and
+// the sync check. Part of AnalyzeTrial; AnalysisFromResults runs it on a results folder.
+void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::string& landmark_file,
+                            const AnalyzeProgress& progress = {});
+
+// The analysis of a results folder that WriteTrialOutputs wrote (`skjump overlay --results`):
+// the calibration of DIR/calib.json and the landmarks of DIR/landmarks.csv as they are (no
+// calibration or tracking again), the kinematics recomputed from them with the filter recorded
+// in DIR/kinematics.json, the force from the trial's recording. `trial` is the analysed trial.
+// Throws InputError naming the folder or the file of it that is missing or unreadable.
+TrialAnalysis AnalysisFromResults(const Trial& trial, const std::filesystem::path& dir, const AnalyzeProgress& progress = {});
+
+// The trial a results folder was analysed from: DIR/trial.json when analyze wrote one (a new
+// recording given by its files), else the trial file named in DIR/results.json. InputError when
+// neither exists.
+std::filesystem::path TrialOfResults(const std::filesystem::path& dir);
+
 // results.json (SPEC names as keys; schema in data/schema/results.schema.json).
 Json ResultsDocument(const TrialAnalysis& analysis);
 

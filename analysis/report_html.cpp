@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analysis/quality.h"
 #include "core/html_escape.h"
 #include "core/string_printf.h"
 
@@ -105,6 +106,21 @@ Json StickChart() {
             {"detail", {{"field", "distance"}}}}}};
 }
 
+// The quality section (analysis/quality.h) at the top of the page: one item per warning or note,
+// each with its code, so that a reader (or a test) finds every warning of every stage in one place.
+std::string QualityBox(const Json& quality) {
+  std::string html = "<div id=\"quality\" class=\"quality\"><h2>" + EscapeHtml(QualityHeadline(quality)) + "</h2>";
+  if (!quality.is_array() || quality.empty()) return html + "<p class=\"ok\">Every stage ran without a warning.</p></div>\n";
+  html += "<ul>";
+  for (const Json& item : quality) {
+    const std::string severity = item.value("severity", "warning");
+    html += "<li class=\"" + std::string(severity == "note" ? "q-note" : "q-warning") + "\" data-code=\"" +
+            EscapeHtml(item.value("code", "")) + "\"><span class=\"q-code\">" + EscapeHtml(item.value("stage", "")) + " &middot; " +
+            EscapeHtml(item.value("code", "")) + "</span> " + EscapeHtml(item.value("message", "")) + "</li>";
+  }
+  return html + "</ul></div>\n";
+}
+
 }  // namespace
 
 std::string KinematicsMethodText(const Json& kinematics, std::string (*quote)(const std::string&)) {
@@ -142,6 +158,7 @@ std::string RenderTrialReport(const TrialReportInput& input) {
   std::ostringstream html;
   html << "<p class=\"note\">skjump " << EscapeHtml(results.value("software_version", "")) << " &middot; trial "
        << EscapeHtml(trial.value("file", "")) << "</p>\n";
+  html << QualityBox(results.value("quality", Json::array()));
   html << "<h2>Athlete and trial</h2>\n"
        << KeyValueTable(athlete, {"name", "height", "body_mass", "total_mass"})
        << KeyValueTable(trial, {"round", "distance", "speed"}) << "\n";

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis/analyze_trial.h"
+#include "analysis/quality.h"
 #include "analysis/report_html.h"
 #include "apps/commands.h"
 #include "core/error.h"
@@ -44,6 +45,14 @@ Json TrialFromFiles(const AnalyzeCommandOptions& o) {
   }
   if (!o.force_csv.empty()) trial["force"] = {{"file", absolute(o.force_csv)}};
   return trial;
+}
+
+// Every warning of every stage (analysis/quality.h), printed last so that it stays on the screen.
+void PrintQuality(const Json& quality) {
+  std::printf("%s\n", QualityHeadline(quality).c_str());
+  for (const Json& item : quality)
+    std::printf("  %-7s %-26s %s\n", item.at("severity").get<std::string>().c_str(), item.at("code").get<std::string>().c_str(),
+                item.at("message").get<std::string>().c_str());
 }
 
 void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
@@ -127,6 +136,7 @@ void Run(const AnalyzeCommandOptions& o) {
               analysis.kinematics.takeoff ? ", takeoff_posture.csv" : "", analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
               options.report ? ", report.html" : "");
   if (options.report) std::printf("Report: %s\n", (fs::absolute(o.out) / "report.html").lexically_normal().c_str());
+  PrintQuality(results.at("quality"));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// skjump overlay: the annotated video of a trial alone (the analysis it needs is rerun).
+// skjump overlay: the annotated video of a trial alone. The analysis it needs is rerun, or, with
+// --results DIR, rebuilt from an analysis folder (its landmarks as they are: no tracking again).
 #include <cstdio>
 #include <iostream>
 
@@ -15,12 +16,13 @@ namespace skjump::apps {
 void AddOverlayCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("overlay", "Write the annotated video of a trial (stick figure, angles, CoG, force inset)");
   struct Options {
-    std::string trial, out, crop;
+    std::string trial, out, crop, results;
     int slow_motion = 1;
     bool force = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("trial", o->trial, "trial.json")->required();
+  cmd->add_option("trial", o->trial, "trial.json (with --results: default DIR/trial.json or the trial named in DIR/results.json)");
+  cmd->add_option("--results", o->results, "Reuse the landmarks, calibration and kinematics of this analysis folder (skjump analyze --out DIR)");
   cmd->add_option("--out", o->out, "Output video (H.264 .mp4)")->required();
   cmd->add_option("--slow-motion", o->slow_motion, "Played K times slower (every frame kept)")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Crop to WxH pixels around the athlete");
@@ -35,10 +37,13 @@ void AddOverlayCommand(CLI::App& app) {
       overlay.crop = cv::Size(w, h);
     }
     CheckWritable(o->out, o->force);
-    const Trial trial = LoadTrial(o->trial);
-    const TrialAnalysis analysis = AnalyzeTrial(trial, AnalyzeOptions{}, [](const std::string& stage, const std::string& message) {
+    if (o->trial.empty() && o->results.empty()) throw UsageError("give the trial (TRIAL.json) or an analysis folder (--results DIR)");
+    const Trial trial = LoadTrial(o->trial.empty() ? TrialOfResults(o->results) : fs::path(o->trial));
+    const AnalyzeProgress progress = [](const std::string& stage, const std::string& message) {
       std::cerr << "overlay: " << stage << ": " << message << "\n";
-    });
+    };
+    const TrialAnalysis analysis =
+        o->results.empty() ? AnalyzeTrial(trial, AnalyzeOptions{}, progress) : AnalysisFromResults(trial, o->results, progress);
     overlay.title = trial.athlete.name;
     // Encode next to the output, then move it into place: no half-written video on failure.
     const fs::path temporary = o->out + ".partial.mp4";

@@ -21,7 +21,10 @@ const char* kStyle =
     "table{border-collapse:collapse;font-size:0.9em}td,th{padding:2px 8px;border-bottom:1px solid #eee;text-align:right}"
     "th{text-align:left;font-weight:600}td.l{text-align:left}.kv{display:inline-table;margin-right:2em;vertical-align:top}"
     ".plots{display:flex;flex-wrap:wrap;gap:12px}.plot{margin:0.4em 0}"
-    ".flag{color:#b00;font-weight:600}.ok{color:#070}.note{color:#666;font-size:0.85em}.sig{font-weight:bold}";
+    ".flag{color:#b00;font-weight:600}.ok{color:#070}.note{color:#666;font-size:0.85em}.sig{font-weight:bold}"
+    ".quality{border:2px solid #d08000;background:#fff7e6;padding:0.2em 1em 0.6em;margin:1em 0}"
+    ".quality h2{margin-top:0.4em;border:none}.quality ul{margin:0;padding-left:1.2em}"
+    ".q-warning{color:#a00}.q-note{color:#555}.q-code{font-family:monospace;font-size:0.85em;color:#666}";
 
 std::string ReadLibrary(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

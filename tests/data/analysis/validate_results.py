@@ -37,6 +37,11 @@ def mutations(doc):
     mutate("video checksum too short", lambda d: d["inputs"]["video"].__setitem__("sha256", "abc"))
     mutate("unknown landmark source", lambda d: d.__setitem__("landmark_source", "guessed"))
     mutate("no kinematics part", lambda d: d.pop("kinematics"))
+    mutate("no quality section", lambda d: d.pop("quality"))
+    mutate("quality item with an unknown code",
+           lambda d: d["quality"].append({"code": "looks_odd", "stage": "tracking", "severity": "warning", "message": "x"}))
+    mutate("quality item without a message",
+           lambda d: d["quality"].append({"code": "tracking_lost", "stage": "tracking", "severity": "warning"}))
     mutate("kinematics filter mode unknown", lambda d: d["kinematics"]["filter"].__setitem__("mode", "magic"))
     mutate("kinematics split frame as a string",
            lambda d: d["kinematics"]["filter"].__setitem__("split_at_takeoff_frame", "124"))
