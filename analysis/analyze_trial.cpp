@@ -90,6 +90,17 @@ Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Js
 
 }  // namespace
 
+CalibrationResult LoadCalibrationFile(const fs::path& path) {
+  const Json json = ReadJsonFile(path);
+  CalibrationResult result;
+  result.calibration = PlaneCalibration::FromJson(json, path.string());
+  const Json report = json.value("report", Json::object());
+  if (report.is_object() && report.contains("warnings") && report.at("warnings").is_array())
+    for (const Json& warning : report.at("warnings"))
+      if (warning.is_string()) result.report.warnings.push_back(warning.get<std::string>());
+  return result;
+}
+
 void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::string& landmark_file,
                             const AnalyzeProgress& progress) {
   const Trial& trial = analysis.trial;
@@ -147,7 +158,7 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     StageTimer timer(analysis.times, "calibration");
     if (progress) progress("calibrate", "calibrating the athlete's plane");
     if (trial.calibration.file) {
-      analysis.calibration.calibration = PlaneCalibration::Load(*trial.calibration.file);
+      analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
     } else {
       analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
     }

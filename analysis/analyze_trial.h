@@ -72,6 +72,10 @@ struct TrialAnalysis {
 // landmark file for another video, a calibration for another image size, ...).
 TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress = {});
 
+// A calibration made earlier (calib.json of `skjump calibrate` or of an analysis): the mapping,
+// and its report's warnings, which concern every trial analysed with it (the quality section).
+CalibrationResult LoadCalibrationFile(const std::filesystem::path& path);
+
 // The stages after the landmarks (analysis.pixels and .calibration set): the force from the
 // trial's recording, the kinematics on the trial's clock (`landmark_file` named in messages) and
 // the sync check. Part of AnalyzeTrial; AnalysisFromResults runs it on a results folder.

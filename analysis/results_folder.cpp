@@ -74,7 +74,7 @@ TrialAnalysis AnalysisFromResults(const Trial& trial, const fs::path& dir, const
   {
     StageTimer timer(analysis.times, "results");
     if (progress) progress("results", "reading " + dir.string());
-    analysis.calibration.calibration = PlaneCalibration::Load(calib);
+    analysis.calibration = LoadCalibrationFile(calib);
     analysis.pixels = ReadLandmarkCsv(landmarks.string(), LandmarkUnit::kPixels);
     analysis.landmark_source = "results folder";
     analysis.video_width = analysis.calibration.calibration.width();

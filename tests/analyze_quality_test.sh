@@ -7,6 +7,8 @@
 #  b. landmarks from a file made of the truth's pixels with every point cut where it leaves the
 #     picture (ski tip and shoulder in the early flight): the missing frames per landmark and the
 #     by-distance rows without values are listed with the landmark's name;
+#  a'. the same calibration made beforehand (skjump calibrate) and named by calibration.file: its
+#     report's warnings still reach the quality section;
 #  c. the report in headless Chromium: the quality box is at the top, holds every item of
 #     results.json in order and is visible in a screenshot;
 #  d. tracked from the seeds (the same trial): the tracker's losses per landmark are listed;
@@ -100,6 +102,21 @@ for line, item in zip(lines[1:], q):
     assert line.split(None, 2) == [item["severity"], item["code"], item["message"]], f"{line!r} != {item}"
 print(f"quality: {len(q)} items, lens distortion, landmark losses {frames}, {len(missing)} by-distance rows without values")
 PY
+
+echo "== a': the same calibration made beforehand (skjump calibrate), named by calibration.file"
+"$skjump" calibrate --trial "$T/cut.json" --distortion none --out "$T/calib_none.json" >/dev/null 2>&1 || fail "calibrate"
+$py - "$T" <<'PY'
+import json, sys
+T = sys.argv[1]
+trial = json.load(open(f"{T}/cut.json"))
+trial["calibration"] = {"file": "calib_none.json"}
+json.dump(trial, open(f"{T}/calib_file.json", "w"), indent=1)
+PY
+"$skjump" analyze "$T/calib_file.json" --out "$work/calib_file" --quiet --no-overlay --no-report > "$work/calib_file.txt" \
+  || fail "analyze calib_file.json: exit $?"
+grep -Eq "^  warning lens_distortion +the control points show lens distortion" "$work/calib_file.txt" \
+  || fail "calibration.file: the calibration's lens-distortion warning is not listed"
+$py "$checks/validate_results.py" "$schema" "$work/calib_file/results.json" || fail "calibration.file: schema"
 
 echo "== c: the quality box in the report, in headless Chromium"
 $py "$src/tests/report_check.py" "$work/cut/report.html" --min-charts 6 --render --screenshot "$artifacts/quality_report.png" \
