@@ -90,6 +90,53 @@ Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Js
 
 }  // namespace
 
+TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress) {
+  TrialAnalysis analysis;
+  analysis.trial = trial;
+  const std::string trial_file = trial.path.string();
+  if (!trial.video) throw InputError(trial_file, "field 'video'", "is missing", "name the trial's video file");
+
+  {
+    StageTimer timer(analysis.times, "calibration");
+    if (progress) progress("calibrate", "calibrating the athlete's plane");
+    if (trial.calibration.file) {
+      analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
+    } else {
+      analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
+    }
+  }
+
+  VideoReader video(*trial.video, trial.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  {
+    StageTimer timer(analysis.times, "decode");
+    if (progress) progress("video", "decoding " + trial.video->filename().string());
+    analysis.video_frames = video.CountFrames();
+    analysis.video_width = video.info().width;
+    analysis.video_height = video.info().height;
+    // Named after the calibration: it is the calibration that belongs to another camera setting.
+    const PlaneCalibration& calibration = analysis.calibration.calibration;
+    if (calibration.width() != analysis.video_width || calibration.height() != analysis.video_height) {
+      const fs::path source = trial.calibration.file ? *trial.calibration.file
+                              : trial.calibration.image ? *trial.calibration.image : trial.path;
+      throw InputError(source.string(), "",
+                       "is a calibration for " + std::to_string(calibration.width()) + "x" + std::to_string(calibration.height()) +
+                           " pixel images but the video " + trial.video->string() + " is " + std::to_string(analysis.video_width) +
+                           "x" + std::to_string(analysis.video_height),
+                       "calibrate with an image taken with the video's camera setting");
+    }
+    if (video.truncated())
+      throw InputError(trial.video->string(), "", "is truncated (" + std::to_string(analysis.video_frames) + " readable frames)",
+                       "copy the recording again from the camera");
+  }
+  {
+    StageTimer timer(analysis.times, "landmarks");
+    analysis.pixels = TrialLandmarks(trial, video, analysis.video_frames, analysis, options, progress);
+  }
+
+  ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
+  return analysis;
+}
+
 CalibrationResult LoadCalibrationFile(const fs::path& path) {
   const Json json = ReadJsonFile(path);
   CalibrationResult result;
@@ -146,53 +193,6 @@ void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& optio
     analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
   else if (analysis.force)
     analysis.sync_problem = "no video take-off instant to compare with the 0 m photocell (" + analysis.kinematics.takeoff_problem + ")";
-}
-
-TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, const AnalyzeProgress& progress) {
-  TrialAnalysis analysis;
-  analysis.trial = trial;
-  const std::string trial_file = trial.path.string();
-  if (!trial.video) throw InputError(trial_file, "field 'video'", "is missing", "name the trial's video file");
-
-  {
-    StageTimer timer(analysis.times, "calibration");
-    if (progress) progress("calibrate", "calibrating the athlete's plane");
-    if (trial.calibration.file) {
-      analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
-    } else {
-      analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
-    }
-  }
-
-  VideoReader video(*trial.video, trial.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
-  {
-    StageTimer timer(analysis.times, "decode");
-    if (progress) progress("video", "decoding " + trial.video->filename().string());
-    analysis.video_frames = video.CountFrames();
-    analysis.video_width = video.info().width;
-    analysis.video_height = video.info().height;
-    // Named after the calibration: it is the calibration that belongs to another camera setting.
-    const PlaneCalibration& calibration = analysis.calibration.calibration;
-    if (calibration.width() != analysis.video_width || calibration.height() != analysis.video_height) {
-      const fs::path source = trial.calibration.file ? *trial.calibration.file
-                              : trial.calibration.image ? *trial.calibration.image : trial.path;
-      throw InputError(source.string(), "",
-                       "is a calibration for " + std::to_string(calibration.width()) + "x" + std::to_string(calibration.height()) +
-                           " pixel images but the video " + trial.video->string() + " is " + std::to_string(analysis.video_width) +
-                           "x" + std::to_string(analysis.video_height),
-                       "calibrate with an image taken with the video's camera setting");
-    }
-    if (video.truncated())
-      throw InputError(trial.video->string(), "", "is truncated (" + std::to_string(analysis.video_frames) + " readable frames)",
-                       "copy the recording again from the camera");
-  }
-  {
-    StageTimer timer(analysis.times, "landmarks");
-    analysis.pixels = TrialLandmarks(trial, video, analysis.video_frames, analysis, options, progress);
-  }
-
-  ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
-  return analysis;
 }
 
 Json ResultsDocument(const TrialAnalysis& analysis) {
