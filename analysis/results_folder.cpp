@@ -79,6 +79,14 @@ TrialAnalysis AnalysisFromResults(const Trial& trial, const fs::path& dir, const
     analysis.landmark_source = "results folder";
     analysis.video_width = analysis.calibration.calibration.width();
     analysis.video_height = analysis.calibration.calibration.height();
+    // A folder of another trial: its calibration is for another camera setting.
+    const auto size = VideoFrameSize(*trial.video);
+    if (size && (size->x() != analysis.video_width || size->y() != analysis.video_height))
+      throw InputError(calib.string(), "",
+                       "is for " + std::to_string(analysis.video_width) + "x" + std::to_string(analysis.video_height) +
+                           " pixel images but the trial's video " + trial.video->string() + " is " + std::to_string(size->x()) +
+                           "x" + std::to_string(size->y()),
+                       "give the results folder of this trial");
     if (progress)
       progress("results", "landmarks from " + landmarks.string() + " (" + std::to_string(analysis.pixels.rows()) +
                               " frames, not tracked again)");

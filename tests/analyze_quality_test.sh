@@ -14,8 +14,8 @@
 #  d. tracked from the seeds (the same trial): the tracker's losses per landmark are listed;
 #  e. overlay --results DIR: the video of the folder's landmarks (a copy whose hip is moved 6 px
 #     is drawn with the moved hip, found by decoding the take-off frame: the landmarks were read,
-#     not tracked again), as many frames as the input; the trial found from the folder; a missing folder or a folder without landmarks.csv exits 2
-#     naming it; `overlay TRIAL.json` still works.
+#     not tracked again), as many frames as the input; the trial found from the folder; a missing folder, a folder without landmarks.csv or one
+#     calibrated for another image size exits 2 naming it; `overlay TRIAL.json` still works.
 set -euo pipefail
 skjump="$1"
 src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -186,10 +186,15 @@ set +e
 mkdir "$work/partial" && cp "$work/cut/results.json" "$work/cut/calib.json" "$work/cut/kinematics.json" "$work/partial/"
 "$skjump" overlay --results "$work/partial" --out "$work/bad2.mp4" 2> "$work/bad2.err"; code2=$?
 "$skjump" overlay --out "$work/bad3.mp4" 2> "$work/bad3.err"; code3=$?
+cp -r "$work/cut" "$work/other"  # as if of another camera setting
+$py -c "import json, sys; c = json.load(open(sys.argv[1])); c['image_size'] = [320, 240]; json.dump(c, open(sys.argv[1], 'w'))" \
+  "$work/other/calib.json"
+"$skjump" overlay --results "$work/other" --out "$work/bad4.mp4" 2> "$work/bad4.err"; code4=$?
 set -e
-cat "$work/bad1.err" "$work/bad2.err" "$work/bad3.err"
+cat "$work/bad1.err" "$work/bad2.err" "$work/bad3.err" "$work/bad4.err"
 [ "$code1" = 2 ] && grep -q "no_such_folder" "$work/bad1.err" || fail "missing folder: exit $code1"
 [ "$code2" = 2 ] && grep -q "partial/landmarks.csv" "$work/bad2.err" || fail "folder without landmarks.csv: exit $code2"
 [ "$code3" = 2 ] || fail "neither trial nor --results: exit $code3"
-for f in bad1 bad2 bad3; do [ ! -e "$work/$f.mp4" ] || fail "$f.mp4 written"; done
+[ "$code4" = 2 ] && grep -q "other/calib.json: is for 320x240 pixel images" "$work/bad4.err" || fail "another camera's folder: exit $code4"
+for f in bad1 bad2 bad3 bad4; do [ ! -e "$work/$f.mp4" ] || fail "$f.mp4 written"; done
 echo "analyze quality and overlay --results: all checks passed"
