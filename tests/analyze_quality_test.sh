@@ -14,8 +14,9 @@
 #  d. tracked from the seeds (the same trial): the tracker's losses per landmark are listed;
 #  e. overlay --results DIR: the video of the folder's landmarks (a copy whose hip is moved 6 px
 #     is drawn with the moved hip, found by decoding the take-off frame: the landmarks were read,
-#     not tracked again), as many frames as the input; the trial found from the folder; a missing folder, a folder without landmarks.csv or one
-#     calibrated for another image size exits 2 naming it; `overlay TRIAL.json` still works.
+#     not tracked again), as many frames as the input; the trial found from the folder; a
+#     missing folder, a folder without landmarks.csv or one calibrated for another image size
+#     exits 2 naming it; `overlay TRIAL.json` still works.
 set -euo pipefail
 skjump="$1"
 src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
