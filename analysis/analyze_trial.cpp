@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
 #include "core/data_path.h"
 #include "core/error.h"
@@ -99,7 +100,7 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     StageTimer timer(analysis.times, "calibration");
     if (progress) progress("calibrate", "calibrating the athlete's plane");
     if (trial.calibration.file) {
-      analysis.calibration.calibration = PlaneCalibration::Load(*trial.calibration.file);
+      analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
     } else {
       analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
     }
@@ -132,6 +133,24 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     analysis.pixels = TrialLandmarks(trial, video, analysis.video_frames, analysis, options, progress);
   }
 
+  ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
+  return analysis;
+}
+
+CalibrationResult LoadCalibrationFile(const fs::path& path) {
+  const Json json = ReadJsonFile(path);
+  CalibrationResult result;
+  result.calibration = PlaneCalibration::FromJson(json, path.string());
+  const Json report = json.value("report", Json::object());
+  if (report.is_object() && report.contains("warnings") && report.at("warnings").is_array())
+    for (const Json& warning : report.at("warnings"))
+      if (warning.is_string()) result.report.warnings.push_back(warning.get<std::string>());
+  return result;
+}
+
+void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::string& landmark_file,
+                            const AnalyzeProgress& progress) {
+  const Trial& trial = analysis.trial;
   double trigger_time = 0;
   if (trial.force) {
     StageTimer timer(analysis.times, "force");
@@ -154,7 +173,7 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     if (progress) progress("kinematics", "filtering, centre of gravity, angles, events");
     const LandmarkSeries world = WorldLandmarks(analysis.pixels, analysis.calibration.calibration);
     KinematicsOptions kinematics = options.kinematics;
-    kinematics.source = trial.landmarks ? trial.landmarks->string() : trial.video->string();
+    kinematics.source = landmark_file;
     if (analysis.force) {
       kinematics.t0 = analysis.frame0_time;
       kinematics.photocell_time = 0.0;  // the trial clock's origin is the 0 m photocell
@@ -174,7 +193,6 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     analysis.sync = CheckTakeoffSync(trigger_time, analysis.kinematics.takeoff->frame, trial.fps, trial.trigger_latency);
   else if (analysis.force)
     analysis.sync_problem = "no video take-off instant to compare with the 0 m photocell (" + analysis.kinematics.takeoff_problem + ")";
-  return analysis;
 }
 
 Json ResultsDocument(const TrialAnalysis& analysis) {
@@ -265,6 +283,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
                         {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}, {"seed_problem", p.seed_problem}});
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
   }
+  results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();
   Json cpu = Json::object();
   for (const auto& stage : analysis.times) times[stage.stage] = stage.seconds, cpu[stage.stage] = stage.cpu_seconds;
