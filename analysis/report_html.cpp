@@ -188,6 +188,12 @@ std::string RenderTrialReport(const TrialReportInput& input) {
   html << "<h2>Calibration and synchronisation</h2>\n";
   if (results.contains("calibration") && results.at("calibration").is_object())
     html << KeyValueTable(results.at("calibration"), {"points", "rms_px", "max_px", "rms_mm", "max_mm"});
+  if (!input.calibration_image_base64.empty())
+    html << "<figure id=\"calibration-image\"><img alt=\"calibration image with the world origin and axes\" width=\"640\" "
+            "src=\"data:image/png;base64,"
+         << input.calibration_image_base64
+         << "\"><figcaption>Calibration: origin and axes. The ring marks the world origin (the take-off edge), X (red) "
+            "and Y (blue) are 1 m long; grey lines are the 1 m grid, green the frame's tags.</figcaption></figure>\n";
   if (results.contains("sync") && results.at("sync").is_object()) {
     const Json& sync = results.at("sync");
     const bool flagged = sync.value("flagged", false);

@@ -22,6 +22,9 @@ struct TrialReportInput {
   Json results;
   Json series;
   std::string overlay_video_base64;  // empty: no video element
+  // PNG of the calibration image with the world origin and axes drawn (calib/debug_image.h);
+  // empty: no such figure.
+  std::string calibration_image_base64;
 };
 
 // How the kinematics were obtained, from results.json's "kinematics" part: the filter in one

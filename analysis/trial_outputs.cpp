@@ -1,9 +1,12 @@
 // WriteTrialOutputs: every file of SPEC section 11 for one analysed trial.
 #include <cmath>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "analysis/analyze_trial.h"
 #include "analysis/overlay_video.h"
 #include "analysis/report_html.h"
+#include "calib/debug_image.h"
 #include "core/output_files.h"
 #include "kinematics/kinematics_output.h"
 #include "sync/force_report.h"
@@ -92,6 +95,14 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
                       analysis.force, overlay, dir / "overlay.mp4");
   }
   if (options.overlay && options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
+  // The calibration image with the origin and axes drawn, so that a wrong origin shows.
+  std::string calibration_base64;
+  if (!analysis.calibration.image.empty()) {
+    std::vector<uchar> png;
+    cv::imencode(".png", DrawCalibrationDebugImage(analysis.calibration.image, analysis.calibration), png);
+    write("calibration.png", std::string(png.begin(), png.end()));
+    if (options.report) calibration_base64 = Base64OfFile(dir / "calibration.png");
+  }
   // The checksums in the results read every input once: build the document once, then add the
   // report's own stage time.
   Json results = ResultsDocument(analysis);
@@ -99,7 +110,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     {
       StageTimer timer(analysis.times, "report");
       if (progress) progress("report", "writing report.html");
-      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64}));
+      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64, calibration_base64}));
     }
     results["stage_seconds"]["report"] = analysis.times.back().seconds;
     results["stage_cpu_seconds"]["report"] = analysis.times.back().cpu_seconds;

@@ -67,8 +67,14 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
     std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
                 results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
   std::printf("%s\n", KinematicsMethodText(results["kinematics"]).c_str());
-  std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm\n", results["calibration"]["points"].get<int>(),
+  std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
+  // The lens distortion fitted, and whether auto chose it (calib.json's report has the test).
+  const Json distortion = results["calibration"]["report"].value("distortion", Json::object());
+  if (distortion.contains("model"))
+    std::printf("; lens distortion %s (--distortion %s)", distortion["model"].get<std::string>().c_str(),
+                distortion.value("requested", std::string("?")).c_str());
+  std::printf("\n");
   std::printf("Time per stage:");
   double wall = 0, cpu = 0;
   for (const auto& stage : analysis.times) {

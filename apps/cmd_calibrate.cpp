@@ -38,14 +38,21 @@ void AddCalibrateCommand(CLI::App& app) {
       "Calibrate the athlete's plane from the 2 m frame (AprilTags in an image or clip) and/or control points; writes calib.json");
   cmd->footer(
       "Inputs: IMAGE or CLIP of the frame (tag36h11 ids 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left; a tag's centre\n"
-      "marks a frame corner), or --trial TRIAL.json (takes image, points, origin_px, rotation_deg, tag_size, frame_size,\n"
-      "plane_offset, intrinsics from its 'calibration'), or --points FILE --image-size WxH.\n"
+      "marks a frame corner), or --trial TRIAL.json (takes image, points, origin_px or frame_position [+ frame_position_tag],\n"
+      "rotation_deg, tag_size, frame_size, plane_offset, intrinsics, distortion from its 'calibration'), or --points FILE\n"
+      "--image-size WxH.\n"
+      "World origin (the take-off edge): --origin U,V (its pixel) or --frame-position X,Y (where the frame stands relative\n"
+      "to it: the world X, Y in m of the centre of tag --frame-position-tag, X forward along the jump, Y up), one of the two.\n"
+      "Lens distortion: --distortion auto (default) fits k1, and k1k2, only when an F-test of the control points' residuals\n"
+      "finds the term significant (p < 0.001); the test and what the term changes in mm are printed and stored in calib.json.\n"
       "Points file: CSV u,v,x,y[,label][,system]: pixels and metres; system 'world' (default: the take-off frame, origin at\n"
       "the edge, X forward, Y up; no --origin needed) or 'frame' (the frame's own axes: tag 0's centre at (0,0), x along the\n"
       "bottom edge, y up; placed in the world by --origin and --rotation). Extra points (photocell posts, the edge) extend the\n"
       "calibration across the field of view.");
   struct Options {
-    std::string input, trial, points, image_size, origin, intrinsics, out, debug_image, distortion, perspective = "auto";
+    std::string input, trial, points, image_size, origin, frame_position, intrinsics, out, debug_image, distortion = "auto",
+                perspective = "auto";
+    int frame_position_tag = 0;
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
     bool json = false, force = false;
@@ -56,10 +63,17 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--points", o->points, "Control points CSV u,v,x,y[,label][,system] (clicked corners, posts, the edge)");
   cmd->add_option("--image-size", o->image_size, "WxH in pixels, for --points without an image");
   cmd->add_option("--origin", o->origin, "U,V: pixel of the take-off edge (the world origin)");
+  cmd->add_option("--frame-position", o->frame_position,
+                  "X,Y in m: world position of a frame tag's centre relative to the take-off edge (X forward, Y up), instead of --origin");
+  auto* frame_tag = cmd->add_option("--frame-position-tag", o->frame_position_tag,
+                                    "The tag --frame-position gives: 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left")
+                        ->capture_default_str();
   auto* rotation = cmd->add_option("--rotation", o->rotation, "Frame tilt in degrees, counter-clockwise (0: bottom edge horizontal)");
   auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
   auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
-  cmd->add_option("--distortion", o->distortion, "Radial lens distortion to fit: none, k1 or k1k2 (default none)");
+  auto* distortion = cmd->add_option("--distortion", o->distortion,
+                                     "Radial lens distortion: auto (fitted when the control points show it, F-test), none, k1 or k1k2")
+                         ->capture_default_str();
   cmd->add_option("--perspective", o->perspective,
                   "Perspective terms of the mapping: auto (kept when an F-test finds them significant), on or off")
       ->capture_default_str();
@@ -70,18 +84,30 @@ void AddCalibrateCommand(CLI::App& app) {
   auto* camera_distance = cmd->add_option("--camera-distance", o->camera_distance,
                                           "m, camera-to-plane distance assumed for the scale-error estimate when not measurable (default 10)");
   cmd->add_option("--out", o->out, "Output calib.json (default: calib.json, beside the trial with --trial)");
-  cmd->add_option("--debug-image", o->debug_image, "PNG with tags, control points, residual vectors and world axes drawn");
+  cmd->add_option("--debug-image", o->debug_image,
+                  "PNG with tags, control points, residual vectors, the world origin and X/Y axes (1 m) drawn");
   cmd->add_flag("--json", o->json, "Print calib.json (mapping and report) as JSON");
   cmd->add_flag("--force", o->force, "Replace existing outputs");
-  cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance] {
+  cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance, frame_tag, distortion] {
     CalibrateOptions options;
     if (!o->origin.empty()) options.origin_px = ParsePair(o->origin, ',', "--origin");
+    if (!o->frame_position.empty()) {
+      options.frame_position = ParsePair(o->frame_position, ',', "--frame-position");
+      if (!options.frame_position->allFinite())
+        throw UsageError("--frame-position must be X,Y in metres (finite numbers), not '" + o->frame_position + "'");
+    }
+    if (options.origin_px && options.frame_position)
+      throw UsageError("give either --origin U,V (the take-off edge's pixel) or --frame-position X,Y (the frame's position "
+                       "relative to the edge), not both");
+    if (frame_tag->count() && !options.frame_position) throw UsageError("--frame-position-tag needs --frame-position X,Y");
+    options.frame_position_tag = o->frame_position_tag;
     if (rotation->count()) options.rotation_deg = o->rotation;
     if (tag_size->count()) options.tag_size = o->tag_size;
     if (frame_size->count()) options.frame_size = o->frame_size;
     if (plane_offset->count()) options.plane_offset = o->plane_offset;
     if (camera_distance->count()) options.camera_distance = o->camera_distance;
-    if (!o->distortion.empty()) options.distortion = ParseDistortionModel(o->distortion);
+    // Given on the command line it overrides the trial's calibration.distortion; else auto unless the trial says.
+    if (distortion->count() || o->trial.empty()) options.distortion = ParseDistortionModel(o->distortion);
     options.perspective = ParsePerspectiveMode(o->perspective);
     if (!o->intrinsics.empty()) options.intrinsics = o->intrinsics;
     for (const auto& v : o->views) options.intrinsics_views.emplace_back(v);

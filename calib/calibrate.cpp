@@ -12,6 +12,7 @@
 #include "calib/camera_estimation.h"
 #include "calib/tag_averaging.h"
 #include "core/error.h"
+#include "core/string_printf.h"
 
 namespace fs = std::filesystem;
 
@@ -63,6 +64,65 @@ double PerspectiveVariation(const Eigen::Matrix3d& world_to_pixel, const std::ve
   return mean != 0 ? (high - low) / std::abs(mean) : 0;
 }
 constexpr double kMinPerspectiveVariation = 0.01;  // 1 %: a 100 px frame then differs by 1 px in size across it
+
+bool InsideImage(const Eigen::Vector2d& p, int width, int height) {
+  return p.x() >= -0.5 && p.x() <= width - 0.5 && p.y() >= -0.5 && p.y() <= height - 0.5;
+}
+
+// An error about the placement options, naming the option or (from a trial) its field.
+[[noreturn]] void PlacementError(const CalibrateOptions& options, const std::string& option, const std::string& field,
+                                 const std::string& problem, const std::string& fix) {
+  if (!options.placement_file.empty()) throw InputError(options.placement_file, "field '" + field + "'", problem, fix);
+  throw UsageError(option + " " + problem + ": " + fix);
+}
+
+// Exactly one placement, inside the image / finite / a frame tag.
+void CheckPlacement(const CalibrateOptions& options, int width, int height) {
+  if (options.origin_px && options.frame_position)
+    PlacementError(options, "--origin and --frame-position", "calibration.origin_px and calibration.frame_position",
+                   "are both given", "keep one: the take-off edge's pixel (origin) or the frame's position relative to the edge");
+  if (options.origin_px && !(options.origin_px->allFinite() && InsideImage(*options.origin_px, width, height)))
+    PlacementError(options, "--origin", "calibration.origin_px",
+                   "(" + Fixed(options.origin_px->x(), 1) + ", " + Fixed(options.origin_px->y(), 1) + ") is outside the " +
+                       std::to_string(width) + "x" + std::to_string(height) + " calibration image",
+                   "give the take-off edge's pixel in that image (u right, v down), or, when the edge is out of view, "
+                   "the frame's position relative to it (--frame-position X,Y, calibration.frame_position)");
+  if (options.frame_position && !options.frame_position->allFinite())
+    PlacementError(options, "--frame-position", "calibration.frame_position", "must be finite numbers",
+                   "give X,Y in metres: the world position of the tag's centre (X forward from the edge, Y up)");
+  if (options.frame_position_tag < 0 || options.frame_position_tag > 3)
+    PlacementError(options, "--frame-position-tag", "calibration.frame_position_tag",
+                   "is " + std::to_string(options.frame_position_tag) + ", not a frame tag",
+                   "give 0 (bottom-left), 1 (bottom-right), 2 (top-right) or 3 (top-left)");
+}
+
+// The pixel of world (0, 0) under a fit; NaN when it lies beyond where the distortion model is
+// invertible (far outside the image, where barrel distortion folds back inwards).
+Eigen::Vector2d OriginPixel(const PlaneFit& fit) {
+  const Eigen::Vector3d q = fit.world_to_pixel * Eigen::Vector3d(0, 0, 1);
+  const Eigen::Vector2d undistorted = q.head<2>() / q.z();
+  const Eigen::Vector2d pixel = fit.distortion.Distort(undistorted);
+  if (!pixel.allFinite() || (fit.distortion.Undistort(pixel) - undistorted).norm() > 0.01) return {NAN, NAN};
+  return pixel;
+}
+
+// Frame system -> world translation T (world = R frame + T) of frame-system points alone.
+Eigen::Vector2d FrameTranslation(const std::vector<ControlPoint>& frame_points, const CalibrateOptions& options,
+                                 const PlaneFitOptions& fit_options, const Eigen::Matrix2d& rot, const std::string& source,
+                                 Json& placement) {
+  if (options.frame_position) {
+    placement["placed_by"] = "frame position";
+    placement["frame_position_m"] = {options.frame_position->x(), options.frame_position->y()};
+    placement["frame_position_tag"] = options.frame_position_tag;
+    return *options.frame_position - rot * FrameTagCentre(options.frame_position_tag, options.frame_size.value_or(2.0));
+  }
+  if (!options.origin_px)
+    throw UsageError("the world origin is unknown: give --origin U,V (the take-off edge's pixel) or --frame-position X,Y (the "
+                     "world position of tag 0's centre relative to the edge), calibration.origin_px or calibration.frame_position "
+                     "in trial.json, or control points in world coordinates");
+  placement["placed_by"] = "origin";
+  return -rot * FitToPlane(Fit(frame_points, fit_options, source), *options.origin_px);
+}
 
 std::string IdList(const std::vector<int>& ids) {
   if (ids.empty()) return "none";
@@ -121,10 +181,31 @@ std::vector<std::pair<int, cv::Mat>> ReadCalibrationFrames(const fs::path& path,
   return frames;
 }
 
-CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& input_points, int width, int height,
-                                             const CalibrateOptions& options, const std::string& source,
-                                             const std::optional<CameraModel>& intrinsics, const std::string& intrinsics_source) {
-  if (width <= 0 || height <= 0) throw UsageError("the image size is unknown: give --image-size WxH with a points file");
+namespace {
+
+// Without distortion fitted, ChooseDistortion is the check that none hides: its evidence goes into
+// the report, and when the user forced "none" on points that show distortion, a warning says how
+// far positions are off (the difference of the two mappings over the image).
+void AddDistortionTest(const std::vector<ControlPoint>& points, const PlaneFitOptions& fit_options, const std::string& source,
+                       DistortionModel requested, CalibrationReport& report) {
+  std::vector<Eigen::Vector2d> plane, pixels;
+  for (const auto& p : points) plane.push_back(p.position), pixels.push_back(p.pixel);
+  const DistortionChoice test = ChooseDistortion(plane, pixels, fit_options, source);
+  report.distortion_test = test;
+  report.extra["distortion_check"] = {{"k1", test.k1}, {"k1_sigma", test.k1_sigma}, {"significance", test.significance()},
+                                      {"p_value", test.p_k1}, {"border_difference_mm", test.k1_field_difference_m * 1000}};
+  if (requested == DistortionModel::kNone && test.chosen != DistortionModel::kNone)
+    report.warnings.push_back("the control points show lens distortion (k1 " + Fixed(test.k1, 4) + " +- " + Fixed(test.k1_sigma, 4) +
+                              ", F-test p = " + StringPrintf("%.2g", test.p_k1) +
+                              "): without it fitted, positions in the image are off by up to " +
+                              Fixed(test.k1_field_difference_m * 1000, 0) + " mm; use --distortion auto (the default) or k1");
+}
+
+// The calibration with `options.distortion` a model (not auto); `requested` is what the user asked.
+CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_points, int width, int height,
+                                     const CalibrateOptions& options, const std::string& source,
+                                     const std::optional<CameraModel>& intrinsics, const std::string& intrinsics_source,
+                                     DistortionModel requested) {
   const double rotation = options.rotation_deg.value_or(0);
   const double frame_size = options.frame_size.value_or(2.0);
   const double plane_offset = options.plane_offset.value_or(0);
@@ -145,6 +226,7 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
                      "give the four frame corners (or more points) with known coordinates");
   PlaneFitOptions fit_options;
   fit_options.distortion = options.distortion.value_or(DistortionModel::kNone);
+  report.distortion_requested = DistortionModelName(requested);
   fit_options.centre = options.centre;
   fit_options.perspective = options.perspective;
   fit_options.robust_px = options.robust_px;
@@ -172,13 +254,15 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
       }
       translation = sum / static_cast<double>(others.size());
       placement["placed_by"] = "world points";
+      if (options.frame_position) {
+        Json unused;
+        const Eigen::Vector2d given = FrameTranslation(frame_points, options, fit_options, rot, source, unused);
+        if ((given - translation).norm() > 0.05)
+          report.warnings.push_back("the frame position puts the frame " + Fixed((given - translation).norm()) +
+                                    " m from where the world-coordinate points place it: check --frame-position or the points");
+      }
     } else {
-      if (!options.origin_px)
-        throw UsageError("the world origin is unknown: give --origin U,V (the take-off edge's pixel), calibration.origin_px in "
-                         "trial.json, or control points in world coordinates");
-      const PlaneFit local = Fit(frame_points, fit_options, source);
-      translation = -rot * FitToPlane(local, *options.origin_px);
-      placement["placed_by"] = "origin";
+      translation = FrameTranslation(frame_points, options, fit_options, rot, source, placement);
     }
     for (auto& p : frame_points) p.position = rot * p.position + translation;
     placement["frame_origin_world_m"] = {translation.x(), translation.y()};
@@ -192,7 +276,17 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
 
   const PlaneFit fit = Fit(points, fit_options, source);
   PlaneCalibration calibration(fit.world_to_pixel, fit.distortion, width, height);
-  if (options.origin_px) {
+  std::optional<Eigen::Vector2d> origin_px = options.origin_px;
+  if (!origin_px && options.frame_position && !frame_points.empty()) {
+    origin_px = OriginPixel(fit);
+    placement["origin_px_from_frame_position"] = {origin_px->x(), origin_px->y()};
+    if (!(origin_px->allFinite() && InsideImage(*origin_px, width, height)))
+      report.warnings.push_back("the frame position puts the world origin (the take-off edge) outside the image" +
+                                (origin_px->allFinite() ? " at pixel (" + Fixed(origin_px->x(), 1) + ", " + Fixed(origin_px->y(), 1) + ")"
+                                                        : std::string()) +
+                                ": check X,Y of --frame-position (m, X forward from the edge, Y up) and --frame-position-tag");
+    if (!origin_px->allFinite()) origin_px.reset();
+  } else if (options.origin_px) {
     const Eigen::Vector2d o = FitToPlane(fit, *options.origin_px);
     placement["origin_px"] = {options.origin_px->x(), options.origin_px->y()};
     placement["origin_world_m"] = {o.x(), o.y()};  // (0, 0) unless world points placed the frame
@@ -281,31 +375,8 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   if (fit_options.distortion == DistortionModel::kNone && report.max_px > 1.0)
     report.warnings.push_back("control-point residuals reach " + Fixed(report.max_px, 2) +
                               " px: a misplaced point, or lens distortion (try --distortion k1)");
-  if (fit_options.distortion == DistortionModel::kNone && points.size() >= 6) {
-    // Not fitting distortion must not hide it: fit k1 as a check and report how far the two
-    // mappings part over the image (the error the unfitted calibration makes if the lens has
-    // the distortion the points show), with the k1 estimate's significance.
-    PlaneFitOptions check_options = fit_options;
-    check_options.distortion = DistortionModel::kK1;
-    check_options.centre = CentreMode::kFixed;
-    const PlaneFit check = Fit(points, check_options, source);
-    // k1 (parameter 8) is at its place in the fitted list (6 mapping terms before it when affine).
-    const auto k1_at = std::find(check.fitted.begin(), check.fitted.end(), 8) - check.fitted.begin();
-    const double k1_sigma = k1_at < check.covariance.rows() ? std::sqrt(std::max(0.0, check.covariance(k1_at, k1_at))) : NAN;
-    double difference = 0;
-    for (int i = 0; i <= 20; ++i)
-      for (const Eigen::Vector2d& pixel :
-           {Eigen::Vector2d(i * (width - 1) / 20.0, 0), Eigen::Vector2d(i * (width - 1) / 20.0, height - 1),
-            Eigen::Vector2d(0, i * (height - 1) / 20.0), Eigen::Vector2d(width - 1, i * (height - 1) / 20.0)})
-        difference = std::max(difference, (FitToPlane(check, pixel) - FitToPlane(fit, pixel)).norm());
-    const double significance = k1_sigma > 0 ? std::abs(check.distortion.k1) / k1_sigma : NAN;
-    report.extra["distortion_check"] = {{"k1", check.distortion.k1}, {"k1_sigma", k1_sigma}, {"significance", significance},
-                                        {"border_difference_mm", difference * 1000}};
-    if (significance > 3)
-      report.warnings.push_back("the control points show lens distortion (k1 " + Fixed(check.distortion.k1, 4) + " +- " +
-                                Fixed(k1_sigma, 4) + "): without it fitted, positions at the image border are off by up to " +
-                                Fixed(difference * 1000, 0) + " mm; use --distortion k1");
-  }
+  if (fit_options.distortion == DistortionModel::kNone && points.size() >= 6)
+    AddDistortionTest(points, fit_options, source, requested, report);
   if (!fit.converged) report.warnings.push_back("the refinement did not converge; the result may be inaccurate");
   report.extra["world_frame"] = placement;
   report.extra["source"] = source;
@@ -314,7 +385,30 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& in
   result.calibration = calibration;
   result.report = report;
   result.points = points;
-  result.origin_px = options.origin_px;
+  result.origin_px = origin_px;
+  return result;
+}
+
+}  // namespace
+
+CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& points, int width, int height,
+                                             const CalibrateOptions& options, const std::string& source,
+                                             const std::optional<CameraModel>& intrinsics, const std::string& intrinsics_source) {
+  if (width <= 0 || height <= 0) throw UsageError("the image size is unknown: give --image-size WxH with a points file");
+  CheckPlacement(options, width, height);
+  const DistortionModel requested = options.distortion.value_or(DistortionModel::kAuto);
+  CalibrateOptions concrete = options;
+  concrete.distortion = requested == DistortionModel::kAuto ? DistortionModel::kNone : requested;
+  CalibrationResult result = CalibrateWithModel(points, width, height, concrete, source, intrinsics, intrinsics_source, requested);
+  // auto: the distortion-free calibration placed the points and tested them; refit with the
+  // model the test chose, keeping its evidence.
+  const auto& test = result.report.distortion_test;
+  if (requested == DistortionModel::kAuto && test && test->chosen != DistortionModel::kNone) {
+    const DistortionChoice evidence = *test;
+    concrete.distortion = evidence.chosen;
+    result = CalibrateWithModel(points, width, height, concrete, source, intrinsics, intrinsics_source, requested);
+    result.report.distortion_test = evidence;
+  }
   return result;
 }
 
@@ -330,7 +424,13 @@ CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& input_tags,
     return points;
   };
   CalibrationResult result = CalibrateFromControlPoints(points_of(tags), width, height, options, source, intrinsics, intrinsics_source);
-  const bool distortion = options.distortion.value_or(DistortionModel::kNone) != DistortionModel::kNone;
+  // The model chosen (auto) or asked for is kept through the corner iterations, and so is the
+  // evidence of the choice.
+  CalibrateOptions fitted = options;
+  fitted.distortion = ParseDistortionModel(result.report.distortion);
+  const std::string requested = result.report.distortion_requested;
+  const auto evidence = result.report.distortion_test;
+  const bool distortion = *fitted.distortion != DistortionModel::kNone;
   for (int iteration = 0; distortion && iteration < 5; ++iteration) {
     const PixelDistortion d = result.calibration.distortion();
     double change = 0;
@@ -342,9 +442,11 @@ CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& input_tags,
       for (int c = 0; c < 4; ++c) change = std::max(change, (next[i].corners[c] - tags[i].corners[c]).norm());
     }
     tags = next;
-    result = CalibrateFromControlPoints(points_of(tags), width, height, options, source, intrinsics, intrinsics_source);
+    result = CalibrateFromControlPoints(points_of(tags), width, height, fitted, source, intrinsics, intrinsics_source);
     if (change < 1e-4) break;
   }
+  result.report.distortion_requested = requested;
+  result.report.distortion_test = evidence;
   result.tags = tags;
   return result;
 }
@@ -463,21 +565,52 @@ CalibrationResult Calibrate(const CalibrationSources& sources, const CalibrateOp
   return result;
 }
 
+namespace {
+
+// calibration.frame_position [x, y] (m) and .frame_position_tag (0..3) of a trial.json.
+void ReadFramePosition(const Json& calibration, const std::string& file, CalibrateOptions& options) {
+  if (calibration.contains("frame_position")) {
+    const Json& p = calibration.at("frame_position");
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw InputError(file, "field 'calibration.frame_position'", "must be [x, y] in metres",
+                       "give the world position of the tag's centre (X forward from the take-off edge, Y up)");
+    options.frame_position = Eigen::Vector2d(p[0].get<double>(), p[1].get<double>());
+  }
+  if (calibration.contains("frame_position_tag")) {
+    const Json& t = calibration.at("frame_position_tag");
+    if (!t.is_number_integer())
+      throw InputError(file, "field 'calibration.frame_position_tag'", "must be a whole number 0..3",
+                       "0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left");
+    options.frame_position_tag = t.get<int>();
+  }
+}
+
+}  // namespace
+
 CalibrationResult CalibrateFromTrial(const Trial& trial, const CalibrateOptions& overrides) {
   const CalibrationSource& c = trial.calibration;
+  const std::string file = trial.path.string();
   CalibrateOptions options = overrides;
-  if (!options.origin_px && c.origin_px) options.origin_px = c.origin_px;
+  const Json calibration_json = trial.raw.is_object() ? trial.raw.value("calibration", Json::object()) : Json::object();
+  // The placement: the options' origin or frame position replaces the trial's.
+  if (!options.origin_px && !options.frame_position) {
+    options.origin_px = c.origin_px;
+    ReadFramePosition(calibration_json, file, options);
+    options.placement_file = file;
+  }
   if (!options.rotation_deg) options.rotation_deg = c.rotation_deg;
   if (!options.tag_size) options.tag_size = c.tag_size;
   if (!options.frame_size) options.frame_size = c.frame_size;
   if (!options.plane_offset) options.plane_offset = c.plane_offset;
   if (!options.intrinsics && c.intrinsics) options.intrinsics = c.intrinsics;
-  const Json calibration_json = trial.raw.is_object() ? trial.raw.value("calibration", Json::object()) : Json::object();
-  if (!options.distortion && calibration_json.contains("distortion") && calibration_json.at("distortion").is_string()) {
+  if (!options.distortion && calibration_json.contains("distortion")) {
+    const Json& d = calibration_json.at("distortion");
     try {
-      options.distortion = ParseDistortionModel(calibration_json.at("distortion").get<std::string>());
+      if (!d.is_string()) throw UsageError("not a string");
+      options.distortion = ParseDistortionModel(d.get<std::string>());
     } catch (const UsageError&) {
-      throw InputError(trial.path.string(), "field 'calibration.distortion'", "must be none, k1 or k1k2");
+      throw InputError(file, "field 'calibration.distortion'", "must be \"auto\", \"none\", \"k1\" or \"k1k2\"",
+                       "leave it out for auto (fitted when the control points show it)");
     }
   }
   CalibrationSources sources;

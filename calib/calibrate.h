@@ -3,10 +3,12 @@
 // pipeline run it:
 //   1. control points: the frame's AprilTag corners found in a still image or a clip (frames
 //      averaged), and/or a points file (clicked corners, photocell posts, the edge);
-//   2. the world frame: frame-system points are placed by the take-off edge's pixel (origin) and
-//      the frame's tilt (rotation, 0 = bottom edge horizontal); world-system points place it
-//      themselves;
-//   3. a normalised-DLT homography refined with Ceres together with optional radial distortion;
+//   2. the world frame: frame-system points are placed by the take-off edge's pixel (origin), or
+//      by the frame's position relative to the edge (frame_position: the world X, Y of one
+//      tag's centre), and the frame's tilt (rotation, 0 = bottom edge horizontal); world-system
+//      points place it themselves;
+//   3. a normalised-DLT homography refined with Ceres together with radial distortion, which
+//      by default (auto) is fitted only when the control points show it (ChooseDistortion);
 //   4. optionally the camera's pose from known (or estimated) intrinsics, so the athlete's
 //      plane at plane_offset nearer the camera is mapped exactly;
 //   5. the report (calibration_report.h).
@@ -30,14 +32,19 @@ namespace skjump {
 
 // Options; the optional ones override what a trial says (CalibrateFromTrial), else defaults.
 struct CalibrateOptions {
-  std::optional<Eigen::Vector2d> origin_px;  // pixel of the take-off edge (world origin)
+  // The world frame's placement, exactly one of the two (or world-coordinate points):
+  std::optional<Eigen::Vector2d> origin_px;       // pixel of the take-off edge (world origin)
+  std::optional<Eigen::Vector2d> frame_position;  // m, world X, Y of tag frame_position_tag's centre
+  int frame_position_tag = 0;                     // 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left
+  // The trial.json the placement came from (errors then name its fields), empty: the options.
+  std::string placement_file;
   std::optional<double> rotation_deg;        // frame tilt, counter-clockwise; default 0
   std::optional<double> tag_size;            // m, black-border edge of a tag; default 0.5
   std::optional<double> frame_size;          // m, tag centre to tag centre; default 2.0
   std::optional<double> plane_offset;        // m, athlete's plane nearer the camera; default 0
   std::optional<std::filesystem::path> intrinsics;      // OpenCV calibrateCamera output
   std::vector<std::filesystem::path> intrinsics_views;  // images of the frame in several poses
-  std::optional<DistortionModel> distortion;  // default none (a trial may say "distortion")
+  std::optional<DistortionModel> distortion;  // default auto (a trial may say "distortion")
   CentreMode centre = CentreMode::kAuto;
   PerspectiveMode perspective = PerspectiveMode::kAuto;
   // Perpendicular camera distance (m) assumed for the scale-error estimate when neither
@@ -64,7 +71,7 @@ struct CalibrationResult {
   CalibrationReport report;
   std::vector<TagDetection> tags;       // frame tags used (averaged over the clip)
   std::vector<ControlPoint> points;     // every control point, positions in the world frame
-  std::optional<Eigen::Vector2d> origin_px;
+  std::optional<Eigen::Vector2d> origin_px;  // given, or where the frame position puts the origin
   cv::Mat image;                        // the (first used) calibration frame, empty without image
   // calib.json: PlaneCalibration::ToJson() plus "report".
   Json ToJson() const;
@@ -94,8 +101,10 @@ CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& tags, const
 // Files in, calibration out: detects the tags, reads the points file, loads intrinsics.
 CalibrationResult Calibrate(const CalibrationSources& sources, const CalibrateOptions& options);
 
-// Everything from the trial (calibration.image, .points, .origin_px, .rotation_deg, .tag_size,
-// .frame_size, .plane_offset, .intrinsics, and "distortion" if present), `options` overriding.
+// Everything from the trial (calibration.image, .points, .origin_px or .frame_position [x, y] with
+// .frame_position_tag, .rotation_deg, .tag_size, .frame_size, .plane_offset, .intrinsics, and
+// .distortion "auto", "none", "k1" or "k1k2"), `options` overriding (an origin or frame position
+// in `options` replaces the trial's placement).
 // The calibration image must have the trial video's size.
 CalibrationResult CalibrateFromTrial(const Trial& trial, const CalibrateOptions& options);
 

@@ -332,6 +332,122 @@ TEST(Calibrate, BadInputIsRefusedWithAClearMessage) {
   EXPECT_THROW(CalibrateFromTags(TagDetector().Detect(image), {}, 640, 480, CalibrateOptions(), "scene"), UsageError);
 }
 
+// --distortion auto (the default) on rendered images of the frame: a lens with k1 -0.08 is
+// fitted from the 16 tag corners alone, k1 -0.03 with the 7 field points too (the corners alone
+// bend by about the corner noise then); a distortion-free lens is left without distortion.
+TEST(Calibrate, AutoDistortionFitsARealLensAndLeavesAPerfectOneAlone) {
+  for (const auto& [k1, field] : std::vector<std::pair<double, bool>>{{-0.08, false}, {-0.03, true}}) {
+    const FrameScene scene = StudyScene(k1);
+    const cv::Mat image = testing::RenderFrameScene(scene);
+    const auto tags = TagDetector().Detect(image);
+    const auto extra = field ? FieldPoints(scene.camera) : std::vector<ControlPoint>{};
+    const auto automatic = CalibrateFromTags(tags, extra, image.cols, image.rows, OptionsFor(scene), "scene");
+    CalibrateOptions none = OptionsFor(scene);
+    none.distortion = DistortionModel::kNone;
+    const auto plain = CalibrateFromTags(tags, extra, image.cols, image.rows, none, "scene");
+    ASSERT_TRUE(automatic.report.distortion_test.has_value());
+    const DistortionChoice& test = *automatic.report.distortion_test;
+    const double far = WorldRms(automatic, scene.camera, FarPoints()), plain_far = WorldRms(plain, scene.camera, FarPoints());
+    std::printf("k1 %.2f%s: auto chose %s (|k1|/sigma %.1f, p %.2g, RMS %.3f -> %.3f px); +-5 m error %.1f mm (none: %.1f mm)\n", k1,
+                field ? " + field points" : "", automatic.report.distortion.c_str(), test.significance(), test.p_k1, test.rms_none_px,
+                test.rms_k1_px, far * 1000, plain_far * 1000);
+    EXPECT_EQ(automatic.report.distortion, "k1");
+    EXPECT_EQ(automatic.report.distortion_requested, "auto");
+    EXPECT_LT(far, 0.5 * plain_far);
+    EXPECT_LE(far, 0.020);
+    // Forced off, the check's warning names the distortion.
+    bool warned = false;
+    for (const auto& w : plain.report.warnings) warned |= w.find("lens distortion") != std::string::npos;
+    EXPECT_TRUE(warned);
+  }
+  int chose_none = 0;
+  double worst_change = 0;
+  const int draws = 5;
+  for (int seed = 1; seed <= draws; ++seed) {
+    FrameScene scene = StudyScene(0);
+    scene.seed = 40 + seed;
+    const auto result = CalibrateScene(scene, OptionsFor(scene));
+    ASSERT_TRUE(result.report.distortion_test.has_value());
+    chose_none += result.report.distortion == "none";
+    if (result.report.distortion != "none") worst_change = std::max(worst_change, result.report.distortion_test->k1_field_difference_m);
+    std::printf("k1 0, noise seed %d: auto chose %s (|k1|/sigma %.1f, p %.2g)\n", scene.seed, result.report.distortion.c_str(),
+                result.report.distortion_test->significance(), result.report.distortion_test->p_k1);
+    for (const auto& w : result.report.warnings) EXPECT_EQ(w.find("show lens distortion"), std::string::npos) << w;
+  }
+  std::printf("k1 0: none chosen in %d of %d rendered images\n", chose_none, draws);
+  EXPECT_GE(chose_none, draws - 1);
+  EXPECT_LE(worst_change, 0.001);
+}
+
+// --frame-position places the frame by the world position of a tag's centre: the same
+// calibration as the origin pixel it implies.
+TEST(Calibrate, FramePositionGivesTheCalibrationOfItsOriginPixel) {
+  FrameScene scene = StudyScene();
+  scene.rotation_deg = 3;
+  const cv::Mat image = testing::RenderFrameScene(scene);
+  const auto tags = TagDetector().Detect(image);
+  for (int tag : {0, 2}) {
+    CalibrateOptions options;
+    options.rotation_deg = 3;
+    options.frame_position = FrameSceneCorner(scene, tag, -1);  // the truth: tag `tag`'s centre
+    options.frame_position_tag = tag;
+    const auto by_frame = CalibrateFromTags(tags, {}, 640, 480, options, "scene");
+    ASSERT_TRUE(by_frame.origin_px.has_value());
+    const Eigen::Vector2d truth_origin = scene.camera.Project({0, 0, 0});
+    std::printf("frame position of tag %d: origin at (%.3f, %.3f) px, truth (%.3f, %.3f); truth origin pixel maps to %.2f mm\n", tag,
+                by_frame.origin_px->x(), by_frame.origin_px->y(), truth_origin.x(), truth_origin.y(),
+                by_frame.calibration.ToWorld(truth_origin).norm() * 1000);
+    EXPECT_LT(by_frame.calibration.ToWorld(truth_origin).norm(), 0.002);
+    CalibrateOptions by_origin_options;
+    by_origin_options.rotation_deg = 3;
+    by_origin_options.origin_px = by_frame.origin_px;
+    const auto by_origin = CalibrateFromTags(tags, {}, 640, 480, by_origin_options, "scene");
+    double worst = 0;
+    for (int u = 0; u < 640; u += 80)
+      for (int v = 0; v < 480; v += 80)
+        worst = std::max(worst, (by_frame.calibration.ToWorld({u, v}) - by_origin.calibration.ToWorld({u, v})).norm());
+    EXPECT_LT(worst, 1e-6) << "tag " << tag;
+    EXPECT_EQ(by_frame.report.extra["world_frame"]["placed_by"], "frame position");
+  }
+}
+
+TEST(Calibrate, BadPlacementIsRefusedOrWarned) {
+  const FrameScene scene = StudyScene();
+  const cv::Mat image = testing::RenderFrameScene(scene);
+  const auto tags = TagDetector().Detect(image);
+  auto message = [&](const CalibrateOptions& options) -> std::string {
+    try {
+      CalibrateFromTags(tags, {}, 640, 480, options, "scene");
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CalibrateOptions outside;
+  outside.origin_px = Eigen::Vector2d(700, 100);
+  EXPECT_NE(message(outside).find("--origin (700.0, 100.0) is outside the 640x480 calibration image"), std::string::npos) << message(outside);
+  EXPECT_NE(message(outside).find("--frame-position"), std::string::npos);
+  outside.placement_file = "trial.json";
+  EXPECT_NE(message(outside).find("calibration.origin_px"), std::string::npos) << message(outside);
+  CalibrateOptions both = OptionsFor(scene);
+  both.frame_position = Eigen::Vector2d(-3, 0.2);
+  EXPECT_NE(message(both).find("--origin and --frame-position are both given"), std::string::npos) << message(both);
+  CalibrateOptions nan;
+  nan.frame_position = Eigen::Vector2d(NAN, 1);
+  EXPECT_NE(message(nan).find("--frame-position must be finite"), std::string::npos) << message(nan);
+  CalibrateOptions bad_tag;
+  bad_tag.frame_position = Eigen::Vector2d(-3, 0.2);
+  bad_tag.frame_position_tag = 4;
+  EXPECT_NE(message(bad_tag).find("--frame-position-tag is 4"), std::string::npos) << message(bad_tag);
+  // A frame position putting the edge out of view is allowed, and said.
+  CalibrateOptions far;
+  far.frame_position = Eigen::Vector2d(-12, 0.2);
+  const auto result = CalibrateFromTags(tags, {}, 640, 480, far, "scene");
+  bool warned = false;
+  for (const auto& w : result.report.warnings) warned |= w.find("world origin (the take-off edge) outside the image") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 // A camera facing the plane, frame corners with 0.1 px errors (the corner accuracy of a real or
 // synthetic image): the tiny perspective terms those errors create must not be read as an oblique
 // view (they once put the camera 487 m away and the scale error at 0.1 % instead of 5.3 %).

@@ -24,6 +24,46 @@ Eigen::Vector2d PlanePixel(const PlaneCalibration& calibration, const Eigen::Vec
   return calibration.distortion().Distort(q.head<2>() / q.z());
 }
 
+Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+Json DistortionTestJson(const DistortionChoice& c) {
+  return {{"rule", StringPrintf("each added term (k1, then k2) kept when an F-test of the residuals gives p < %g", kDistortionAlpha)},
+          {"chosen", DistortionModelName(c.chosen)},
+          {"points", c.points},
+          {"rms_none_px", NumberOrNull(c.rms_none_px)},
+          {"k1", NumberOrNull(c.k1)},
+          {"k1_sigma", NumberOrNull(c.k1_sigma)},
+          {"k1_significance", NumberOrNull(c.significance())},
+          {"f_k1", NumberOrNull(c.f_k1)},
+          {"p_k1", NumberOrNull(c.p_k1)},
+          {"dof_k1", c.dof_k1},
+          {"rms_k1_px", NumberOrNull(c.rms_k1_px)},
+          {"k1_field_difference_mm", NumberOrNull(c.k1_field_difference_m * 1000)},
+          {"k2", NumberOrNull(c.k2)},
+          {"k2_sigma", NumberOrNull(c.k2_sigma)},
+          {"f_k2", NumberOrNull(c.f_k2)},
+          {"p_k2", NumberOrNull(c.p_k2)},
+          {"dof_k1k2", c.dof_k1k2},
+          {"rms_k1k2_px", NumberOrNull(c.rms_k1k2_px)},
+          {"k1k2_field_difference_mm", NumberOrNull(c.k1k2_field_difference_m * 1000)}};
+}
+
+// One line on how the model was chosen: the test statistics, the residuals with and without, and
+// what the term changes in world positions.
+std::string DistortionTestText(const DistortionChoice& c, const std::string& requested) {
+  if (!std::isfinite(c.p_k1)) return "  (too few control points to test for distortion)\n";
+  const bool k1 = c.p_k1 < kDistortionAlpha;
+  std::string text = requested == "auto" ? "  --distortion auto: " : "  --distortion " + requested + ", checked: ";
+  text += StringPrintf("k1 %s (k1 %.4f +- %.4f, |k1|/sigma %.1f, F-test p = %.2g; residual RMS %.3f px without, %.3f px with); ",
+                       k1 ? "significant" : "not significant", c.k1, c.k1_sigma, c.significance(), c.p_k1, c.rms_none_px, c.rms_k1_px);
+  text += StringPrintf("k1 moves world positions by up to %.1f mm across the image", c.k1_field_difference_m * 1000);
+  if (std::isfinite(c.p_k2))
+    text += StringPrintf("; k2 %s (F-test p = %.2g, RMS %.3f px with, moves positions by up to %.1f mm more)",
+                         c.p_k2 < kDistortionAlpha ? "significant" : "not significant", c.p_k2, c.rms_k1k2_px,
+                         c.k1k2_field_difference_m * 1000);
+  return text + "\n";
+}
+
 }  // namespace
 
 ScaleErrorReport ComputeScaleError(const CameraModel& camera, const Eigen::Vector2d& centre, double length, double offset,
@@ -160,7 +200,9 @@ Json CalibrationReport::ToJson() const {
       {"plane_offset_scale_error_pct", plane_offset_scale_pct},
       {"camera_model", camera_model},
       {"camera_source", camera_source},
-      {"distortion", {{"model", distortion}, {"k1", k1}, {"k2", k2}, {"centre_fitted", centre_fitted}}},
+      {"distortion", {{"model", distortion}, {"requested", distortion_requested}, {"k1", k1}, {"k2", k2},
+                      {"centre_fitted", centre_fitted},
+                      {"test", distortion_test ? DistortionTestJson(*distortion_test) : Json(nullptr)}}},
       {"perspective", {{"fitted", perspective_fitted},
                        {"p_value", std::isfinite(perspective_p) ? Json(perspective_p) : Json(nullptr)}}},
       {"coverage", {{"control_x_m", {coverage.control_world(0), coverage.control_world(1)}},
@@ -192,6 +234,7 @@ std::string CalibrationReport::ToText() const {
   text += "distortion: " + distortion;
   if (distortion != "none") text += StringPrintf(" (k1 %.5f, k2 %.5f%s)", k1, k2, centre_fitted ? ", centre fitted" : "");
   text += "\n";
+  if (distortion_test) text += DistortionTestText(*distortion_test, distortion_requested);
   // Without a p-value the choice was the user's (--perspective on|off), not the F-test's.
   if (std::isfinite(perspective_p))
     text += StringPrintf("mapping: %s (perspective terms %s, F-test p = %.3g)\n", perspective_fitted ? "homography" : "affine",

@@ -2,6 +2,7 @@
 // What a calibration tells the user about its own accuracy (SPEC section 4): residuals at the
 // control points in px and mm, the out-of-plane scale error, how far the field of view reaches
 // beyond the control points, and warnings. Stored in calib.json under "report".
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ struct CalibrationReport {
   std::string camera_source;          // "intrinsics", "views" or ""
   CoverageReport coverage;
   std::string distortion;             // model fitted: none, k1, k1k2
+  std::string distortion_requested = "none";  // what was asked for: auto, none, k1, k1k2
+  // auto's evidence (ChooseDistortion); also the check of a distortion-free calibration
+  std::optional<DistortionChoice> distortion_test;
   double k1 = 0, k2 = 0;
   bool centre_fitted = false;
   bool perspective_fitted = true;  // false: affine mapping (perspective terms not significant)

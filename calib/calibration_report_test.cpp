@@ -27,6 +27,29 @@ TEST(CalibrationReport, NoDistortionLineWithoutDistortion) {
   EXPECT_NE(report.ToText().find("distortion: none\n"), std::string::npos);
 }
 
+// --distortion auto's line gives the test: statistic, p-value, residuals with and without, and
+// what the term changes in world positions.
+TEST(CalibrationReport, AutoDistortionLineGivesTheEvidence) {
+  CalibrationReport report;
+  report.distortion = "k1";
+  report.distortion_requested = "auto";
+  DistortionChoice test;
+  test.chosen = DistortionModel::kK1;
+  test.k1 = -0.1094, test.k1_sigma = 0.0099, test.f_k1 = 121, test.p_k1 = 1.9e-10;
+  test.rms_none_px = 0.069, test.rms_k1_px = 0.028, test.k1_field_difference_m = 0.5343;
+  report.distortion_test = test;
+  const std::string text = report.ToText();
+  EXPECT_NE(text.find("  --distortion auto: k1 significant (k1 -0.1094 +- 0.0099, |k1|/sigma 11.1, F-test p = 1.9e-10; residual RMS "
+                      "0.069 px without, 0.028 px with); k1 moves world positions by up to 534.3 mm across the image\n"),
+            std::string::npos)
+      << text;
+  const Json json = report.ToJson()["distortion"];
+  EXPECT_EQ(json["requested"], "auto");
+  EXPECT_EQ(json["test"]["chosen"], "k1");
+  EXPECT_NEAR(json["test"]["k1_field_difference_mm"].get<double>(), 534.3, 1e-9);
+  EXPECT_TRUE(json["test"]["p_k2"].is_null());
+}
+
 // The mapping line says who chose it: the F-test (with its p-value) or --perspective on|off.
 TEST(CalibrationReport, MappingLineNamesTheTestOrTheUsersChoice) {
   CalibrationReport report;

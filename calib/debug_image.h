@@ -1,7 +1,9 @@
 #pragma once
 // The calibration drawn on its image (`skjump calibrate --debug-image`): detected tags (outline
-// and id), control points, their residual vectors (magnified), a 1 m world grid and the world
-// axes at the take-off edge, so a wrong corner, id or origin is seen at a glance.
+// and id), control points, their residual vectors (magnified), a 1 m world grid, the world origin
+// (the take-off edge: ring, cross and label) and the X/Y axes 1 m long (ticks every 0.25 m,
+// labelled), so a wrong corner, id or origin is seen at a glance. Also the report's figure
+// "Calibration: origin and axes".
 #include <opencv2/core.hpp>
 
 #include "calib/calibrate.h"

@@ -1,7 +1,10 @@
 #include "calib/plane_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -151,6 +154,7 @@ const char* DistortionModelName(DistortionModel model) {
     case DistortionModel::kNone: return "none";
     case DistortionModel::kK1: return "k1";
     case DistortionModel::kK1K2: return "k1k2";
+    case DistortionModel::kAuto: return "auto";
   }
   return "none";
 }
@@ -159,7 +163,8 @@ DistortionModel ParseDistortionModel(const std::string& text) {
   if (text == "none") return DistortionModel::kNone;
   if (text == "k1") return DistortionModel::kK1;
   if (text == "k1k2") return DistortionModel::kK1K2;
-  throw UsageError("--distortion must be none, k1 or k1k2, not '" + text + "'");
+  if (text == "auto") return DistortionModel::kAuto;
+  throw UsageError("--distortion must be auto, none, k1 or k1k2, not '" + text + "'");
 }
 
 Eigen::Matrix3d NormalisedDlt(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
@@ -198,6 +203,8 @@ Eigen::Matrix3d NormalisedDlt(const std::vector<Eigen::Vector2d>& plane, const s
 
 PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
                          const PlaneFitOptions& options, const std::string& source) {
+  if (options.distortion == DistortionModel::kAuto)
+    throw std::invalid_argument("FitPlaneMapping: resolve --distortion auto with ChooseDistortion first");
   const Eigen::Matrix3d h0 = NormalisedDlt(plane, pixels, source);
   const size_t n = plane.size();
   const int n_distortion = options.distortion == DistortionModel::kNone ? 0 : options.distortion == DistortionModel::kK1 ? 1 : 2;
@@ -318,6 +325,92 @@ Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delt
   const Eigen::Matrix3d h = fit.pixel_denormaliser * hn * fit.normalised_plane;
   PixelDistortion distortion{p[8], p[9], {p[10], p[11]}, fit.distortion.scale};
   return Apply(h.inverse(), distortion.Undistort(pixel));
+}
+
+namespace {
+
+// Plain residual sum of squares and degrees of freedom of a fit (sigma_px is their ratio's root).
+std::pair<double, int> ResidualSum(const PlaneFit& fit, size_t n) {
+  const int dof = static_cast<int>(2 * n) - static_cast<int>(fit.fitted.size());
+  return {dof > 0 ? fit.sigma_px * fit.sigma_px * dof : 0.0, dof};
+}
+
+// Upper-tail p-value of the F-test of `extra` added parameters: the residual sum drops from
+// `reduced` to `full`, which has `dof` degrees of freedom left.
+double FTestP(double reduced, double full, int extra, int dof, double* f_out) {
+  const double gain = reduced - full;
+  if (dof <= 0) return *f_out = NAN, NAN;
+  if (gain <= 1e-12 * reduced + 1e-18) return *f_out = 0, 1.0;
+  if (full <= 0) return *f_out = INFINITY, 0.0;
+  const double f = (gain / extra) / (full / dof);
+  *f_out = f;
+  return boost::math::cdf(boost::math::complement(boost::math::fisher_f(extra, dof), f));
+}
+
+// Largest distance (m) between two fits' plane points over a 21 x 21 grid of the image.
+double FieldDifference(const PlaneFit& a, const PlaneFit& b, int width, int height) {
+  double worst = 0;
+  const Eigen::VectorXd none;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const Eigen::Vector2d pixel(i * (width - 1) / 20.0, j * (height - 1) / 20.0);
+      const double d = (PlaneFitToWorld(a, none, pixel) - PlaneFitToWorld(b, none, pixel)).norm();
+      if (std::isfinite(d)) worst = std::max(worst, d);
+    }
+  return worst;
+}
+
+double ParameterSigma(const PlaneFit& fit, int parameter) {
+  const auto at = std::find(fit.fitted.begin(), fit.fitted.end(), parameter) - fit.fitted.begin();
+  return at < fit.covariance.rows() ? std::sqrt(std::max(0.0, fit.covariance(at, at))) : NAN;
+}
+
+}  // namespace
+
+DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                                  const PlaneFitOptions& options, const std::string& source) {
+  DistortionChoice choice;
+  const size_t n = plane.size();
+  choice.points = static_cast<int>(n);
+  PlaneFitOptions o = options;
+  o.distortion = DistortionModel::kNone;
+  if (n < 6) {
+    const auto [ss, dof] = ResidualSum(FitPlaneMapping(plane, pixels, o, source), n);
+    choice.rms_none_px = std::sqrt(ss / std::max<size_t>(1, n));
+    return choice;
+  }
+  // The mapping family (affine or projective) is the one the k1 fit chooses: unmodelled
+  // distortion can pass for perspective terms, which would then hide it. Within that family the
+  // models are nested, so the F-test applies.
+  o.centre = CentreMode::kFixed;
+  o.distortion = DistortionModel::kK1;
+  const PlaneFit k1 = FitPlaneMapping(plane, pixels, o, source);
+  o.perspective = k1.perspective_fitted ? PerspectiveMode::kOn : PerspectiveMode::kOff;
+  o.distortion = DistortionModel::kNone;
+  const PlaneFit none = FitPlaneMapping(plane, pixels, o, source);
+  const auto [ss_none, dof_none] = ResidualSum(none, n);
+  choice.rms_none_px = std::sqrt(ss_none / n);
+  const auto [ss_k1, dof_k1] = ResidualSum(k1, n);
+  choice.dof_k1 = dof_k1;
+  choice.rms_k1_px = std::sqrt(ss_k1 / n);
+  choice.k1 = k1.distortion.k1;
+  choice.k1_sigma = ParameterSigma(k1, 8);
+  choice.k1_field_difference_m = FieldDifference(none, k1, options.width, options.height);
+  choice.p_k1 = FTestP(ss_none, ss_k1, 1, dof_k1, &choice.f_k1);
+  if (!(choice.p_k1 < kDistortionAlpha)) return choice;
+  choice.chosen = DistortionModel::kK1;
+  if (dof_k1 < 3) return choice;  // no residual left to judge k2 by
+  o.distortion = DistortionModel::kK1K2;
+  const PlaneFit k1k2 = FitPlaneMapping(plane, pixels, o, source);
+  const auto [ss_k1k2, dof_k1k2] = ResidualSum(k1k2, n);
+  choice.dof_k1k2 = dof_k1k2;
+  choice.rms_k1k2_px = std::sqrt(ss_k1k2 / n);
+  choice.k2 = k1k2.distortion.k2;
+  choice.k2_sigma = ParameterSigma(k1k2, 9);
+  choice.k1k2_field_difference_m = FieldDifference(k1, k1k2, options.width, options.height);
+  choice.p_k2 = FTestP(ss_k1, ss_k1k2, 1, dof_k1k2, &choice.f_k2);
+  if (choice.p_k2 < kDistortionAlpha) choice.chosen = DistortionModel::kK1K2;
+  return choice;
 }
 
 double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel) {

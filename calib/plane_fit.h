@@ -12,9 +12,11 @@
 
 namespace skjump {
 
-enum class DistortionModel { kNone, kK1, kK1K2 };
+// kAuto asks for the model the control points support (ChooseDistortion below); it is resolved
+// to one of the others before a fit (FitPlaneMapping refuses it).
+enum class DistortionModel { kNone, kK1, kK1K2, kAuto };
 const char* DistortionModelName(DistortionModel model);
-// "none", "k1", "k1k2"; throws UsageError otherwise.
+// "auto", "none", "k1", "k1k2"; throws UsageError otherwise.
 DistortionModel ParseDistortionModel(const std::string& text);
 
 enum class CentreMode { kAuto, kFixed, kFree };
@@ -71,6 +73,33 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
 // World point of a pixel under a fit's parameters perturbed by `delta` (same layout as
 // PlaneFit::fitted), used to propagate the covariance to world errors.
 Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delta, const Eigen::Vector2d& pixel);
+
+// The evidence of --distortion auto: nested fits none -> k1 -> k1k2 of the same points (the
+// distortion centre fixed at the image centre, the perspective terms as the distortion-free fit
+// chose them), each added term kept only when an F-test of the residuals finds it significant
+// (p < kDistortionAlpha): radial distortion is then chosen as the perspective terms are. A term
+// the points do not support is not fitted, so noise is not turned into a distortion.
+inline constexpr double kDistortionAlpha = 0.001;
+struct DistortionChoice {
+  DistortionModel chosen = DistortionModel::kNone;
+  int points = 0;
+  double rms_none_px = NAN, rms_k1_px = NAN, rms_k1k2_px = NAN;  // plain residual RMS of each fit (NaN: not fitted)
+  double f_k1 = NAN, p_k1 = NAN;  // F statistic and p-value of k1 against none (1 and dof_k1 degrees of freedom)
+  double f_k2 = NAN, p_k2 = NAN;  // of k2 against k1 alone (tested only when k1 is significant)
+  int dof_k1 = 0, dof_k1k2 = 0;
+  double k1 = NAN, k1_sigma = NAN;  // the k1 fit's estimate and its 1-sigma (covariance)
+  double k2 = NAN, k2_sigma = NAN;  // the k1k2 fit's k2
+  // How far the pixel -> plane mappings of the distortion-free fit and the k1 fit part (m, largest
+  // over a 21 x 21 grid of the whole image): what fitting k1 changes in world positions.
+  double k1_field_difference_m = NAN;
+  double k1k2_field_difference_m = NAN;  // the same for the k1k2 fit against the k1 fit
+  double significance() const { return k1_sigma > 0 ? std::abs(k1) / k1_sigma : NAN; }
+};
+
+// The test above. `options.distortion` is ignored; fewer than 6 points are too few to judge
+// (kNone, nothing tested).
+DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, const std::vector<Eigen::Vector2d>& pixels,
+                                  const PlaneFitOptions& options, const std::string& source);
 
 // 1-sigma world position uncertainty (m, major semi-axis) of a pixel's world point from the
 // fit's covariance; NaN when there is no covariance.
