@@ -202,7 +202,11 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
       {"athlete", AthleteToJson(data.athlete)},
       {"hill", options.hill},
       {"seeds", "seeds.csv"},
-      {"truth", {{"frames", "truth/frames.csv"}, {"takeoff", "truth/takeoff.json"}, {"camera", "truth/camera.json"}}},
+      {"truth", {{"frames", "truth/frames.csv"}, {"takeoff", "truth/takeoff.json"}, {"camera", "truth/camera.json"},
+                 {"frame_tag_centres_m", {{layout.corners_world[0].x(), layout.corners_world[0].y()},
+                                          {layout.corners_world[1].x(), layout.corners_world[1].y()},
+                                          {layout.corners_world[2].x(), layout.corners_world[2].y()},
+                                          {layout.corners_world[3].x(), layout.corners_world[3].y()}}}}},
       {"synthetic", {{"seed", options.seed}, {"posture", options.posture}}}};
   dir.Write("trial.json", DumpJson(trial));
 

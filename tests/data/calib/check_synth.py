@@ -8,7 +8,13 @@ JSON: fx, fy, cx, cy, k1, k2, rotation, translation world->camera). numpy only.
   check_synth.py frame-corners CALIB        prints "x,y;x,y;x,y;x,y" (world, from the report)
   check_synth.py pixels CAMERA "x,y;..."    prints "u v" per line (truth pixels)
   check_synth.py intrinsics CAMERA OUT.yml  OpenCV FileStorage YAML of the truth intrinsics
+  check_synth.py landmarks CALIB FRAMES_CSV [--width W --height H]
+      world error (mm) of the calibration at the truth landmarks of truth/frames.csv (their
+      pixels <name>_u,_v and world positions _x,_y, visible ones inside the image): prints
+      "rms_mm R max_mm M n N x_min X0 x_max X1"
+  check_synth.py world CALIB U V             the calibration's world point of a pixel: "x y" (m)
 """
+import csv
 import json
 import math
 import sys
@@ -86,6 +92,24 @@ def main():
         for x, y in parse_points(sys.argv[3]):
             u, v = project(cam, x, y)
             print(f"{u:.4f} {v:.4f}")
+    elif mode == "landmarks":
+        calib = load(sys.argv[2])
+        w = int(sys.argv[sys.argv.index("--width") + 1]) if "--width" in sys.argv else 640
+        h = int(sys.argv[sys.argv.index("--height") + 1]) if "--height" in sys.argv else 480
+        errors, xs = [], []
+        for row in csv.DictReader(open(sys.argv[3])):
+            for name in [k[:-2] for k in row if k.endswith("_u")]:
+                u, v = float(row[name + "_u"]), float(row[name + "_v"])
+                if row.get(name + "_visible", "1") not in ("1", "1.0") or not (0 <= u <= w - 1 and 0 <= v <= h - 1):
+                    continue
+                x, y = float(row[name + "_x"]), float(row[name + "_y"])
+                errors.append(np.linalg.norm(plane_to_world(calib, u, v) - np.array([x, y])) * 1000)
+                xs.append(x)
+        e = np.array(errors)
+        print(f"rms_mm {math.sqrt(np.mean(e * e)):.3f} max_mm {e.max():.3f} n {len(e)} x_min {min(xs):.2f} x_max {max(xs):.2f}")
+    elif mode == "world":
+        x, y = plane_to_world(load(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]))
+        print(f"{x:.6f} {y:.6f}")
     elif mode == "intrinsics":
         cam = load(sys.argv[2])
         w, h = cam["image_size"]
