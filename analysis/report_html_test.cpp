@@ -38,5 +38,19 @@ TEST(ReportHtml, SaysHowTheKinematicsWereObtained) {
   EXPECT_EQ(html.find("ski_tip completed"), std::string::npos);  // nothing to complete: not mentioned
 }
 
+// The calibration image with its origin and axes is a figure of the report (when there is one).
+TEST(ReportHtml, ShowsTheCalibrationImageWithOriginAndAxes) {
+  TrialReportInput input;
+  input.results = {{"trial", {{"athlete", {{"name", "A"}}}}}, {"takeoff_posture", nullptr},
+                   {"calibration", {{"points", 16}, {"rms_px", 0.02}, {"max_px", 0.05}, {"rms_mm", 0.4}, {"max_mm", 1.0}}}};
+  input.series = {{"frames", Json::array()}};
+  EXPECT_EQ(RenderTrialReport(input).find("Calibration: origin and axes"), std::string::npos);
+  input.calibration_image_base64 = "iVBORw0KGgo=";
+  const std::string html = RenderTrialReport(input);
+  EXPECT_NE(html.find("<img alt=\"calibration image with the world origin and axes\" width=\"640\" src=\"data:image/png;base64,iVBORw0KGgo=\">"),
+            std::string::npos);
+  EXPECT_NE(html.find("<figcaption>Calibration: origin and axes."), std::string::npos);
+}
+
 }  // namespace
 }  // namespace skjump
