@@ -167,8 +167,8 @@ void FillCoverage(const PlaneCalibration& calibration, const PlaneFit& fit, cons
     warning += StringPrintf("; %.0f %% of the image is inside them)", c.control_area_fraction * 100);
     warning += ": positions out there are extrapolated";
     if (std::isfinite(c.predicted_edge_error_mm))
-      warning += StringPrintf(" (predicted 1-sigma error at the image border %.1f mm from the fit alone; lens distortion not modelled adds to it)",
-                        c.predicted_edge_error_mm);
+      warning += StringPrintf(" (predicted 1-sigma error at the image border %.1f mm from the fit alone%s)", c.predicted_edge_error_mm,
+                              calibration.distortion().IsIdentity() ? "; lens distortion not modelled adds to it" : "");
     warning += "; add control points across the field (photocell posts, the edge) with --points";
     report.warnings.push_back(warning);
   }

@@ -64,6 +64,15 @@ for tag in 0 2; do
   le "$off" 1 || fail "--frame-position tag $tag: origin off by $off mm"
 done
 
+# trial.json's calibration.frame_position (instead of origin_px) does the same.
+$PY -c "import json; t = json.load(open('$TMP/k/trial.json')); c = t['calibration']; c.pop('origin_px')
+c['frame_position'] = t['truth']['frame_tag_centres_m'][1]; c['frame_position_tag'] = 1; json.dump(t, open('$TMP/k/trial_fp.json', 'w'))"
+"$SKJUMP" calibrate --trial "$TMP/k/trial_fp.json" --out "$TMP/tfp.json" > "$TMP/tfp.txt" || fail "calibration.frame_position: $(cat "$TMP/tfp.txt")"
+read -r ox oy < <($CHECK world "$TMP/tfp.json" "${ORIGIN%,*}" "${ORIGIN#*,}")
+off=$($PY -c "print('%.3f' % (1000 * (($ox) ** 2 + ($oy) ** 2) ** 0.5))")
+echo "trial.json calibration.frame_position (tag 1): the truth origin pixel maps $off mm from (0, 0)"
+le "$off" 1 || fail "calibration.frame_position: origin off by $off mm"
+
 # 3. A distortion-free lens (two noise seeds): auto chooses none, the world positions are those of
 #    --distortion none.
 for seed in 2 3; do
@@ -123,6 +132,8 @@ $PY -c "import json; t = json.load(open('$TMP/k/trial.json')); t['calibration'][
 bad "calibration.origin_px outside the image" "calibration.origin_px" --trial "$TMP/k/trial_out.json"
 $PY -c "import json; t = json.load(open('$TMP/k/trial.json')); t['calibration']['distortion'] = 'k3'; json.dump(t, open('$TMP/k/trial_k3.json', 'w'))"
 bad "calibration.distortion k3" "calibration.distortion" --trial "$TMP/k/trial_k3.json"
+$PY -c "import json; t = json.load(open('$TMP/k/trial.json')); t['calibration']['frame_position'] = [-3, 1.2]; json.dump(t, open('$TMP/k/trial_both.json', 'w'))"
+bad "calibration.origin_px and calibration.frame_position" "calibration.origin_px and calibration.frame_position.*are both given" --trial "$TMP/k/trial_both.json"
 # A frame position that puts the edge out of view is allowed and warned.
 "$SKJUMP" calibrate "$TMP/k/calib.png" --frame-position=-12,1.2 --out "$TMP/far.json" > "$TMP/far.txt" || fail "far frame position refused"
 grep -q "warning: the frame position puts the world origin (the take-off edge) outside the image" "$TMP/far.txt" || fail "no warning: $(cat "$TMP/far.txt")"
