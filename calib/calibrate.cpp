@@ -201,6 +201,50 @@ void AddDistortionTest(const std::vector<ControlPoint>& points, const PlaneFitOp
                               Fixed(test.k1_field_difference_m * 1000, 0) + " mm; use --distortion auto (the default) or k1");
 }
 
+// The origin pixel: the one given (checked against world points that place the frame
+// themselves), or where the frame position puts the origin (warned when outside the image).
+std::optional<Eigen::Vector2d> CheckOrigin(const PlaneFit& fit, const CalibrateOptions& options, bool frame_placed, int width,
+                                           int height, Json& placement, CalibrationReport& report) {
+  std::optional<Eigen::Vector2d> origin_px = options.origin_px;
+  if (!origin_px && options.frame_position && frame_placed) {
+    origin_px = OriginPixel(fit);
+    placement["origin_px_from_frame_position"] = {origin_px->x(), origin_px->y()};
+    if (!(origin_px->allFinite() && InsideImage(*origin_px, width, height)))
+      report.warnings.push_back("the frame position puts the world origin (the take-off edge) outside the image" +
+                                (origin_px->allFinite() ? " at pixel (" + Fixed(origin_px->x(), 1) + ", " + Fixed(origin_px->y(), 1) + ")"
+                                                        : std::string()) +
+                                ": check X,Y of --frame-position (m, X forward from the edge, Y up) and --frame-position-tag");
+    if (!origin_px->allFinite()) origin_px.reset();
+  } else if (options.origin_px) {
+    const Eigen::Vector2d o = FitToPlane(fit, *options.origin_px);
+    placement["origin_px"] = {options.origin_px->x(), options.origin_px->y()};
+    placement["origin_world_m"] = {o.x(), o.y()};  // (0, 0) unless world points placed the frame
+    if (placement["placed_by"] == "world points" && o.norm() > 0.05)
+      report.warnings.push_back("the origin pixel maps to (" + Fixed(o.x()) + ", " + Fixed(o.y()) +
+                                ") m in the world fixed by the world-coordinate points, not to (0, 0): check --origin or the points");
+  }
+  return origin_px;
+}
+
+// World points fix the frame system's translation T: fit the larger set alone, map the other
+// set's pixels through it.
+Eigen::Vector2d TranslationFromWorldPoints(const std::vector<ControlPoint>& frame_points, const std::vector<ControlPoint>& world_points,
+                                           const PlaneFitOptions& fit_options, const Eigen::Matrix2d& rot, const std::string& source) {
+  const bool frame_first = frame_points.size() >= 4;
+  if (!frame_first && world_points.size() < 4)
+    throw InputError(source, "", "has " + std::to_string(frame_points.size()) + " frame and " + std::to_string(world_points.size()) +
+                                     " world points; one of the two systems needs at least 4",
+                     "give all four frame corners, or at least 4 points in world coordinates");
+  const PlaneFit first = Fit(frame_first ? frame_points : world_points, fit_options, source);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  const auto& others = frame_first ? world_points : frame_points;
+  for (const auto& p : others) {
+    const Eigen::Vector2d mapped = FitToPlane(first, p.pixel);
+    sum += frame_first ? Eigen::Vector2d(p.position - rot * mapped) : Eigen::Vector2d(mapped - rot * p.position);
+  }
+  return sum / static_cast<double>(others.size());
+}
+
 // The calibration with `options.distortion` a model (not auto); `requested` is what the user asked.
 CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_points, int width, int height,
                                      const CalibrateOptions& options, const std::string& source,
@@ -239,20 +283,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   if (!frame_points.empty()) {
     Eigen::Vector2d translation;
     if (!world_points.empty()) {
-      // World points fix T: fit the larger set alone, map the other set's pixels through it.
-      const bool frame_first = frame_points.size() >= 4;
-      if (!frame_first && world_points.size() < 4)
-        throw InputError(source, "", "has " + std::to_string(frame_points.size()) + " frame and " + std::to_string(world_points.size()) +
-                                         " world points; one of the two systems needs at least 4",
-                         "give all four frame corners, or at least 4 points in world coordinates");
-      const PlaneFit first = Fit(frame_first ? frame_points : world_points, fit_options, source);
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-      const auto& others = frame_first ? world_points : frame_points;
-      for (const auto& p : others) {
-        const Eigen::Vector2d mapped = FitToPlane(first, p.pixel);
-        sum += frame_first ? Eigen::Vector2d(p.position - rot * mapped) : Eigen::Vector2d(mapped - rot * p.position);
-      }
-      translation = sum / static_cast<double>(others.size());
+      translation = TranslationFromWorldPoints(frame_points, world_points, fit_options, rot, source);
       placement["placed_by"] = "world points";
       if (options.frame_position) {
         Json unused;
@@ -276,24 +307,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
 
   const PlaneFit fit = Fit(points, fit_options, source);
   PlaneCalibration calibration(fit.world_to_pixel, fit.distortion, width, height);
-  std::optional<Eigen::Vector2d> origin_px = options.origin_px;
-  if (!origin_px && options.frame_position && !frame_points.empty()) {
-    origin_px = OriginPixel(fit);
-    placement["origin_px_from_frame_position"] = {origin_px->x(), origin_px->y()};
-    if (!(origin_px->allFinite() && InsideImage(*origin_px, width, height)))
-      report.warnings.push_back("the frame position puts the world origin (the take-off edge) outside the image" +
-                                (origin_px->allFinite() ? " at pixel (" + Fixed(origin_px->x(), 1) + ", " + Fixed(origin_px->y(), 1) + ")"
-                                                        : std::string()) +
-                                ": check X,Y of --frame-position (m, X forward from the edge, Y up) and --frame-position-tag");
-    if (!origin_px->allFinite()) origin_px.reset();
-  } else if (options.origin_px) {
-    const Eigen::Vector2d o = FitToPlane(fit, *options.origin_px);
-    placement["origin_px"] = {options.origin_px->x(), options.origin_px->y()};
-    placement["origin_world_m"] = {o.x(), o.y()};  // (0, 0) unless world points placed the frame
-    if (placement["placed_by"] == "world points" && o.norm() > 0.05)
-      report.warnings.push_back("the origin pixel maps to (" + Fixed(o.x()) + ", " + Fixed(o.y()) +
-                                ") m in the world fixed by the world-coordinate points, not to (0, 0): check --origin or the points");
-  }
+  const std::optional<Eigen::Vector2d> origin_px = CheckOrigin(fit, options, !frame_points.empty(), width, height, placement, report);
   placement["rotation_deg"] = rotation;
   placement["tag_size_m"] = options.tag_size.value_or(0.5);
   placement["frame_size_m"] = frame_size;
