@@ -56,7 +56,8 @@ std::string DistortionTestText(const DistortionChoice& c, const std::string& req
   std::string text = requested == "auto" ? "  --distortion auto: " : "  --distortion " + requested + ", checked: ";
   text += StringPrintf("k1 %s (k1 %.4f +- %.4f, |k1|/sigma %.1f, F-test p = %.2g; residual RMS %.3f px without, %.3f px with); ",
                        k1 ? "significant" : "not significant", c.k1, c.k1_sigma, c.significance(), c.p_k1, c.rms_none_px, c.rms_k1_px);
-  text += StringPrintf("k1 moves world positions by up to %.1f mm across the image", c.k1_field_difference_m * 1000);
+  text += StringPrintf("fitting k1 %s world positions by up to %.1f mm across the image", k1 ? "moves" : "would move",
+                       c.k1_field_difference_m * 1000);
   if (std::isfinite(c.p_k2))
     text += StringPrintf("; k2 %s (F-test p = %.2g, RMS %.3f px with, moves positions by up to %.1f mm more)",
                          c.p_k2 < kDistortionAlpha ? "significant" : "not significant", c.p_k2, c.rms_k1k2_px,

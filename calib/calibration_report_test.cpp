@@ -40,7 +40,7 @@ TEST(CalibrationReport, AutoDistortionLineGivesTheEvidence) {
   report.distortion_test = test;
   const std::string text = report.ToText();
   EXPECT_NE(text.find("  --distortion auto: k1 significant (k1 -0.1094 +- 0.0099, |k1|/sigma 11.1, F-test p = 1.9e-10; residual RMS "
-                      "0.069 px without, 0.028 px with); k1 moves world positions by up to 534.3 mm across the image\n"),
+                      "0.069 px without, 0.028 px with); fitting k1 moves world positions by up to 534.3 mm across the image\n"),
             std::string::npos)
       << text;
   const Json json = report.ToJson()["distortion"];

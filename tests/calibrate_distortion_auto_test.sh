@@ -55,7 +55,7 @@ $PY -c "import json; t = json.load(open('$TMP/k/trial.json')); t['calibration'][
 #    origin pixel maps to (0, 0) within 1 mm.
 for tag in 0 2; do
   POS=$($PY -c "import json; print('%.6f,%.6f' % tuple(json.load(open('$TMP/k/trial.json'))['truth']['frame_tag_centres_m'][$tag]))")
-  "$SKJUMP" calibrate "$TMP/k/calib.png" --frame-position="$POS" --frame-position-tag $tag --out "$TMP/fp$tag.json" > "$TMP/fp$tag.txt" \
+  "$SKJUMP" calibrate "$TMP/k/calib.png" --frame-position "$POS" --frame-position-tag $tag --out "$TMP/fp$tag.json" > "$TMP/fp$tag.txt" \
     || fail "calibrate --frame-position: $(cat "$TMP/fp$tag.txt")"
   read -r ox oy < <($CHECK world "$TMP/fp$tag.json" "${ORIGIN%,*}" "${ORIGIN#*,}")
   off=$($PY -c "print('%.3f' % (1000 * (($ox) ** 2 + ($oy) ** 2) ** 0.5))")
