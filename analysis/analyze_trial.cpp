@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "analysis/trial_force_options.h"
+#include "core/csv.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "core/inrun_profile.h"
@@ -22,10 +23,11 @@ namespace skjump {
 namespace {
 
 bool IsDeepLabCutCsv(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::string first;
   std::getline(in, first);
-  return first.rfind("scorer", 0) == 0;
+  const std::vector<std::string> lines = SplitCsvText(first);  // without a byte-order mark
+  return !lines.empty() && lines[0].rfind("scorer", 0) == 0;
 }
 
 // A landmark file made for this video: every frame in the clip, every point inside the image.

@@ -57,6 +57,9 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   }
   if (results["force"].is_object()) {
     std::printf("Force plate\n");
+    // Only a lab's own export is worth stating (skjump writes plain comma-separated files).
+    const std::string dialect = results["force"].value("file_dialect", std::string("comma-separated"));
+    if (dialect != "comma-separated") std::printf("  Force file: %s\n", dialect.c_str());
     for (const char* key : {"Fmax1", "Fmax2", "F2_F1", "Vmax", "DCG_min", "T1", "DCG_0m", "I_6_0"})
       if (results["force"].contains(key) && results["force"][key].is_number())
         std::printf("  %-8s %9.3f\n", key, results["force"][key].get<double>());

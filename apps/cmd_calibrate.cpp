@@ -8,6 +8,7 @@
 #include "apps/commands.h"
 #include "calib/calibrate.h"
 #include "calib/debug_image.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/json_file.h"
 #include "core/output_files.h"
@@ -133,6 +134,10 @@ void AddCalibrateCommand(CLI::App& app) {
       std::error_code ec;
       if (!png.empty()) std::filesystem::remove(o->debug_image, ec);
       throw;
+    }
+    if (!o->points.empty()) {
+      const CsvDialect dialect = ReadCsvDialect(o->points);
+      if (!dialect.IsPlain()) std::cerr << "calibrate: note: " << o->points << " is " << dialect.Describe() << "\n";
     }
     if (o->json) {
       Json printed = json;

@@ -68,6 +68,7 @@ std::string Fixed(double value, int decimals) {
 void PrintTable(const ForceAnalysis& a, const AnalogRecording& r, const std::optional<SyncCheck>& sync, bool estimated) {
   std::printf("%s: %zu samples at %g Hz (%.3f s); mass %.2f kg (total with equipment)\n", r.source.c_str(), r.size(),
               r.sample_rate, r.t.back() - r.t.front(), a.mass);
+  std::printf("file dialect: %s\n", r.dialect.Describe().c_str());
   std::printf("photocells (s, t = 0 at pc0; pc0 at %.5f s on the recorder):", a.recorder_time_of_pc0);
   for (const auto& cell : a.photocells) std::printf("  %s %s", cell.name.c_str(), Fixed(cell.t, 5).c_str());
   std::printf("\nin-run speeds (m/s):");

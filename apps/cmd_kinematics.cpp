@@ -178,7 +178,9 @@ void Run(const KinematicsCommandOptions& o) {
                          "append to a file written by skjump kinematics, or start a new one");
     }
   }
-  const Json json = KinematicsJson(result);
+  Json json = KinematicsJson(result);
+  const CsvDialect dialect = ReadCsvDialect(o.landmarks);
+  json["landmarks_file_dialect"] = dialect.Describe();
   WriteFileAtomically(out, KinematicsCsvText(result), o.force);
   if (result.ski_trial) WriteFileAtomically(by_distance, ByDistanceCsvText(result), o.force);
   if (result.takeoff) WriteFileAtomically(posture, TakeoffPostureHeader() + "\n" + posture_row, o.force);
@@ -210,6 +212,7 @@ void Run(const KinematicsCommandOptions& o) {
       std::cerr << "kinematics: note: " << o.landmarks << ": '" << c.landmark << "' left missing in "
                 << c.unreachable.size() << " frames where the knee-toe circles do not meet\n";
   }
+  if (!dialect.IsPlain()) std::cerr << "kinematics: note: " << o.landmarks << " is " << dialect.Describe() << "\n";
   for (const auto& text : result.omitted) std::cerr << "kinematics: note: omitted " << text << "\n";
   if (!result.takeoff_problem.empty()) std::cerr << "kinematics: warning: " << result.takeoff_problem << "\n";
   if (!result.photocell_problem.empty()) std::cerr << "kinematics: warning: " << result.photocell_problem << "\n";

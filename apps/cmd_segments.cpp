@@ -29,7 +29,8 @@ void AddSegmentsCommand(CLI::App& app) {
       athlete = LoadAthlete(options->athlete);
     } else {
       Json json = {{"name", "model"}, {"height", options->height}, {"body_mass", options->body_mass}};
-      if (!options->equipment.empty()) json["equipment"] = ReadJsonFile(options->equipment);
+      // Without --equipment the table is the body's alone (Winter 1990), on purpose.
+      json["equipment"] = options->equipment.empty() ? Json::array() : ReadJsonFile(options->equipment);
       athlete = ParseAthlete(json, ".", "command line");
     }
     const auto rows = SegmentTable(AnthropometricTable::Winter1990(), athlete);

@@ -7,6 +7,7 @@
 namespace skjump::apps {
 
 void AddSegmentsCommand(CLI::App& app);
+void AddAthleteCommand(CLI::App& app);
 void AddSynthCommand(CLI::App& app);
 void AddAeroCommand(CLI::App& app);
 void AddAeroFitCommand(CLI::App& app);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   });
 
   skjump::apps::AddSegmentsCommand(app);
+  skjump::apps::AddAthleteCommand(app);
   skjump::apps::AddSynthCommand(app);
   skjump::apps::AddAeroCommand(app);
   skjump::apps::AddAeroFitCommand(app);

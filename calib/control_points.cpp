@@ -1,8 +1,6 @@
 #include "calib/control_points.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/csv.h"
 #include "core/error.h"
@@ -94,11 +92,9 @@ std::vector<ControlPoint> ParseControlPoints(const std::string& text, const std:
 }
 
 std::vector<ControlPoint> ReadControlPoints(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "", "cannot be read", "check the path of the points file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseControlPoints(buffer.str(), path.string());
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path.string(), "", "cannot be read", "check the path of the points file");
+  return ParseControlPoints(ReadCsvText(path.string()), path.string());
 }
 
 }  // namespace skjump

@@ -1,5 +1,6 @@
 #include "core/athlete.h"
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace skjump {
@@ -40,19 +41,30 @@ Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, co
   athlete.name = json.value("name", "unnamed");
   athlete.height = RequireNumber(json, "height", file);
   athlete.body_mass = RequireNumber(json, "body_mass", file);
-  if (athlete.height < 1.0 || athlete.height > 2.5)
-    throw InputError(file, "field 'height'", "must be in metres between 1.0 and 2.5", "e.g. 1.75");
-  if (athlete.body_mass < 20 || athlete.body_mass > 200)
-    throw InputError(file, "field 'body_mass'", "must be in kg between 20 and 200", "e.g. 61.6");
-  if (json.contains("equipment")) {
-    const Json& equipment = json.at("equipment");
-    if (equipment.is_string()) {
-      const std::filesystem::path path = base_dir / equipment.get<std::string>();
-      athlete.equipment = LoadEquipment(path);
-    } else {
-      athlete.equipment = ParseEquipment(equipment, file);
-    }
+  if (athlete.height < kMinAthleteHeight || athlete.height > kMaxAthleteHeight)
+    throw InputError(file, "field 'height'",
+                     "is " + FormatNumber(athlete.height) + ": must be in metres between " + FormatNumber(kMinAthleteHeight) +
+                         " and " + FormatNumber(kMaxAthleteHeight) + " (human range)",
+                     "give the height in metres, e.g. 1.75");
+  if (athlete.body_mass < kMinAthleteBodyMass || athlete.body_mass > kMaxAthleteBodyMass)
+    throw InputError(file, "field 'body_mass'",
+                     "is " + FormatNumber(athlete.body_mass) + ": must be in kg between " + FormatNumber(kMinAthleteBodyMass) +
+                         " and " + FormatNumber(kMaxAthleteBodyMass) + " (human range, without equipment)",
+                     "give the body mass in kg without equipment, e.g. 61.6");
+  if (!json.contains("equipment") || json.at("equipment").is_null())
+    throw InputError(file, "field 'equipment'",
+                     "is missing: skis, boots, suit and helmet (about 10 kg) change the segment masses and the forces per kg",
+                     "add the equipment list, e.g. run `skjump athlete init FILE --name NAME --height M --body-mass KG` "
+                     "for the study's list (thesis Table 6) and edit it, or write \"equipment\": [] for a deliberate "
+                     "no-equipment trial");
+  const Json& equipment = json.at("equipment");
+  if (equipment.is_string()) {
+    const std::filesystem::path path = base_dir / equipment.get<std::string>();
+    athlete.equipment = LoadEquipment(path);
+  } else {
+    athlete.equipment = ParseEquipment(equipment, file);
   }
+  athlete.equipment_declared_empty = athlete.equipment.empty();
   athlete.total_mass = OptionalNumber(json, "total_mass", athlete.body_mass + athlete.EquipmentMass(), file);
   if (athlete.total_mass < athlete.body_mass)
     throw InputError(file, "field 'total_mass'", "is less than body_mass", "total_mass is the mass with all equipment");

@@ -21,12 +21,20 @@ struct EquipmentItem {
   std::string proximal_end;                 // e.g. ski_tail
 };
 
+// Human ranges an athlete file must keep to: a value outside is a unit slip (cm, lb) or a typo.
+inline constexpr double kMinAthleteHeight = 1.2, kMaxAthleteHeight = 2.3;       // m
+inline constexpr double kMinAthleteBodyMass = 30, kMaxAthleteBodyMass = 150;   // kg
+
 struct Athlete {
   std::string name;
   double height = 0;      // m
   double body_mass = 0;   // kg, without equipment
   double total_mass = 0;  // kg, with all equipment as weighed (body_mass + equipment when not given)
   std::vector<EquipmentItem> equipment;
+  // The file says "equipment": [] (or names an equipment file with no items): a deliberate
+  // trial without skis, boots or suit. Segment masses are then the body's alone; quality
+  // checks should say so.
+  bool equipment_declared_empty = false;
 
   double EquipmentMass() const;
 };
@@ -35,8 +43,10 @@ struct Athlete {
 std::vector<EquipmentItem> ParseEquipment(const Json& json, const std::string& file);
 std::vector<EquipmentItem> LoadEquipment(const std::filesystem::path& path);
 
-// An athlete object; `equipment` may be a list or a file name relative to `base_dir`.
-// Validates ranges (height 1-2.5 m, masses 20-200 kg, total >= body).
+// An athlete object; `equipment` may be a list or a file name relative to `base_dir` and is
+// required (the equipment is about 10 kg on the segments, SPEC 6): a file without it is refused
+// naming the fix (`skjump athlete init`, or "equipment": [] for a deliberate no-equipment
+// trial). Validates ranges (height 1.2-2.3 m, body mass 30-150 kg, total >= body).
 Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, const std::string& file);
 Athlete LoadAthlete(const std::filesystem::path& path);
 Json AthleteToJson(const Athlete& athlete);

@@ -294,7 +294,7 @@ TEST(Kinematics, AWalkingTrialWithoutSkisOmitsTheSkiQuantities) {
   const LandmarkSeries all = Series(0, 180);
   LandmarkSeries legs = LandmarkSeries::Empty({"hip", "knee", "ankle", "toe"}, all.frames, LandmarkUnit::kMetres);
   for (size_t i = 0; i < 4; ++i) legs.points[i] = all.points[i + 1];
-  const Json json = {{"name", "walker"}, {"height", 1.75}, {"body_mass", 70.0}};
+  const Json json = {{"name", "walker"}, {"height", 1.75}, {"body_mass", 70.0}, {"equipment", Json::array()}};  // walking, no skis
   const KinematicsResult r = ComputeKinematics(legs, 100, ParseAthlete(json, ".", "test"), Unfiltered());
   EXPECT_FALSE(r.ski_trial);
   EXPECT_FALSE(r.frames.Has("gamma") || r.frames.Has("alpha") || r.frames.Has("theta") || r.frames.Has("CGx") ||

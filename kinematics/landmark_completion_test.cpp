@@ -220,7 +220,7 @@ TEST(LandmarkCompletion, ComputeKinematicsFindsTheTakeoffOnlyWithCompletion) {
   Hide(observed, "ski_tail", 70, 100);
   KinematicsOptions o;
   o.cutoff_mode = CutoffMode::kNone;
-  const Json athlete = {{"name", "walker"}, {"height", 1.75}, {"body_mass", 61.6}};
+  const Json athlete = {{"name", "walker"}, {"height", 1.75}, {"body_mass", 61.6}, {"equipment", Json::array()}};  // walking, no skis
   const VideoSegmentModel model =
       BuildVideoSegmentModel(AnthropometricTable::Winter1990(), ParseAthlete(athlete, ".", "test"));
   const KinematicsResult with = ComputeKinematics(observed, 240, model, o);

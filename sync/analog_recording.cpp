@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/string_printf.h"
@@ -25,12 +23,6 @@ bool ParsePhotocellName(const std::string& name, double& s) {
   } catch (...) {
     return false;
   }
-}
-
-std::string JoinHeader(const CsvTable& table) {
-  std::string columns;
-  for (const auto& h : table.header()) columns += (columns.empty() ? "" : ",") + h;
-  return columns;
 }
 
 // Unit scale of a channel to SI, and whether a calibration factor is required.
@@ -153,6 +145,7 @@ RateCheck CheckRate(const std::vector<double>& t) {
 AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& import) {
   AnalogRecording recording;
   recording.source = table.name();
+  recording.dialect = table.dialect();
   if (table.rows() < 2)
     throw InputError(table.name(), "", "has " + std::to_string(table.rows()) + " data rows", "a recording needs many samples");
 
@@ -178,9 +171,9 @@ AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& 
     if (!table.HasColumn(column)) {
       if (import.columns.count(channel))
         throw InputError(import.settings_source, "force.columns." + channel,
-                         "names column '" + column + "', which " + table.name() + " does not have (columns: " + JoinHeader(table) + ")",
+                         "names column '" + column + "', which " + table.name() + " does not have (columns: " + table.HeaderList() + ")",
                          "fix the column name");
-      throw InputError(table.name(), "header", "no column '" + column + "' (columns: " + JoinHeader(table) + ")",
+      throw InputError(table.name(), "header", "no column '" + column + "' (columns: " + table.HeaderList() + ")",
                        "rename the column, or map it in trial.json's force.columns (e.g. \"" + channel + "\": \"<column>\")");
     }
     return table.Column(column);
@@ -286,31 +279,22 @@ AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& 
 }
 
 AnalogRecording ReadAnalogRecording(const std::string& path, const AnalogImport& import) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file", "check the path");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = ReadCsvText(path);
   // A recording cut short usually ends inside a line: name that before the generic cell count.
   {
-    std::istringstream lines_in(text);
-    std::string line, header, last;
-    size_t number = 0, header_line = 0, last_line = 0;
-    while (std::getline(lines_in, line)) {
-      ++number;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (line.empty() || line[0] == '#') continue;
-      if (header_line == 0) {
-        header = line, header_line = number;
-      } else {
-        last = line, last_line = number;
-      }
+    const char delimiter = DetectCsvDialect(text, path).delimiter;
+    const std::vector<std::string> lines = SplitCsvText(text);
+    size_t header_line = 0, last_line = 0;
+    for (size_t k = 0; k < lines.size(); ++k) {
+      if (lines[k].empty() || lines[k][0] == '#') continue;
+      (header_line == 0 ? header_line : last_line) = k + 1;
     }
     if (last_line != 0) {
-      const auto cells = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
-      if (cells(last) < cells(header))
+      const size_t header_cells = SplitCsvLine(lines[header_line - 1], delimiter).size();
+      const size_t last_cells = SplitCsvLine(lines[last_line - 1], delimiter).size();
+      if (last_cells < header_cells)
         throw InputError(path, "line " + std::to_string(last_line) + " (the last)",
-                         "has " + std::to_string(cells(last)) + " of the header's " + std::to_string(cells(header)) +
+                         "has " + std::to_string(last_cells) + " of the header's " + std::to_string(header_cells) +
                              " cells: the file is truncated",
                          "re-export the recording, or delete the incomplete last line");
     }

@@ -48,6 +48,7 @@ struct RateCheck {
 
 struct AnalogRecording {
   std::string source;          // the file, for messages
+  CsvDialect dialect;          // how the file was written (delimiter, decimal comma, BOM, CRLF)
   double sample_rate = 0;      // Hz; samples are uniform at this rate after import
   std::vector<double> t;       // s, the recorder's own clock
   std::vector<double> Fa;      // N, sum of all load cells, normal to the in-run
@@ -72,7 +73,7 @@ std::string PhotocellName(double s);
 // factor.
 AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& import);
 
-// Reads force.csv (CsvTable::Read, then ParseAnalogRecording).
+// Reads force.csv in any dialect CsvTable reads (then ParseAnalogRecording).
 AnalogRecording ReadAnalogRecording(const std::string& path, const AnalogImport& import);
 
 // The constant-rate check on a time column (strictly increasing, checked by the caller).

@@ -16,6 +16,7 @@ Json Value(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 Json ForceAnalysisToJson(const ForceAnalysis& a, const AnalogRecording& recording, const ForceOptions& options) {
   Json json;
   json["source"] = recording.source;
+  json["file_dialect"] = recording.dialect.Describe();
   json["samples"] = recording.size();
   json["sample_rate"] = recording.sample_rate;
   json["duration"] = recording.t.back() - recording.t.front();

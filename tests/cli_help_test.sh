@@ -6,12 +6,13 @@ SKJUMP=$1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 listing=$("$SKJUMP" help)
 [ "$listing" = "$("$SKJUMP")" ] || fail "'skjump help' and 'skjump' print different listings"
-commands=(segments synth aero aero-fit simulate calibrate force kinematics track digitize import-landmarks study db
+commands=(segments athlete synth aero aero-fit simulate calibrate force kinematics track digitize import-landmarks study db
           analyze demo overlay)
 for command in "${commands[@]}"; do
   echo "$listing" | grep -Eq "^  $command( |$)" || fail "'skjump help' does not list $command"
   "$SKJUMP" "$command" --help > /dev/null || fail "'skjump $command --help' failed"
 done
+"$SKJUMP" athlete init --help > /dev/null || fail "'skjump athlete init --help' failed"
 listed=$(echo "$listing" | sed -n '/^Subcommands:/,$p' | grep -Ec '^  [a-z]')
 [ "$listed" -eq $(( ${#commands[@]} + 1 )) ] || fail "'skjump help' lists $listed commands, expected ${#commands[@]} and help"
 set +e

@@ -22,12 +22,14 @@ expect_exit() {
 }
 
 cp "$DATA/force_2000_noisy.csv" force.csv
-cat > trial.json <<'EOF'
-{"athlete": {"name": "reference", "height": 1.75, "body_mass": 61.6, "total_mass": 72.1},
+# The study's athlete: thesis Table 6 equipment (10.5 kg), 72.1 kg as weighed.
+TABLE6="$SRC/data/equipment/thesis_table6.json"
+cat > trial.json <<EOF
+{"athlete": {"name": "reference", "height": 1.75, "body_mass": 61.6, "total_mass": 72.1, "equipment": "$TABLE6"},
  "hill": "hakuba_k90_takeoff", "fps": 240, "trigger_latency": 0.0,
  "force": {"file": "force.csv", "sample_rate": 2000}}
 EOF
-echo '{"name": "reference", "height": 1.75, "body_mass": 61.6, "total_mass": 72.1}' > athlete.json
+echo "{\"name\": \"reference\", \"height\": 1.75, \"body_mass\": 61.6, \"total_mass\": 72.1, \"equipment\": \"$TABLE6\"}" > athlete.json
 
 expect_exit 0 "help" -- "$SKJUMP" force --help
 grep -q -- "--video-takeoff-frame" out.txt || fail "help lists --video-takeoff-frame"

@@ -116,7 +116,7 @@ cat > "$TMP/walk_map.json" <<'EOF'
  "landmarks": {"hip": {"x": "RGT_X", "y": "RGT_Y"}, "knee": {"x": "RKNE_X", "y": "RKNE_Y"},
                "ankle": {"x": "RANK_X", "y": "RANK_Y"}, "toe": {"x": "RTOE_X", "y": "RTOE_Y"}}}
 EOF
-echo '{"name": "walker", "height": 1.75, "body_mass": 70}' > "$TMP/walker.json"
+echo '{"name": "walker", "height": 1.75, "body_mass": 70, "equipment": []}' > "$TMP/walker.json"  # walking: no skis, on purpose
 mkdir -p "$TMP/walk"
 "$SKJUMP" kinematics "$TMP/walk.csv" --world --mapping "$TMP/walk_map.json" --athlete "$TMP/walker.json" --fps 100 \
   --out "$TMP/walk/kinematics.csv" > /dev/null 2>&1 || fail "walking: exit $?"

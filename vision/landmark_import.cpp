@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -12,8 +11,8 @@
 namespace skjump {
 namespace {
 
-double ToNumber(const std::string& text, const std::string& path, size_t line, size_t column) {
-  return ParseCsvNumber(text, path, "line " + std::to_string(line) + ", column " + std::to_string(column + 1));
+double ToNumber(const std::string& text, const std::string& path, size_t line, size_t column, bool decimal_comma) {
+  return ParseCsvNumber(text, path, "line " + std::to_string(line) + ", column " + std::to_string(column + 1), decimal_comma);
 }
 
 // Frame number from the first cell: an integer, or the last run of digits of an image path.
@@ -62,19 +61,15 @@ std::map<std::string, std::string> ParseNameMap(const std::vector<std::string>& 
 ImportedLandmarks ReadDeepLabCutCsv(const std::string& path, const std::map<std::string, std::string>& name_map,
                                     const std::string& individual) {
   CheckMapTargets(name_map, path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file", "check the path");
-  std::vector<std::vector<std::string>> header_rows;
-  std::vector<std::string> row_labels;
-  std::string line;
-  size_t line_number = 0;
+  const std::string text = ReadCsvText(path);
+  const CsvDialect dialect = DetectCsvDialect(text, path);
+  const std::vector<std::string> lines = SplitCsvText(text);
   std::vector<std::string> individuals, bodyparts, coords;
   std::vector<std::pair<size_t, std::vector<std::string>>> data;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    auto cells = SplitCsvLine(line);
+  for (size_t k = 0; k < lines.size(); ++k) {
+    const size_t line_number = k + 1;
+    if (lines[k].empty()) continue;
+    auto cells = SplitCsvLine(lines[k], dialect.delimiter);
     if (coords.empty()) {
       const std::string& label = cells[0];
       if (label == "scorer") continue;
@@ -82,7 +77,7 @@ ImportedLandmarks ReadDeepLabCutCsv(const std::string& path, const std::map<std:
       else if (label == "bodyparts") bodyparts = cells;
       else if (label == "coords") coords = cells;
       else
-        throw InputError(path, "line " + std::to_string(line_number), "unexpected header row '" + label + "'",
+        throw InputError(path, "line " + std::to_string(line_number), "unexpected header row '" + VisibleText(label) + "'",
                          "a DeepLabCut CSV starts with the rows scorer, [individuals,] bodyparts, coords");
       continue;
     }
@@ -142,8 +137,9 @@ ImportedLandmarks ReadDeepLabCutCsv(const std::string& path, const std::map<std:
     const Columns& col = columns[order[i]];
     for (size_t r = 0; r < data.size(); ++r) {
       const auto& [number, cells] = data[r];
-      const double x = ToNumber(cells[col.x], path, number, col.x), y = ToNumber(cells[col.y], path, number, col.y);
-      const double q = col.likelihood >= 0 ? ToNumber(cells[col.likelihood], path, number, col.likelihood) : std::nan("");
+      const bool comma = dialect.decimal_comma;
+      const double x = ToNumber(cells[col.x], path, number, col.x, comma), y = ToNumber(cells[col.y], path, number, col.y, comma);
+      const double q = col.likelihood >= 0 ? ToNumber(cells[col.likelihood], path, number, col.likelihood, comma) : std::nan("");
       if (std::isnan(x) || std::isnan(y)) continue;
       imported.series.points[i][r] = Eigen::Vector2d(x, y);
       imported.series.quality[i][r] = std::isnan(q) ? q : std::clamp(q, 0.0, 1.0);
