@@ -142,6 +142,32 @@ TEST(AnalogRecording, NamesATruncatedLastLine) {
   EXPECT_NE(message.find("line 32"), std::string::npos) << message;
 }
 
+// The same recording as a German spreadsheet exports it: ';', decimal commas, BOM, CRLF.
+std::string EuropeanText(const std::string& text) {
+  std::string out = "\xEF\xBB\xBF";
+  for (char c : text) out += c == ',' ? std::string(";") : c == '.' ? std::string(",") : c == '\n' ? std::string("\r\n") : std::string(1, c);
+  return out;
+}
+
+TEST(AnalogRecording, ReadsAndStatesTheFileDialect) {
+  const AnalogRecording plain = Parse(Text(40, 2000));
+  const AnalogRecording european = Parse(EuropeanText(Text(40, 2000)));
+  EXPECT_EQ(plain.dialect.Describe(), "comma-separated");
+  EXPECT_EQ(european.dialect.Describe(), "semicolon-separated, decimal comma, UTF-8 BOM, CRLF");
+  EXPECT_EQ(european.t, plain.t);
+  EXPECT_EQ(european.Fa, plain.Fa);
+  EXPECT_EQ(european.photocells, plain.photocells);
+  // A truncated last line is found with the file's own delimiter.
+  const auto path = std::filesystem::temp_directory_path() / ("skjump_truncated_eu_" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << EuropeanText(Text(30, 2000) + "0.015,1030.2,5");
+  }
+  const std::string message = MessageOf([&] { ReadAnalogRecording(path.string(), {}); });
+  std::filesystem::remove(path);
+  EXPECT_NE(message.find("line 32 (the last): has 3 of the header's 6 cells"), std::string::npos) << message;
+}
+
 TEST(AnalogRecording, RateCheckFindsTheRate) {
   std::vector<double> t;
   for (int k = 0; k < 1000; ++k) t.push_back(0.25 + k / 1000.0);
