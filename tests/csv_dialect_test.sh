@@ -2,8 +2,9 @@
 # CSV files as labs export them: a synthetic trial's force.csv, its truth landmarks, a DeepLabCut
 # file made from them and a control-point file, rewritten semicolon-separated with decimal commas,
 # a UTF-8 byte-order mark and CRLF line ends (and tab-separated), give the same force metrics,
-# kinematics, imported landmarks and calibration as the plain files (within 1e-9 relative), and
-# the dialect is stated (skjump force's table and JSON, kinematics.json, notes on stderr). An
+# kinematics, imported landmarks, calibration and analyze results as the plain files (within 1e-9
+# relative), and the dialect is stated (skjump force's table and JSON, results.json's force and
+# analyze's summary, kinematics.json, notes on stderr). An
 # ambiguous file (mixed delimiters, mixed decimal separators) exits 2 naming the file and line;
 # a column list in a message shows invisible characters escaped.
 # Usage: tests/csv_dialect_test.sh path/to/skjump
@@ -136,6 +137,42 @@ $PY "$TMP/convert.py" "$POINTS" "$TMP/points_eu.csv" semicolon --decimal-comma -
 echo -n "calibration: "
 $PY "$TMP/same.py" "$TMP/calib_plain.json" "$TMP/calib_eu.json" source points_file created || fail "calibration differs"
 grep -q "points_eu.csv is $EU" "$TMP/calib.err" || fail "calibrate does not note the dialect: $(cat "$TMP/calib.err")"
+
+# ---- skjump analyze with a lab's force and landmark files (the truth's pixels inside the image) ----
+$PY - "$S" <<'PYEOF2' || fail "making the analyze trials"
+import csv, json, sys
+s = sys.argv[1]
+rows = list(csv.DictReader(open(f"{s}/truth/frames.csv")))
+names = [c[:-2] for c in rows[0] if c.endswith("_u")]
+with open(f"{s}/landmarks.csv", "w") as f:
+    f.write(",".join(["frame"] + [n + e for n in names for e in ("_u", "_v")]) + "\n")
+    for r in rows:
+        cells = [r["frame"]]
+        for n in names:
+            inside = 0 <= float(r[n + "_u"]) <= 639 and 0 <= float(r[n + "_v"]) <= 479
+            cells += [r[n + "_u"], r[n + "_v"]] if inside else ["", ""]
+        f.write(",".join(cells) + "\n")
+trial = json.load(open(f"{s}/trial.json"))
+trial.pop("seeds")
+for name, landmarks, force in (("plain", "landmarks.csv", "force.csv"), ("eu", "landmarks_eu.csv", "force_eu.csv")):
+    trial["landmarks"], trial["force"]["file"] = landmarks, force
+    json.dump(trial, open(f"{s}/trial_{name}.json", "w"))
+PYEOF2
+$PY "$TMP/convert.py" "$S/landmarks.csv" "$S/landmarks_eu.csv" semicolon --decimal-comma --bom --crlf
+cp "$TMP/force_eu.csv" "$S/force_eu.csv"
+for name in plain eu; do
+  "$SKJUMP" analyze "$S/trial_$name.json" --out "$TMP/r_$name" --no-overlay --no-report --quiet > "$TMP/r_$name.txt" \
+    || fail "analyze, $name: exit $?"
+done
+echo -n "analyze results.json: "
+$PY "$TMP/same.py" "$TMP/r_plain/results.json" "$TMP/r_eu/results.json" \
+  inputs id file source file_dialect stage_seconds stage_cpu_seconds || fail "analyze results differ"
+[ "$(jq -r .force.file_dialect "$TMP/r_eu/results.json")" = "$EU" ] || fail "results.json force.file_dialect"
+[ "$(jq -r .force.file_dialect "$TMP/r_plain/results.json")" = "comma-separated" ] || fail "results.json plain force.file_dialect"
+grep -qx "  Force file: $EU" "$TMP/r_eu.txt" || fail "analyze's summary does not state the force file's dialect"
+grep -q "Force file:" "$TMP/r_plain.txt" && fail "analyze's summary states a plain force file's dialect"
+$PY "$SRC/tests/data/analysis/validate_results.py" "$SRC/data/schema/results.schema.json" "$TMP/r_eu/results.json" \
+  > /dev/null || fail "results.json of the converted files against the schema"
 
 # ---- ambiguous files and messages ----
 printf 't,Fa;pc0\n0,1;2\n' > "$TMP/mixed.csv"
