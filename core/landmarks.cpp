@@ -64,10 +64,10 @@ LandmarkSeries ReadLandmarkCsv(const std::string& path, LandmarkUnit unit, bool 
     if (!EndsWith(column, Suffix(unit, 0))) continue;
     const std::string name = column.substr(0, column.size() - 2);
     if (!allow_any_names && !IsStandardLandmark(name))
-      throw InputError(path, "column '" + column + "'", "unknown landmark '" + name + "'",
+      throw InputError(path, "column '" + VisibleText(column) + "'", "unknown landmark '" + VisibleText(name) + "'",
                        "use shoulder, hip, knee, ankle, toe, ski_tip, ski_tail, or a mapping file");
     if (!table.HasColumn(name + Suffix(unit, 1)))
-      throw InputError(path, "header", "column '" + column + "' has no partner '" + name + Suffix(unit, 1) + "'");
+      throw InputError(path, "header", "column '" + VisibleText(column) + "' has no partner '" + VisibleText(name) + Suffix(unit, 1) + "'");
     names.push_back(name);
   }
   if (names.empty())

@@ -464,7 +464,7 @@ std::vector<TrialRow> ReadTrialTable(const fs::path& csv) {
       if (Distance(column, k) < best_distance) best_distance = Distance(column, k), best = k;
     std::string all;
     for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
-    throw InputError(name, "header", "unknown column '" + column + "'",
+    throw InputError(name, "header", "unknown column '" + VisibleText(column) + "'",
                      (best_distance <= 3 ? "did you mean '" + best + "'? " : "") + "known columns: " + all);
   }
   if (!table.HasColumn("athlete"))

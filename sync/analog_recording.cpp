@@ -57,7 +57,7 @@ std::vector<double> ReadChannel(const CsvTable& table, size_t column, double sca
     const double v = table.Number(r, column);
     if (std::isnan(v)) {
       const bool last = r + 1 == table.rows();
-      throw InputError(table.name(), "line " + std::to_string(table.LineOf(r)) + ", column '" + table.header()[column] + "'",
+      throw InputError(table.name(), "line " + std::to_string(table.LineOf(r)) + ", column '" + VisibleText(table.header()[column]) + "'",
                        last ? "the last line is incomplete: the file looks truncated"
                             : "is empty: a recording cannot have missing samples",
                        last ? "re-export the recording, or delete the incomplete last line"
