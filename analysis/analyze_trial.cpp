@@ -183,7 +183,9 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   const Trial& trial = analysis.trial;
   const KinematicsResult& k = analysis.kinematics;
   Json athlete = {{"name", trial.athlete.name}, {"height", trial.athlete.height},
-                  {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass}};
+                  {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass},
+                  {"equipment_mass", trial.athlete.EquipmentMass()},
+                  {"equipment_declared_empty", trial.athlete.equipment_declared_empty}};
   Json trial_json = {{"id", trial.raw.value("id", fs::absolute(trial.path).lexically_normal().string())},
                      {"file", trial.path.string()},
                      {"athlete", athlete}};

@@ -4,7 +4,8 @@
 # existing file without --force and a height or mass outside the human ranges; an athlete file
 # without `equipment` is refused by analyze, kinematics and force (exit 2, the file, the field and
 # the fix named, nothing written), `"equipment": []` is accepted as a deliberate choice (forces
-# then per kg of body alone), and an out-of-range mass is refused.
+# then per kg of body alone; results.json's trial.athlete.equipment_declared_empty), and an
+# out-of-range mass is refused.
 # Usage: tests/athlete_files_test.sh path/to/skjump
 set -u
 SKJUMP=$(realpath "${1:?usage: athlete_files_test.sh path/to/skjump}")
@@ -102,6 +103,18 @@ assert full["mass"] > body + equipment - 1e-9, (full["mass"], body, equipment)
 print(f"force mass: {bare['mass']:.2f} kg without equipment, {full['mass']:.2f} kg with")
 PYEOF
 cmp -s "$TMP/k_bare/kinematics.csv" "$TMP/k_full/kinematics.csv" && fail "the equipment does not move the centre of gravity"
+# analyze (on the truth's landmarks, no tracking) records the choice in results.json.
+$PY "$SRC/tests/data/analysis/truth_pixel_landmarks.py" "$S" "$S/landmarks.csv" || fail "truth_pixel_landmarks.py"
+jq 'del(.seeds) | .landmarks = "landmarks.csv" | .athlete = "bare.json"' "$S/trial.json" > "$S/trial_bare.json"
+jq 'del(.seeds) | .landmarks = "landmarks.csv"' "$S/trial.json" > "$S/trial_full.json"
+for name in bare full; do
+  "$SKJUMP" analyze "$S/trial_$name.json" --out "$TMP/r_$name" --no-overlay --no-report --quiet > /dev/null \
+    || fail "analyze, athlete $name: exit $?"
+done
+jq -e '.trial.athlete | .equipment_declared_empty == true and .equipment_mass == 0 and .total_mass == .body_mass' \
+  "$TMP/r_bare/results.json" > /dev/null || fail "results.json: $(jq -c .trial.athlete "$TMP/r_bare/results.json")"
+jq -e '.trial.athlete | .equipment_declared_empty == false and (.equipment_mass - 10.5 | fabs) < 1e-9' \
+  "$TMP/r_full/results.json" > /dev/null || fail "results.json: $(jq -c .trial.athlete "$TMP/r_full/results.json")"
 
 # Out of the human range.
 expect_exit2 "force, 250 kg" "heavy.json:field 'body_mass': is 250: must be in kg between 30 and 150" \

@@ -139,25 +139,9 @@ $PY "$TMP/same.py" "$TMP/calib_plain.json" "$TMP/calib_eu.json" source points_fi
 grep -q "points_eu.csv is $EU" "$TMP/calib.err" || fail "calibrate does not note the dialect: $(cat "$TMP/calib.err")"
 
 # ---- skjump analyze with a lab's force and landmark files (the truth's pixels inside the image) ----
-$PY - "$S" <<'PYEOF2' || fail "making the analyze trials"
-import csv, json, sys
-s = sys.argv[1]
-rows = list(csv.DictReader(open(f"{s}/truth/frames.csv")))
-names = [c[:-2] for c in rows[0] if c.endswith("_u")]
-with open(f"{s}/landmarks.csv", "w") as f:
-    f.write(",".join(["frame"] + [n + e for n in names for e in ("_u", "_v")]) + "\n")
-    for r in rows:
-        cells = [r["frame"]]
-        for n in names:
-            inside = 0 <= float(r[n + "_u"]) <= 639 and 0 <= float(r[n + "_v"]) <= 479
-            cells += [r[n + "_u"], r[n + "_v"]] if inside else ["", ""]
-        f.write(",".join(cells) + "\n")
-trial = json.load(open(f"{s}/trial.json"))
-trial.pop("seeds")
-for name, landmarks, force in (("plain", "landmarks.csv", "force.csv"), ("eu", "landmarks_eu.csv", "force_eu.csv")):
-    trial["landmarks"], trial["force"]["file"] = landmarks, force
-    json.dump(trial, open(f"{s}/trial_{name}.json", "w"))
-PYEOF2
+$PY "$SRC/tests/data/analysis/truth_pixel_landmarks.py" "$S" "$S/landmarks.csv" || fail "truth_pixel_landmarks.py"
+jq 'del(.seeds) | .landmarks = "landmarks.csv"' "$S/trial.json" > "$S/trial_plain.json"
+jq 'del(.seeds) | .landmarks = "landmarks_eu.csv" | .force.file = "force_eu.csv"' "$S/trial.json" > "$S/trial_eu.json"
 $PY "$TMP/convert.py" "$S/landmarks.csv" "$S/landmarks_eu.csv" semicolon --decimal-comma --bom --crlf
 cp "$TMP/force_eu.csv" "$S/force_eu.csv"
 for name in plain eu; do
