@@ -5,6 +5,7 @@
 
 #include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
+#include "core/csv.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "core/inrun_profile.h"
@@ -23,10 +24,11 @@ namespace skjump {
 namespace {
 
 bool IsDeepLabCutCsv(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::string first;
   std::getline(in, first);
-  return first.rfind("scorer", 0) == 0;
+  const std::vector<std::string> lines = SplitCsvText(first);  // without a byte-order mark
+  return !lines.empty() && lines[0].rfind("scorer", 0) == 0;
 }
 
 // A landmark file made for this video: every frame in the clip, every point inside the image.
@@ -199,7 +201,9 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   const Trial& trial = analysis.trial;
   const KinematicsResult& k = analysis.kinematics;
   Json athlete = {{"name", trial.athlete.name}, {"height", trial.athlete.height},
-                  {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass}};
+                  {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass},
+                  {"equipment_mass", trial.athlete.EquipmentMass()},
+                  {"equipment_declared_empty", trial.athlete.equipment_declared_empty}};
   Json trial_json = {{"id", trial.raw.value("id", fs::absolute(trial.path).lexically_normal().string())},
                      {"file", trial.path.string()},
                      {"athlete", athlete}};
