@@ -182,9 +182,10 @@ std::vector<QualityItem> QualityOf(const TrialAnalysis& analysis) {
   const Athlete& athlete = analysis.trial.athlete;
   if (athlete.EquipmentMass() <= 0)
     out.Add("no_equipment", "athlete", "warning",
-            StringPrintf("%s carries no equipment (equipment mass 0 kg): the centre of gravity is the body's alone, without skis "
-                         "and boots",
-                         athlete.name.empty() ? "the athlete" : athlete.name.c_str()));
+            StringPrintf("%s carries no equipment (equipment mass 0 kg%s): the centre of gravity and the force per kg are the "
+                         "body's alone, without skis and boots",
+                         athlete.name.empty() ? "the athlete" : athlete.name.c_str(),
+                         athlete.equipment_declared_empty ? ", \"equipment\": [] in the athlete file" : ""));
   return out.items;
 }
 
