@@ -13,6 +13,7 @@
 #include "sync/force_report.h"
 #include "vision/landmark_file.h"
 #include "vision/landmark_import.h"
+#include "vision/seed_frame_search.h"
 #include "vision/seed_points.h"
 #include "vision/video_reader.h"
 
@@ -38,6 +39,28 @@ void CheckLandmarksFitVideo(const LandmarkSeries& pixels, int frames, const Plan
   CheckLandmarksInsideImage(pixels, calibration, source);
 }
 
+// "markers": "auto" | "on" | "off" of the trial, else `fallback`.
+MarkerMode MarkerModeOfTrial(const Trial& trial, MarkerMode fallback) {
+  if (!trial.raw.contains("markers")) return fallback;
+  const Json& value = trial.raw.at("markers");
+  if (value == "auto") return MarkerMode::kAuto;
+  if (value == "on") return MarkerMode::kOn;
+  if (value == "off") return MarkerMode::kOff;
+  throw InputError(trial.path.string(), "field 'markers'", "must be \"auto\", \"on\" or \"off\"", "the joint markers on the suit");
+}
+
+// "seeds": "auto": the joint markers of the frame where all seven are seen and named.
+SeedPoints AutoSeedPoints(const FrameSource& source, int frames, const std::string& trial_file, const AnalyzeProgress& progress) {
+  if (progress) progress("seeds", "looking for the frame where the seven joint markers are seen");
+  const SeedFrameSearch search = FindSeedFrame(source, frames);
+  if (!search.seeds)
+    throw InputError(trial_file, "field 'seeds'", "is \"auto\", but " + search.problem,
+                     "name a seeds file (e.g. clicked with skjump digitize), or film with joint markers on the suit");
+  if (progress) progress("seeds", "the joint markers on frame " + std::to_string(search.seeds->frame) + " (" +
+                                      std::to_string(search.frames_examined) + " frames examined)");
+  return {search.seeds->frame, search.seeds->names, search.seeds->points};
+}
+
 LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames, TrialAnalysis& analysis,
                               const AnalyzeOptions& options, const AnalyzeProgress& progress) {
   const std::string trial_file = trial.path.string();
@@ -56,10 +79,13 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
     CheckLandmarksFitVideo(pixels, frames, analysis.calibration.calibration, path.string());
     return pixels;
   }
-  if (!trial.seeds)
+  if (!trial.seeds && !trial.auto_seeds)
     throw InputError(trial_file, "field 'landmarks'", "the trial names neither a landmark file nor seed points",
-                     "add \"landmarks\": \"landmarks.csv\" (digitised) or \"seeds\": \"seeds.csv\" (one frame, to track from)");
-  const SeedPoints seeds = ReadSeedPoints(*trial.seeds, -1, analysis.video_width, analysis.video_height, frames);
+                     "add \"landmarks\": \"landmarks.csv\" (digitised), \"seeds\": \"seeds.csv\" (one frame, to track from) "
+                     "or \"seeds\": \"auto\" (a video with joint markers)");
+  const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
+  const SeedPoints seeds = trial.auto_seeds ? AutoSeedPoints(source, frames, trial_file, progress)
+                                            : ReadSeedPoints(*trial.seeds, -1, analysis.video_width, analysis.video_height, frames);
   int reported = -1;
   const auto on_progress = [&](int done, int total) {
     const int percent = total ? 100 * done / total : 100;
@@ -68,15 +94,21 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
       progress("track", std::to_string(percent) + " % (" + std::to_string(done) + "/" + std::to_string(total) + " frames)");
     }
   };
-  const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
-  analysis.tracking = TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, options.tracker, on_progress);
+  TrackerOptions tracker = options.tracker;
+  tracker.markers = MarkerModeOfTrial(trial, tracker.markers);
+  analysis.tracking = TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, tracker, on_progress);
   analysis.landmark_source = "tracked from seeds";
   return analysis.tracking->series;
 }
 
-Json InputEntry(const std::optional<fs::path>& path) {
+// An input file and its checksum. `staged_dir` -> `final_dir`: a file in the staging folder of
+// the results (analyze's own trial.json and seeds) is named at its final place.
+Json InputEntry(const std::optional<fs::path>& path, const fs::path& staged_dir = {}, const fs::path& final_dir = {}) {
   if (!path) return nullptr;
-  return {{"path", path->string()}, {"sha256", Sha256OfFile(*path)}};
+  fs::path shown = *path;
+  const fs::path inside = path->lexically_relative(staged_dir);
+  if (!final_dir.empty() && !inside.empty() && *inside.begin() != "..") shown = final_dir / inside;
+  return {{"path", shown.string()}, {"sha256", Sha256OfFile(*path)}};
 }
 
 Json Sample(const EventSample& sample) {
@@ -183,14 +215,15 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   Json athlete = {{"name", trial.athlete.name}, {"height", trial.athlete.height},
                   {"body_mass", trial.athlete.body_mass}, {"total_mass", trial.athlete.total_mass}};
   Json trial_json = {{"id", trial.raw.value("id", fs::absolute(trial.path).lexically_normal().string())},
-                     {"file", trial.path.string()},
+                     {"file", analysis.trial_file.value_or(trial.path).string()},
                      {"athlete", athlete}};
   for (const char* field : {"session", "round", "distance", "speed"})
     if (trial.raw.contains(field)) trial_json[field] = trial.raw.at(field);
 
-  Json inputs = {{"trial", InputEntry(trial.path)}, {"video", InputEntry(trial.video)},
+  const fs::path final_dir = analysis.trial_file ? analysis.trial_file->parent_path() : fs::path();
+  Json inputs = {{"trial", InputEntry(trial.path, trial.dir, final_dir)}, {"video", InputEntry(trial.video)},
                  {"calibration", InputEntry(trial.calibration.file ? trial.calibration.file : trial.calibration.image)},
-                 {"landmarks", InputEntry(trial.landmarks ? trial.landmarks : trial.seeds)},
+                 {"landmarks", InputEntry(trial.landmarks ? trial.landmarks : trial.seeds, trial.dir, final_dir)},
                  {"force", trial.force ? InputEntry(trial.force->file) : Json(nullptr)}};
 
   Json results = {{"software_version", SoftwareVersion()}, {"trial", trial_json}, {"inputs", inputs},

@@ -51,6 +51,9 @@ using AnalyzeProgress = std::function<void(const std::string& stage, const std::
 
 struct TrialAnalysis {
   Trial trial;
+  // Where the results name the trial file when it is not trial.path: analyze's own trial.json of
+  // a new recording, read from the staging folder while it runs.
+  std::optional<std::filesystem::path> trial_file;
   CalibrationResult calibration;
   std::string landmark_source;  // "landmarks file", "DeepLabCut", "tracked from seeds"
   LandmarkSeries pixels;        // the landmarks in the video's pixels

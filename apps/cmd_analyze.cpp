@@ -7,11 +7,13 @@
 #include "analysis/analyze_trial.h"
 #include "analysis/report_html.h"
 #include "apps/commands.h"
+#include "apps/new_recording.h"
 #include "core/error.h"
 #include "core/output_files.h"
 #include "core/trial.h"
 #include "study/database.h"
 #include "study/results_store.h"
+#include "vision/landmark_file.h"
 
 namespace fs = std::filesystem;
 
@@ -20,30 +22,36 @@ namespace {
 
 struct AnalyzeCommandOptions {
   std::string trial, out, db;
-  // A new recording without a hand-written trial.json.
-  std::string video, calib_image, force_csv, athlete, origin;
-  double fps = 240, latency = 0;
+  NewRecordingOptions recording;  // a new recording without a hand-written trial.json
   std::string cutoff = "auto";
   int slow_motion = 1;
   std::string crop;
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
 };
 
-// trial.json for a recording given by its files (written into the results as trial.json).
-Json TrialFromFiles(const AnalyzeCommandOptions& o) {
-  if (o.video.empty() || o.calib_image.empty() || o.athlete.empty())
-    throw UsageError("without TRIAL.json give --video, --calib-image and --athlete (and --force-csv when there is a force recording)");
-  auto absolute = [](const std::string& path) { return fs::absolute(path).lexically_normal().string(); };
-  Json trial = {{"video", absolute(o.video)}, {"fps", o.fps}, {"trigger_latency", o.latency},
-                {"calibration", {{"image", absolute(o.calib_image)}}}, {"athlete", absolute(o.athlete)},
-                {"hill", "hakuba_k90_takeoff"}};
-  if (!o.origin.empty()) {
-    double u = 0, v = 0;
-    if (std::sscanf(o.origin.c_str(), "%lf,%lf", &u, &v) != 2) throw UsageError("--origin must be U,V in pixels, e.g. 412.5,300");
-    trial["calibration"]["origin_px"] = {u, v};
+// The trial of a new recording: its trial.json (from the options, seeds chosen) staged in the
+// results folder and read back; errors name the options. `analysis_file` receives the place the
+// results name it by (its final place).
+Trial TrialFromFiles(const AnalyzeCommandOptions& o, const OutputDirectory& out, std::optional<fs::path>& analysis_file) {
+  const NewRecordingOptions& r = o.recording;
+  const auto say = [&o](const std::string& message) {
+    if (!o.quiet) std::cerr << "analyze: seeds: " << message << "\n";
+  };
+  const std::optional<ChosenSeeds> seeds = ChooseSeeds(r, say);
+  if (seeds && seeds->points) {
+    const SeedPoints& p = *seeds->points;
+    LandmarkSeries row = LandmarkSeries::Empty(p.names, {p.frame}, LandmarkUnit::kPixels);
+    for (size_t i = 0; i < p.names.size(); ++i) row.points[i][0] = p.points[i];
+    out.Write("seeds.csv", LandmarkFileText(row, nullptr));
   }
-  if (!o.force_csv.empty()) trial["force"] = {{"file", absolute(o.force_csv)}};
-  return trial;
+  analysis_file = fs::absolute(out.final_path() / "trial.json").lexically_normal();
+  out.Write("trial.json", DumpJson(NewRecordingTrial(r, seeds, *analysis_file)));
+  const fs::path staged = out.staging() / "trial.json";
+  try {
+    return LoadTrial(staged);
+  } catch (const InputError& e) {
+    RethrowNamingOption(e, staged);
+  }
 }
 
 void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
@@ -94,21 +102,25 @@ void Run(const AnalyzeCommandOptions& o) {
     options.overlay_crop = cv::Size(w, h);
   }
 
-  OutputDirectory out(o.out, o.force);  // refuses an existing folder before any work
-  Trial trial;
-  if (!o.trial.empty()) {
-    trial = LoadTrial(o.trial);
-  } else {
-    const Json json = TrialFromFiles(o);
-    out.Write("trial.json", DumpJson(json));
-    trial = LoadTrial(out.staging() / "trial.json");
-  }
+  if (!o.trial.empty() && o.recording.given()) throw UsageError("give either TRIAL.json or --video/--calib-image/--athlete, not both");
+  if (o.trial.empty()) CheckNewRecording(o.recording);  // before anything is written
   const auto start = std::chrono::steady_clock::now();
+  OutputDirectory out(o.out, o.force);  // refuses an existing folder before any work
+  std::optional<fs::path> analysis_file;  // the new recording's trial.json in the results
+  const Trial trial = o.trial.empty() ? TrialFromFiles(o, out, analysis_file) : LoadTrial(o.trial);
   const AnalyzeProgress progress = [&o](const std::string& stage, const std::string& message) {
     if (!o.quiet) std::cerr << "analyze: " << stage << ": " << message << "\n";
   };
-  TrialAnalysis analysis = AnalyzeTrial(trial, options, progress);
-  const Json results = WriteTrialOutputs(analysis, options, out.staging(), progress);
+  TrialAnalysis analysis;
+  Json results;
+  try {
+    analysis = AnalyzeTrial(trial, options, progress);
+    analysis.trial_file = analysis_file;
+    results = WriteTrialOutputs(analysis, options, out.staging(), progress);
+  } catch (const InputError& e) {
+    if (!analysis_file) throw;
+    RethrowNamingOption(e, trial.path);
+  }
   if (!o.db.empty()) {
     if (!o.quiet) std::cerr << "analyze: storing the results in " << o.db << "\n";
     study::Database db(o.db, study::Database::Mode::kReadWrite);
@@ -134,16 +146,10 @@ void Run(const AnalyzeCommandOptions& o) {
 void AddAnalyzeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("analyze", "The whole pipeline of a trial: calibration, landmarks, kinematics, force, sync, overlay, report");
   auto o = std::make_shared<AnalyzeCommandOptions>();
-  cmd->add_option("trial", o->trial, "trial.json (or give --video, --calib-image, --athlete [, --force-csv] for a new recording)");
+  cmd->add_option("trial", o->trial, "trial.json (or, for a new recording, --video, --calib-image, --athlete [, --force-csv] and the options below)");
   cmd->add_option("--out", o->out, "Results folder (created; replaced only with --force)")->required();
   cmd->add_option("--db", o->db, "Also store the results in this study database (SQLite)");
-  cmd->add_option("--video", o->video, "New recording: the video");
-  cmd->add_option("--calib-image", o->calib_image, "New recording: image or clip of the 2 m calibration frame");
-  cmd->add_option("--force-csv", o->force_csv, "New recording: the force-plate recording (t,Fa,pc12,pc10,pc6,pc0)");
-  cmd->add_option("--athlete", o->athlete, "New recording: athlete file");
-  cmd->add_option("--origin", o->origin, "New recording: U,V pixel of the take-off edge in the calibration image");
-  cmd->add_option("--fps", o->fps, "New recording: camera frame rate")->capture_default_str();
-  cmd->add_option("--latency", o->latency, "New recording: trigger latency (s)")->capture_default_str();
+  AddNewRecordingOptions(*cmd, o->recording);
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
                   "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
   cmd->add_flag("--no-split", o->no_split, "Filter across the take-off (the study's method) instead of the in-run and the flight apart");

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "apps/commands.h"
+#include "apps/option_parsing.h"
 #include "core/athlete.h"
 #include "core/data_path.h"
 #include "core/error.h"
@@ -39,24 +40,6 @@ struct ForceCommandOptions {
   bool estimate_latency = false;
   std::string trigger;
 };
-
-// "NAME=VALUE" -> (NAME, VALUE).
-std::pair<std::string, std::string> SplitAssignment(const std::string& text, const std::string& option) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw UsageError(option + " expects NAME=VALUE, got '" + text + "'");
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
-
-double ParseNumber(const std::string& text, const std::string& option) {
-  try {
-    size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(value)) return value;
-  } catch (...) {
-  }
-  throw UsageError(option + ": '" + text + "' is not a number");
-}
 
 std::string Fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "n/a";

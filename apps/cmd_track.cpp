@@ -12,7 +12,7 @@
 #include "core/output_files.h"
 #include "vision/landmark_file.h"
 #include "vision/landmark_tracker.h"
-#include "vision/marker_detector.h"
+#include "vision/seed_frame_search.h"
 #include "vision/seed_points.h"
 #include "vision/video_reader.h"
 
@@ -34,6 +34,26 @@ Json VideoJson(VideoReader& reader) {
   return {{"file", info.path.string()}, {"width", info.width}, {"height", info.height}, {"fps", info.fps},
           {"container_fps", info.container_fps}, {"container_frames", info.container_frames},
           {"frames", reader.FramesKnown()}, {"codec", info.codec}, {"truncated", reader.truncated()}, {"issues", issues}};
+}
+
+// The seven joint markers found on a frame: --seed-frame, else the best frame of --first..--last.
+AutoSeeds AutoSeedsOf(VideoReader& reader, int frames, int seed_frame, const TrackOptions& o) {
+  const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+  int reported = -1;
+  const auto progress = [&](int done, int planned) {
+    if (!o.quiet && done / 10 != reported) {
+      reported = done / 10;
+      std::cerr << "track: looking for the seed frame: " << done << " of about " << planned << " frames examined\n";
+    }
+  };
+  const int first = seed_frame >= 0 ? seed_frame : o.first;
+  const int last = seed_frame >= 0 ? seed_frame : o.last;
+  const SeedFrameSearch search = FindSeedFrame(source, frames, {}, progress, first, last);
+  if (!search.seeds)
+    throw InputError(o.video, seed_frame >= 0 ? "frame " + std::to_string(seed_frame) : "", search.problem,
+                     seed_frame >= 0 ? "choose a frame where all seven markers are visible with --seed-frame, or give --seeds"
+                                     : "give the seed points with --seeds (e.g. clicked with skjump digitize)");
+  return *search.seeds;
 }
 
 void Run(const TrackOptions& o) {
@@ -58,18 +78,13 @@ void Run(const TrackOptions& o) {
   std::vector<Eigen::Vector2d> seeds;
   int seed_frame = o.seed_frame;
   if (o.auto_seed) {
-    if (seed_frame < 0) seed_frame = 0;
     if (seed_frame >= frames)
       throw UsageError("--seed-frame " + std::to_string(seed_frame) + " is beyond the video's " + std::to_string(frames) + " frames");
-    const double scale = reader.info().width / 640.0;
-    const auto blobs = FindMarkers(reader.Frame(seed_frame), 1.0 * scale, 12 * scale, 50, 40);
-    const auto assigned = AssignMarkers(blobs);
-    if (!assigned)
-      throw InputError(o.video, "frame " + std::to_string(seed_frame),
-                       "could not find the seven joint markers (" + std::to_string(blobs.size()) + " marker-like blobs)",
-                       "choose a frame where all markers are visible with --seed-frame, or give --seeds");
-    names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
-    seeds = *assigned;
+    const AutoSeeds found = AutoSeedsOf(reader, frames, seed_frame, o);
+    seed_frame = found.frame;
+    names = found.names;
+    seeds = found.points;
+    if (!o.quiet) std::cerr << "track: seeds from the joint markers on frame " << seed_frame << "\n";
   } else {
     const SeedPoints seed_points = ReadSeedPoints(o.seeds, seed_frame, reader.info().width, reader.info().height, frames);
     seed_frame = seed_points.frame;
@@ -136,7 +151,7 @@ void AddTrackCommand(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "Frame rate of the camera, overriding the container's")->check(CLI::PositiveNumber);
   cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
   cmd->add_option("--seed-frame", o->seed_frame, "Use the seeds of this frame (default: the first row with seeds)");
-  cmd->add_flag("--auto-seed", o->auto_seed, "Find the seven joint markers on the seed frame (default 0) automatically");
+  cmd->add_flag("--auto-seed", o->auto_seed, "Seeds from the seven joint markers: the frame where all are seen is found automatically (--seed-frame restricts it to one frame)");
   cmd->add_option("--markers", o->markers, "Joint markers in the video: auto (detect), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
   cmd->add_option("--first", o->first, "First frame to track")->capture_default_str();

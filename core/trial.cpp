@@ -87,7 +87,8 @@ Trial LoadTrial(const fs::path& path) {
   const fs::path local = trial.dir / hill;
   trial.hill = fs::is_regular_file(local) ? local : ResolveDataFile(hill, "hills");
   trial.landmarks = OptionalFile(json, "landmarks", trial.dir, file);
-  trial.seeds = OptionalFile(json, "seeds", trial.dir, file);
+  trial.auto_seeds = json.contains("seeds") && json.at("seeds") == "auto";
+  if (!trial.auto_seeds) trial.seeds = OptionalFile(json, "seeds", trial.dir, file);
   return trial;
 }
 
@@ -119,6 +120,7 @@ Json TrialToJson(const Trial& trial, const fs::path& dir) {
   json["hill"] = trial.hill.stem().string();
   if (trial.landmarks) json["landmarks"] = Relative(*trial.landmarks, dir).string();
   if (trial.seeds) json["seeds"] = Relative(*trial.seeds, dir).string();
+  if (trial.auto_seeds) json["seeds"] = "auto";
   return json;
 }
 

@@ -11,7 +11,8 @@
 //             "columns": {"Fa": "Fa", ...}, "factors": {"Fa": 1.0}},
 //   "athlete": {...} or "athlete.json",
 //   "hill": "hakuba_k90_takeoff",
-//   "landmarks": "landmarks.csv", "seeds": "seeds.csv"
+//   "landmarks": "landmarks.csv", "seeds": "seeds.csv" (or "auto": found on the joint markers),
+//   "markers": "auto" | "on" | "off"
 // }
 #include <filesystem>
 #include <map>
@@ -57,6 +58,7 @@ struct Trial {
   std::filesystem::path hill;  // in-run geometry file
   std::optional<std::filesystem::path> landmarks;
   std::optional<std::filesystem::path> seeds;
+  bool auto_seeds = false;  // "seeds": "auto": from the joint markers on the frame where all are seen
   Json raw;  // the file as read, for fields read by other modules
 };
 

@@ -145,6 +145,12 @@ std::vector<MarkerFit> FindMarkers(const cv::Mat& image, double min_radius, doub
 }
 
 std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs) {
+  const auto assignment = AssignMarkersWithCost(blobs);
+  if (!assignment) return std::nullopt;
+  return assignment->points;
+}
+
+std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs) {
   if (blobs.size() < 7) return std::nullopt;
   // Use the seven strongest blobs.
   std::vector<Eigen::Vector2d> p;
@@ -179,16 +185,29 @@ std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<Mark
     const Eigen::Vector2d axis = (p[tip] - p[tail]).normalized();
     const Eigen::Vector2d rel = p[rest[4]] - p[tail];
     cost += std::pow(std::abs(axis.x() * rel.y() - axis.y() * rel.x()) / (0.05 * height), 2) * 0.1;
+    // Anatomy settles what lengths alone leave open in a crouch (shoulder-hip and ankle-toe
+    // swaps): the toe is ahead of the ankle along the ski, and the knee bends forward, ahead of
+    // the hip-ankle line (to the right, the jump direction; a straight leg is allowed) ...
+    const Eigen::Vector2d& hip = p[rest[1]], & knee = p[rest[2]], & ankle = p[rest[3]], & toe = p[rest[4]];
+    if ((toe - ankle).dot(axis) <= 0) cost += 1;
+    const Eigen::Vector2d leg = ankle - hip;
+    const double behind = (leg.x() * (knee.y() - hip.y()) - leg.y() * (knee.x() - hip.x())) / std::max(1e-9, leg.norm());
+    if (behind > 0.03 * height) cost += 1;
+    // ... and the trunk leans forward at the hip: the hip behind the shoulder-knee line.
+    const Eigen::Vector2d& shoulder = p[rest[0]];
+    const Eigen::Vector2d upper = knee - shoulder;
+    const double hip_bend = (upper.x() * (hip.y() - shoulder.y()) - upper.y() * (hip.x() - shoulder.x())) / std::max(1e-9, upper.norm());
+    if (hip_bend < -0.03 * height) cost += 1;
     if (cost < best_cost) {
       best_cost = cost;
       best_order = rest;
     }
   } while (std::next_permutation(rest.begin(), rest.end()));
   if (best_cost > 1.5) return std::nullopt;  // no ordering near the body's proportions
-  std::vector<Eigen::Vector2d> named(7);
-  for (int s = 0; s < 5; ++s) named[s] = p[best_order[s]];
-  named[5] = p[tip];
-  named[6] = p[tail];
+  MarkerAssignment named{std::vector<Eigen::Vector2d>(7), best_cost};
+  for (int s = 0; s < 5; ++s) named.points[s] = p[best_order[s]];
+  named.points[5] = p[tip];
+  named.points[6] = p[tail];
   return named;
 }
 

@@ -32,8 +32,18 @@ std::vector<MarkerFit> FindMarkers(const cv::Mat& image, double min_radius = 1.5
 // Names seven marker positions (kLandmarkNames order) from blobs found in one frame of the
 // right-side view: the two blobs farthest apart are the ski's ends (tip to the image's right,
 // the jump direction), and the remaining chain shoulder-hip-knee-ankle-toe is the ordering
-// whose segment lengths best match Winter's proportions scaled by the ski (1.46 x height).
+// whose segment lengths best match Winter's proportions scaled by the ski (1.46 x height), with
+// the toe ahead of the ankle, the knee bent forward and the trunk leaning forward at the hip.
 // Returns nothing when fewer than seven blobs or no plausible assignment.
 std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs);
+
+// The same with the assignment's misfit: the sum of squared relative deviations of the four
+// body segments from Winter's proportions plus the toe's distance from the ski's line (0 =
+// textbook proportions; assignments above 1.5 are refused).
+struct MarkerAssignment {
+  std::vector<Eigen::Vector2d> points;  // kLandmarkNames order
+  double cost = 0;
+};
+std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs);
 
 }  // namespace skjump

@@ -1,0 +1,254 @@
+#include "apps/new_recording.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "apps/option_parsing.h"
+#include "calib/calibrate.h"
+#include "core/data_path.h"
+#include "core/landmarks.h"
+#include "core/string_printf.h"
+#include "vision/seed_frame_search.h"
+#include "vision/video_reader.h"
+
+namespace fs = std::filesystem;
+
+namespace skjump::apps {
+namespace {
+
+std::string Absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
+
+void RequireFile(const std::string& path, const std::string& option, const std::string& what) {
+  if (!path.empty() && !fs::is_regular_file(path))
+    throw UsageError(option + " " + path + ": no such file (" + what + "); check the path");
+}
+
+Eigen::Vector2d ParseOrigin(const std::string& text) {
+  double u = 0, v = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf%c", &u, &v, &rest) != 2 || !std::isfinite(u) || !std::isfinite(v))
+    throw UsageError("--origin must be U,V in pixels, e.g. 412.5,300 (the take-off edge in the calibration image)");
+  return {u, v};
+}
+
+// The photocell (m before the edge) of --trigger pc12 or 12.
+double TriggerMetres(const std::string& text) {
+  const std::string number = text.rfind("pc", 0) == 0 ? text.substr(2) : text;
+  const double metres = ParseNumber(number, "--trigger");
+  if (metres < 0 || metres > 100) throw UsageError("--trigger names a photocell by its distance before the edge, e.g. pc12");
+  return metres;
+}
+
+// "distortion" of trial.json. Part E of issue 14 makes "auto" calib's default; until calib
+// parses "auto", leaving the field out is calib's default (the same behaviour).
+std::optional<std::string> DistortionField(const std::string& option) {
+  if (option != "auto") return option;
+  try {
+    ParseDistortionModel(option);
+    return option;
+  } catch (const UsageError&) {
+    return std::nullopt;
+  }
+}
+
+void CheckLandmarkOptions(const NewRecordingOptions& o) {
+  RequireFile(o.seeds, "--seeds", "seed points: frame,<name>_u,<name>_v on one frame");
+  RequireFile(o.landmarks, "--landmarks", "a landmark file or a DeepLabCut CSV");
+  if (!o.seeds.empty() && !o.landmarks.empty())
+    throw UsageError("give --seeds (points on one frame, to track from) or --landmarks (every frame, digitised), not both");
+  if (!o.landmark_names.empty() && o.landmarks.empty())
+    throw UsageError("--landmark-names maps the body parts of a DeepLabCut file: give the file with --landmarks");
+  for (const std::string& text : o.landmark_names) {
+    const auto [part, name] = SplitAssignment(text, "--landmark-names");
+    if (!IsStandardLandmark(name))
+      throw UsageError("--landmark-names " + text + ": '" + name + "' is not a landmark (shoulder, hip, knee, ankle, toe, ski_tip, ski_tail)");
+  }
+}
+
+void CheckForceOptions(const NewRecordingOptions& o) {
+  RequireFile(o.force_csv, "--force-csv", "the force-plate recording");
+  const bool dialect = !o.columns.empty() || !o.units.empty() || !o.factors.empty() || o.sample_rate != 0 ||
+                       !o.trigger.empty() || !o.protocol.empty();
+  if (dialect && o.force_csv.empty())
+    throw UsageError("--column, --unit, --factor, --sample-rate, --trigger and --protocol describe the force recording: give it with --force-csv");
+  for (const auto& text : o.columns) SplitAssignment(text, "--column");
+  for (const auto& text : o.units) SplitAssignment(text, "--unit");
+  for (const auto& text : o.factors) ParseNumber(SplitAssignment(text, "--factor").second, "--factor");
+  if (o.sample_rate < 0) throw UsageError("--sample-rate must be positive (Hz)");
+  if (!o.trigger.empty()) TriggerMetres(o.trigger);
+  if (!o.protocol.empty() && o.protocol != "experiment_1" && o.protocol != "experiment_2" && o.protocol != "both")
+    throw UsageError("--protocol must be experiment_1, experiment_2 or both");
+}
+
+void CheckCalibrationOptions(const NewRecordingOptions& o, const Eigen::Vector2i& video_size) {
+  RequireFile(o.calib_image, "--calib-image", "a still image or clip of the 2 m calibration frame");
+  RequireFile(o.points, "--points", "control points u,v,x,y");
+  RequireFile(o.intrinsics, "--intrinsics", "OpenCV camera matrix and distortion");
+  if (o.plane_offset && !(std::abs(*o.plane_offset) < 5)) throw UsageError("--plane-offset must be in metres, |offset| < 5");
+  for (const auto& [value, option] : {std::pair{o.tag_size, "--tag-size"}, std::pair{o.frame_size, "--frame-size"}})
+    if (value && !(*value > 0 && *value < 20)) throw UsageError(std::string(option) + " must be a positive size in metres");
+  if (o.origin.empty()) return;
+  const Eigen::Vector2d origin = ParseOrigin(o.origin);
+  if (origin.x() < 0 || origin.y() < 0 || origin.x() > video_size.x() - 1 || origin.y() > video_size.y() - 1)
+    throw UsageError("--origin " + o.origin + " is outside the " + std::to_string(video_size.x()) + "x" +
+                     std::to_string(video_size.y()) + " pixel image: give the take-off edge's pixel (u right, v down) "
+                     "in the calibration image");
+}
+
+}  // namespace
+
+void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o) {
+  const std::string group = "New recording (instead of TRIAL.json)";
+  auto add = [&](const std::string& name, auto& value, const std::string& help) {
+    return cmd.add_option(name, value, help)->group(group);
+  };
+  add("--video", o.video, "The video");
+  add("--calib-image", o.calib_image, "Image or clip of the 2 m calibration frame, same camera setting as the video");
+  add("--athlete", o.athlete, "Athlete file (name, height, body_mass, total_mass, equipment)");
+  add("--force-csv", o.force_csv, "The force-plate recording (t,Fa,pc12,pc10,pc6,pc0; other names with --column)");
+  add("--origin", o.origin, "U,V pixel of the take-off edge in the calibration image");
+  add("--fps", o.fps, "Camera frame rate (frames/s)")->capture_default_str();
+  add("--latency", o.latency, "Trigger latency: video frame 0 = trigger photocell time + this (s)")->capture_default_str();
+  add("--seeds", o.seeds, "Seed points to track from: frame,<name>_u,<name>_v on one frame (default: found on the joint markers)");
+  add("--landmarks", o.landmarks, "Landmarks of every frame instead of tracking: a landmark file or a DeepLabCut CSV");
+  add("--landmark-names", o.landmark_names, "DeepLabCut body part to landmark, BODYPART=LANDMARK (repeatable or comma-separated)")
+      ->delimiter(',');
+  add("--markers", o.markers, "Joint markers on the suit: auto (detect), on, off (no automatic seeds)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
+  add("--distortion", o.distortion, "Radial lens distortion to fit: auto, none, k1 or k1k2")
+      ->check(CLI::IsMember({"auto", "none", "k1", "k1k2"}))->capture_default_str();
+  add("--points", o.points, "More control points u,v,x,y[,label][,system] (photocell posts, the edge)");
+  add("--intrinsics", o.intrinsics, "Camera intrinsics (OpenCV calibrateCamera YAML/JSON)");
+  add("--plane-offset", o.plane_offset, "The athlete's plane nearer the camera than the calibration frame (m)");
+  add("--rotation", o.rotation, "Calibration frame tilt, counter-clockwise (deg; default 0)");
+  add("--tag-size", o.tag_size, "AprilTag size, black border edge (m; default 0.5)");
+  add("--frame-size", o.frame_size, "Calibration frame size, tag centre to tag centre (m; default 2.0)");
+  add("--column", o.columns, "Force file column of a channel, NAME=COLUMN (e.g. Fa=Fz_sum); repeatable");
+  add("--unit", o.units, "Unit of a channel's column, NAME=UNIT (Fa: N, kN, V, mV; pc: V, mV; t: s, ms); repeatable");
+  add("--factor", o.factors, "Calibration factor of a channel, NAME=VALUE (N per V for a force in volts); repeatable");
+  add("--sample-rate", o.sample_rate, "Declared force sampling rate (Hz): checked against t, or the time axis without t");
+  add("--trigger", o.trigger, "The photocell that triggers the camera, e.g. pc12 (default: the hill file's)");
+  add("--protocol", o.protocol, "Force metrics: experiment_1, experiment_2 (default) or both");
+  add("--hill", o.hill, "In-run geometry: a name in data/hills or a file (default hakuba_k90_takeoff)");
+  add("--label", o.label, "The trial's id in results.json and the study database (default: the results' trial.json path)");
+}
+
+void CheckNewRecording(const NewRecordingOptions& o) {
+  std::string missing;
+  for (const auto& [value, option] : {std::pair{&o.video, "--video"}, {&o.calib_image, "--calib-image"}, {&o.athlete, "--athlete"}})
+    if (value->empty()) missing += std::string(missing.empty() ? "" : ", ") + option;
+  if (!missing.empty())
+    throw UsageError("a new recording needs " + missing +
+                     ": skjump analyze --video V --calib-image C --athlete A [--force-csv F] --out DIR (or give TRIAL.json)");
+  RequireFile(o.video, "--video", "the recording");
+  RequireFile(o.athlete, "--athlete", "name, height, body_mass, total_mass, equipment");
+  if (!(o.fps >= 1 && o.fps <= 100000)) throw UsageError("--fps must be between 1 and 100000 frames/s");
+  if (!(std::abs(o.latency) < 1)) throw UsageError("--latency must be in seconds, |latency| < 1");
+  if (!o.hill.empty() && !fs::is_regular_file(o.hill)) {
+    try {
+      ResolveDataFile(o.hill, "hills");
+    } catch (const InputError& e) {
+      throw UsageError("--hill " + o.hill + ": " + e.problem() + " (see data/hills)");
+    }
+  }
+  const std::optional<Eigen::Vector2i> size = VideoFrameSize(o.video);
+  if (!size) throw UsageError("--video " + o.video + ": cannot be read as a video; give the camera's recording (e.g. .mp4, .avi)");
+  CheckCalibrationOptions(o, *size);
+  CheckLandmarkOptions(o);
+  CheckForceOptions(o);
+}
+
+std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedProgress& progress) {
+  if (!o.landmarks.empty()) return std::nullopt;  // every frame is given: nothing to track
+  if (!o.seeds.empty()) return ChosenSeeds{Absolute(o.seeds), std::nullopt, {{"method", "file"}, {"file", Absolute(o.seeds)}}};
+  // --digitize (the seed digitiser window) is to be wired here: its SeedPoints with
+  // {"method", "digitized"} as the source.
+  const std::string three_ways =
+      "give the seed points on one frame with --seeds FILE (e.g. clicked with skjump digitize), film with joint markers on "
+      "the suit for automatic seeds, or click them in a window with --digitize";
+  if (o.markers == "off") throw UsageError("no seed points to track from: with --markers off, " + three_ways);
+  VideoReader video(o.video, o.fps, VideoReader::Pixels::kGray, size_t(1) << 30);
+  if (progress) progress("looking for the frame where the seven joint markers are seen");
+  const int frames = video.CountFrames();
+  const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
+  const auto start = std::chrono::steady_clock::now();
+  const SeedFrameSearch search = FindSeedFrame(source, frames);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!search.seeds) throw UsageError("no seed points to track from: in --video " + o.video + ", " + search.problem + ". " + three_ways);
+  const AutoSeeds& found = *search.seeds;
+  const std::string detail = "the seven joint markers on frame " + std::to_string(found.frame) + " (" +
+                             std::to_string(search.frames_examined) + " of " + std::to_string(frames) + " frames examined)";
+  if (progress) progress(detail + StringPrintf(", %.1f s", seconds));
+  return ChosenSeeds{std::nullopt, SeedPoints{found.frame, found.names, found.points},
+                     {{"method", "auto"}, {"frame", found.frame}, {"detail", detail}}};
+}
+
+Json NewRecordingTrial(const NewRecordingOptions& o, const std::optional<ChosenSeeds>& seeds, const fs::path& trial_file) {
+  Json calibration = {{"image", Absolute(o.calib_image)}};
+  if (!o.origin.empty()) {
+    const Eigen::Vector2d origin = ParseOrigin(o.origin);
+    calibration["origin_px"] = {origin.x(), origin.y()};
+  }
+  if (const auto distortion = DistortionField(o.distortion)) calibration["distortion"] = *distortion;
+  if (!o.points.empty()) calibration["points"] = Absolute(o.points);
+  if (!o.intrinsics.empty()) calibration["intrinsics"] = Absolute(o.intrinsics);
+  if (o.plane_offset) calibration["plane_offset"] = *o.plane_offset;
+  if (o.rotation) calibration["rotation_deg"] = *o.rotation;
+  if (o.tag_size) calibration["tag_size"] = *o.tag_size;
+  if (o.frame_size) calibration["frame_size"] = *o.frame_size;
+  Json trial = {{"id", o.label.empty() ? fs::absolute(trial_file).lexically_normal().string() : o.label},
+                {"video", Absolute(o.video)}, {"fps", o.fps}, {"trigger_latency", o.latency},
+                {"calibration", calibration}, {"athlete", Absolute(o.athlete)},
+                {"hill", o.hill.empty() ? "hakuba_k90_takeoff" : fs::is_regular_file(o.hill) ? Absolute(o.hill) : o.hill},
+                {"markers", o.markers}};
+  if (!o.force_csv.empty()) {
+    Json force = {{"file", Absolute(o.force_csv)}};
+    for (const auto& text : o.columns) force["columns"][SplitAssignment(text, "--column").first] = SplitAssignment(text, "--column").second;
+    for (const auto& text : o.units) force["units"][SplitAssignment(text, "--unit").first] = SplitAssignment(text, "--unit").second;
+    for (const auto& text : o.factors) {
+      const auto [name, value] = SplitAssignment(text, "--factor");
+      force["factors"][name] = ParseNumber(value, "--factor");
+    }
+    if (o.sample_rate > 0) force["sample_rate"] = o.sample_rate;
+    if (!o.trigger.empty()) force["trigger_photocell"] = TriggerMetres(o.trigger);
+    if (!o.protocol.empty()) force["protocol"] = o.protocol;
+    trial["force"] = force;
+  }
+  if (!o.landmarks.empty()) trial["landmarks"] = Absolute(o.landmarks);
+  for (const auto& text : o.landmark_names) {
+    const auto [part, name] = SplitAssignment(text, "--landmark-names");
+    trial["landmark_names"][part] = name;
+  }
+  if (seeds) {
+    trial["seeds"] = seeds->file ? seeds->file->string() : "seeds.csv";  // found here: written beside trial.json
+    trial["seeds_source"] = seeds->source;
+  }
+  return trial;
+}
+
+[[noreturn]] void RethrowNamingOption(const InputError& error, const fs::path& trial_file) {
+  if (error.file() != trial_file.string()) throw error;
+  // trial.json's fields and the options that set them, the more specific first.
+  static const std::pair<const char*, const char*> kOptionOfField[] = {
+      {"video", "--video"}, {"fps", "--fps"}, {"trigger_latency", "--latency"},
+      {"calibration.points", "--points"}, {"calibration.intrinsics", "--intrinsics"},
+      {"calibration.origin_px", "--origin"}, {"calibration.distortion", "--distortion"},
+      {"calibration.plane_offset", "--plane-offset"}, {"calibration.rotation_deg", "--rotation"},
+      {"calibration.tag_size", "--tag-size"}, {"calibration.frame_size", "--frame-size"}, {"calibration", "--calib-image"},
+      {"force.columns", "--column"}, {"force.units", "--unit"}, {"force.factors", "--factor"},
+      {"force.sample_rate", "--sample-rate"}, {"force.trigger_photocell", "--trigger"}, {"force.protocol", "--protocol"},
+      {"force", "--force-csv"}, {"athlete", "--athlete"}, {"hill", "--hill"}, {"landmark_names", "--landmark-names"},
+      {"landmarks", "--landmarks"}, {"seeds", "--seeds"}, {"markers", "--markers"}, {"id", "--label"}};
+  std::string field = error.where();
+  if (field.rfind("field '", 0) == 0) field = field.substr(7, field.find('\'', 7) - 7);
+  std::string option = "the options";
+  for (const auto& [prefix, name] : kOptionOfField)
+    if (field == prefix || field.rfind(std::string(prefix) + ".", 0) == 0) {
+      option = name;
+      break;
+    }
+  throw UsageError(option + ": " + error.problem() + (error.fix().empty() ? "" : " (" + error.fix() + ")"));
+}
+
+}  // namespace skjump::apps
