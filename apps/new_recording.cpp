@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "apps/option_parsing.h"
 #include "calib/calibrate.h"
 #include "core/data_path.h"
@@ -88,6 +90,15 @@ void CheckCalibrationOptions(const NewRecordingOptions& o, const Eigen::Vector2i
   if (o.plane_offset && !(std::abs(*o.plane_offset) < 5)) throw UsageError("--plane-offset must be in metres, |offset| < 5");
   for (const auto& [value, option] : {std::pair{o.tag_size, "--tag-size"}, std::pair{o.frame_size, "--frame-size"}})
     if (value && !(*value > 0 && *value < 20)) throw UsageError(std::string(option) + " must be a positive size in metres");
+  // The calibration must be of the video's camera setting: checked here, before the seed search.
+  const cv::Mat image = cv::imread(o.calib_image, cv::IMREAD_GRAYSCALE);
+  const std::optional<Eigen::Vector2i> calib_size =
+      image.empty() ? VideoFrameSize(o.calib_image) : std::optional<Eigen::Vector2i>(Eigen::Vector2i(image.cols, image.rows));
+  if (!calib_size) throw UsageError("--calib-image " + o.calib_image + ": cannot be read as an image or a clip (e.g. .png, .jpg, .mp4)");
+  if (*calib_size != video_size)
+    throw UsageError("--calib-image " + o.calib_image + " is " + std::to_string(calib_size->x()) + "x" + std::to_string(calib_size->y()) +
+                     " pixels but --video is " + std::to_string(video_size.x()) + "x" + std::to_string(video_size.y()) +
+                     ": film the calibration frame with the camera setting of the jump");
   if (o.origin.empty()) return;
   const Eigen::Vector2d origin = ParseOrigin(o.origin);
   if (origin.x() < 0 || origin.y() < 0 || origin.x() > video_size.x() - 1 || origin.y() > video_size.y() - 1)

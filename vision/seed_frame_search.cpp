@@ -18,18 +18,20 @@ struct Candidate {
 
 // Why examined frames did not qualify, for the message when none does.
 struct Rejections {
-  int too_few = 0, most_blobs = 0, cluttered = 0, unordered = 0, at_edge = 0, unstable = 0;
+  int too_few = 0, most_blobs = 0, cluttered = 0, weak = 0, unordered = 0, at_edge = 0, unstable = 0;
 
   std::string Text(int examined, int max_blobs) const {
-    std::string text = "none of the " + std::to_string(examined) + " frames examined shows the seven joint markers:";
+    std::string text = "none of the " + std::to_string(examined) +
+                       " frames examined shows the seven joint markers (bright discs in dark rings):";
     auto add = [&text](int count, const std::string& what) {
       if (count > 0) text += " " + std::to_string(count) + " " + what + ";";
     };
     add(too_few, "with fewer than seven marker-like blobs (at most " + std::to_string(most_blobs) + ")");
     add(cluttered, "with more than " + std::to_string(max_blobs) + " blobs (clutter)");
+    add(weak, "where no seven blobs stand out from the rest");
     add(unordered, "without a body-like ordering of the blobs");
     add(at_edge, "with a marker at the image edge");
-    add(unstable, "whose markers are not found again on the next frame");
+    add(unstable, "whose markers are not found again on the frames before and after");
     text.pop_back();
     return text;
   }
@@ -114,7 +116,7 @@ class Scan {
     if (found != blobs_.end()) return found->second;
     const cv::Mat& image = frames_(frame);
     const double scale = image.cols / 640.0;  // the marker sizes of the default 640x480 view
-    auto& blobs = blobs_[frame] = FindMarkers(image, 1.0 * scale, 12 * scale, 50, 40);
+    auto& blobs = blobs_[frame] = FindMarkers(image, 1.0 * scale, 12 * scale, options_.min_contrast, 40);
     if (progress_) progress_(examined(), planned_);
     return blobs;
   }
@@ -128,6 +130,12 @@ class Scan {
     }
     if (count > options_.max_blobs) {
       ++why_.cluttered;
+      return std::nullopt;
+    }
+    // Painted markers are far brighter in their rings than anything else marker-like (a limb's
+    // edge, snow glint): the seven strongest must stand out from the eighth.
+    if (count > 7 && blobs[6].contrast < options_.stand_out * blobs[7].contrast) {
+      ++why_.weak;
       return std::nullopt;
     }
     std::optional<MarkerAssignment> assignment = AssignMarkersWithCost(blobs);
@@ -156,15 +164,18 @@ class Scan {
   int planned_ = 0;
 };
 
-// Grids of falling step over [first, last] until some frame qualifies or every frame is examined.
+// Grids of falling step over [first, last] until some frame qualifies or the finest grid is
+// done. A seed frame needs its two neighbours to qualify too (three frames in a row), and a grid
+// of step 2 lands in any such run, so the finest grid has step 2 (1 for a range of 3 or less).
 void CoarsePasses(Scan& scan, int first, int last, int coarse_frames) {
   const int range = last - first + 1;
-  int step = std::max(1, range / std::max(1, coarse_frames));
+  const int finest = range > 3 ? 2 : 1;
+  int step = std::max(finest, range / std::max(1, coarse_frames));
   for (;;) {
     scan.Plan(range / step);
     for (int frame = first + step / 2; frame <= last; frame += step) scan.At(frame);
-    if (scan.Best({}) || step == 1) return;
-    step = std::max(1, step / 4);
+    if (scan.Best({}) || step == finest) return;
+    step = std::max(finest, step / 4);
   }
 }
 
@@ -200,8 +211,10 @@ SeedFrameSearch FindSeedFrame(const FrameSource& frames, int frame_count, const 
   for (int attempt = 0; attempt < 8; ++attempt) {
     const std::optional<Candidate> best = scan.Best(refused);
     if (!best) break;
-    const int neighbour = best->frame + 1 < frame_count ? best->frame + 1 : best->frame - 1;
-    if (neighbour < 0 || Confirmed(*best, scan.At(neighbour), options)) {
+    bool confirmed = true;  // by the frames before and after, where the clip has them
+    for (const int neighbour : {best->frame - 1, best->frame + 1})
+      if (neighbour >= 0 && neighbour < frame_count && confirmed) confirmed = Confirmed(*best, scan.At(neighbour), options);
+    if (confirmed) {
       AutoSeeds seeds;
       seeds.frame = best->frame;
       seeds.names.assign(kLandmarkNames.begin(), kLandmarkNames.end());

@@ -7,9 +7,10 @@
 // Blobs found at the same place on a third or more of a dozen frames spread over the clip belong
 // to the static scene (bright clouds, snow texture: a fixed camera) and are set aside. A frame
 // qualifies when at least seven and at most `max_blobs` marker-like blobs remain (more means
-// clutter a wrong seven could be taken from), AssignMarkersWithCost names seven of them with body-like proportions, none lies within
-// `border` px of the image edge (a marker cut by the edge has a biased centre), and the next
-// examined frame, one frame away, names them again where a moving athlete can be. Among
+// clutter a wrong seven could be taken from), the seven strongest stand out in contrast from
+// the rest (painted markers against a limb's edge or glint), AssignMarkersWithCost names seven of them with body-like proportions, none lies within
+// `border` px of the image edge (a marker cut by the edge has a biased centre), and the frames
+// just before and after name them again where a moving athlete can be. Among
 // qualifying frames the one with the lowest misfit (then the fewest blobs) is chosen.
 #include <functional>
 #include <optional>
@@ -26,6 +27,8 @@ struct SeedSearchOptions {
   int background_frames = 12;  // frames spread over the clip that tell the static scene's blobs
   int coarse_frames = 24;   // frames examined evenly over the clip in the first pass
   int max_blobs = 12;       // more marker-like blobs than this: the frame is too cluttered
+  double min_contrast = 100;  // grey levels, disc minus ring: painted markers (limbs' edges, glint: < 100)
+  double stand_out = 1.3;   // the 7th strongest blob's contrast at least this times the 8th's
   double border = 3;        // px at 640 px width: markers this near the edge are not trusted
   double max_step = 0.25;   // the most a marker may move between neighbouring frames (x ski length)
 };

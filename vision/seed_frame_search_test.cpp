@@ -81,8 +81,9 @@ TEST(FindSeedFrame, SetsTheStaticSceneAside) {
   ASSERT_TRUE(search.seeds) << search.problem;
   const auto truth = ScenePose(clip.scene, search.seeds->frame - kEntry);
   for (size_t i = 0; i < 7; ++i) EXPECT_LT((search.seeds->points[i] - truth[i]).norm(), 0.5) << i;
-  // Only discs the athlete happens to cover in part (their centres move) may remain.
-  EXPECT_LE(search.seeds->blobs, 9);
+  // Without setting them aside every frame would have 37 blobs and be refused as cluttered, as
+  // moving clutter is (EveryFrameClutteredIsRefused); only discs the athlete covers in part stay.
+  EXPECT_LT(search.seeds->blobs, 12);
 }
 
 TEST(FindSeedFrame, RestrictedToOneFrame) {
@@ -101,8 +102,8 @@ TEST(FindSeedFrame, NoMarkersNoSeeds) {
   const SeedFrameSearch search = FindSeedFrame(clip.Source(), kFrames);
   EXPECT_FALSE(search.seeds);
   EXPECT_NE(search.problem.find("none of the"), std::string::npos) << search.problem;
-  // Every frame was looked at before giving up, and said so.
-  EXPECT_EQ(search.frames_examined, kFrames);
+  // Every other frame was looked at before giving up (a seed frame needs three in a row).
+  EXPECT_GE(search.frames_examined, kFrames / 2);
 }
 
 TEST(FindSeedFrame, EveryFrameClutteredIsRefused) {

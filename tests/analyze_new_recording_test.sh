@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# skjump analyze's new-recording form only (--video, --calib-image, --athlete, ... and no
+# trial.json), as a user with their own files types it, on fresh synthetic trials:
+#  1. joint markers (the default trial): seeds found automatically (no seeds file given);
+#  2. no joint markers (synth --markers off): --seeds FILE;
+#  3. a DeepLabCut CSV (tests/data/analysis/make_dlc_csv.py, from truth) with --landmarks and
+#     --landmark-names;
+#  4. lens distortion k1 = -0.08 (synth --k1 -0.08) with --distortion k1.
+# Each: the take-off posture within 1.0 deg (epsilon, theta, tau, kappa, gamma), 1.5 deg (alpha,
+# knee, hip), 0.05 m/s (Vx, Vy) of truth/takeoff.json, the force metrics and sync
+# (check_results.py, reading the trial.json analyze wrote), and that trial.json names what was
+# used (absolute paths, the seeds and how they were found).
+# Errors: missing --athlete, a missing --seeds file, no seeds with --markers off, an origin
+# outside the image, a calibration image of another size: exit 2, the option named, nothing
+# written (the results folder absent).
+set -euo pipefail
+skjump="$1"
+src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
+py=/usr/bin/python3
+checks="$src/tests/data/analysis"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+cd "$work"
+
+"$skjump" synth --out markers >/dev/null 2>&1 || fail "synth"
+"$skjump" synth --out limbs --markers off >/dev/null 2>&1 || fail "synth --markers off"
+"$skjump" synth --out lens --k1 -0.08 >/dev/null 2>&1 || fail "synth --k1 -0.08"
+# What a user has: the athlete's file, the origin they read off the calibration image.
+for t in markers limbs lens; do
+  $py - "$t" <<'PY'
+import json, sys
+t = sys.argv[1]
+trial = json.load(open(f"{t}/trial.json"))
+json.dump(trial["athlete"], open(f"{t}/athlete.json", "w"), indent=1)
+u, v = trial["calibration"]["origin_px"]
+open(f"{t}/origin.txt", "w").write(f"{u},{v}")
+PY
+done
+$py "$checks/make_dlc_csv.py" markers/truth/frames.csv markers/dlc.csv --noise 0.1 --seed 7
+
+files() {  # TRIAL: the new-recording options of that synthetic trial
+  echo --video "$1/video.mp4" --calib-image "$1/calib.png" --athlete "$1/athlete.json" --force-csv "$1/force.csv" \
+    --origin "$(cat "$1/origin.txt")"
+}
+run() {  # NAME TRIAL [options]: analyze, timed; the results' own trial.json checked against truth
+  local name=$1 trial=$2 status=0
+  shift 2
+  local start=$SECONDS
+  # shellcheck disable=SC2046
+  "$skjump" analyze $(files "$trial") "$@" --out "$name" --no-overlay --no-report > "$name.txt" 2> "$name.err" || status=$?
+  [ "$status" = 0 ] || { cat "$name.err"; fail "$name: exit $status"; }
+  echo "== $name: $((SECONDS - start)) s"
+  grep "analyze: seeds" "$name.err" || true
+  $py "$checks/check_results.py" "$name" "$name/trial.json" "$trial/truth" || fail "$name: results"
+}
+
+run r_auto markers
+run r_seeds limbs --seeds limbs/seeds.csv --markers off
+run r_dlc markers --landmarks markers/dlc.csv \
+  --landmark-names r_shoulder=shoulder,r_hip=hip,r_knee=knee,r_ankle=ankle,r_toe=toe --landmark-names r_ski_tip=ski_tip,r_ski_tail=ski_tail
+run r_lens lens --distortion k1
+
+$py - "$work" <<'PY' || fail "the results' trial.json"
+import csv, json, os, sys
+w = sys.argv[1]
+def trial(name):
+    return json.load(open(f"{w}/{name}/trial.json"))
+for name in ["r_auto", "r_seeds", "r_dlc", "r_lens"]:
+    t = trial(name)
+    for path in [t["video"], t["calibration"]["image"], t["athlete"], t["force"]["file"]]:
+        assert os.path.isabs(path) and os.path.isfile(path), (name, path)
+    r = json.load(open(f"{w}/{name}/results.json"))
+    assert r["trial"]["file"] == f"{w}/{name}/trial.json", r["trial"]["file"]
+    assert r["inputs"]["trial"]["path"] == f"{w}/{name}/trial.json", r["inputs"]["trial"]
+# 1: seeds found on the markers, written beside trial.json, the frame stated.
+t = trial("r_auto")
+source = t["seeds_source"]
+assert t["seeds"] == "seeds.csv" and source["method"] == "auto" and t["markers"] == "auto", t
+seeds = list(csv.DictReader(open(f"{w}/r_auto/seeds.csv")))
+assert len(seeds) == 1 and int(seeds[0]["frame"]) == source["frame"], (seeds, source)
+truth = {int(r["frame"]): r for r in csv.DictReader(open(f"{w}/markers/truth/frames.csv"))}[source["frame"]]
+worst = max(abs(float(seeds[0][f"{n}_{c}"]) - float(truth[f"{n}_{c}"]))
+            for n in ["shoulder", "hip", "knee", "ankle", "toe", "ski_tip", "ski_tail"] for c in "uv")
+assert worst < 0.5, worst
+r = json.load(open(f"{w}/r_auto/results.json"))
+assert r["inputs"]["landmarks"]["path"] == f"{w}/r_auto/seeds.csv", r["inputs"]["landmarks"]
+print(f"auto seeds: {source['detail']}; worst seed {worst:.3f} px from truth")
+# 2: the seeds file named, absolute.
+t = trial("r_seeds")
+assert t["seeds"] == f"{w}/limbs/seeds.csv" and t["seeds_source"]["method"] == "file" and t["markers"] == "off", t
+# 3: the landmark file and its names, no seeds.
+t = trial("r_dlc")
+assert t["landmarks"] == f"{w}/markers/dlc.csv" and "seeds" not in t and t["landmark_names"]["r_ski_tail"] == "ski_tail", t
+# 4: the distortion model asked for.
+assert trial("r_lens")["calibration"]["distortion"] == "k1", trial("r_lens")["calibration"]
+print("trial.json of each: absolute paths, seeds and their source, landmarks, distortion")
+PY
+
+# The results of trial.json as analyze wrote it are those of the options (1, re-run).
+"$skjump" analyze r_auto/trial.json --out rerun --no-overlay --no-report --quiet > rerun.txt || fail "re-run of r_auto/trial.json"
+$py - r_auto/takeoff_posture.csv rerun/takeoff_posture.csv <<'PY' || fail "re-run differs"
+import csv, sys
+a, b = (list(csv.DictReader(open(f)))[0] for f in sys.argv[1:3])
+assert all(a[k] == b[k] for k in a if k not in ("athlete",)), (a, b)
+print("re-run of the written trial.json: the same take-off posture")
+PY
+
+refused() {  # NAME PATTERN [analyze options]: exit 2, the message matches, nothing written
+  local name=$1 pattern=$2
+  shift 2
+  local status=0
+  "$skjump" analyze "$@" --out "err_$name" --no-overlay --no-report > "err_$name.txt" 2>&1 || status=$?
+  [ "$status" = 2 ] || { cat "err_$name.txt"; fail "$name: exit $status, not 2"; }
+  grep -Eq -- "$pattern" "err_$name.txt" || { cat "err_$name.txt"; fail "$name: the message does not match '$pattern'"; }
+  [ ! -e "err_$name" ] || fail "$name: err_$name written"
+  ls | grep -q "^err_$name\.tmp" && fail "$name: a staging folder left"
+  echo "refused ($name): $(grep -m1 error "err_$name.txt")"
+}
+origin=$(cat markers/origin.txt)
+refused no_athlete "needs --athlete" --video markers/video.mp4 --calib-image markers/calib.png
+refused missing_seeds "--seeds no_such_seeds.csv: no such file" $(files limbs) --seeds no_such_seeds.csv
+refused markers_off "--seeds FILE.*joint markers.*--digitize" $(files limbs) --markers off
+refused no_markers_found "none of the .* frames.*--seeds FILE.*joint markers.*--digitize" $(files limbs)
+refused origin_outside "--origin 700,300 is outside the 640x480" --video markers/video.mp4 --calib-image markers/calib.png \
+  --athlete markers/athlete.json --origin 700,300
+$py -c "import cv2; cv2.imwrite('small_calib.png', cv2.resize(cv2.imread('markers/calib.png'), (320, 240)))"
+refused calib_size "--calib-image small_calib.png is 320x240 pixels but --video is 640x480" --video markers/video.mp4 \
+  --calib-image small_calib.png --athlete markers/athlete.json --origin "$origin"
+refused bad_column "--column" $(files markers) --column Fa
+echo "analyze new recording: all checks passed"
