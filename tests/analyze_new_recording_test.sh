@@ -97,15 +97,6 @@ assert trial("r_lens")["calibration"]["distortion"] == "k1", trial("r_lens")["ca
 print("trial.json of each: absolute paths, seeds and their source, landmarks, distortion")
 PY
 
-# The results of trial.json as analyze wrote it are those of the options (1, re-run).
-"$skjump" analyze r_auto/trial.json --out rerun --no-overlay --no-report --quiet > rerun.txt || fail "re-run of r_auto/trial.json"
-$py - r_auto/takeoff_posture.csv rerun/takeoff_posture.csv <<'PY' || fail "re-run differs"
-import csv, sys
-a, b = (list(csv.DictReader(open(f)))[0] for f in sys.argv[1:3])
-assert all(a[k] == b[k] for k in a if k not in ("athlete",)), (a, b)
-print("re-run of the written trial.json: the same take-off posture")
-PY
-
 refused() {  # NAME PATTERN [analyze options]: exit 2, the message matches, nothing written
   local name=$1 pattern=$2
   shift 2

@@ -2,7 +2,9 @@
 # skjump track on a synthetic trial with joint markers (default 640x480 view): against the
 # truth, RMS <= 0.3 px and max <= 1.0 px over every visible landmark and frame, and no visible
 # point flagged (points within 1 px of the image border, i.e. markers more than half cut off,
-# are not counted either way); a seed 15 px off its marker is reported with low quality, not tracked with confidence.
+# are not counted either way), from the seeds file and from automatic seeds (--auto-seed: the
+# frame where the seven markers are seen is found); a seed 15 px off its marker is reported with
+# low quality, not tracked with confidence.
 set -euo pipefail
 SKJUMP=${1:?usage: track_markers_test.sh path/to/skjump}
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -15,6 +17,19 @@ trap 'rm -rf "$tmp"' EXIT
 echo "markers on, default view:"
 $COMPARE "$tmp/lm.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle \
   --border 1.0 --camera "$tmp/trial/truth/camera.json"
+
+# Automatic seeds: the frame where the seven markers are seen is found (no --seed-frame); the
+# same bounds.
+"$SKJUMP" track "$tmp/trial/video.mp4" --auto-seed --out "$tmp/auto.csv" --json >"$tmp/auto.json" 2>"$tmp/auto.log"
+echo "markers on, automatic seeds (seed frame $(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['seed_frame'])" "$tmp/auto.json")):"
+$COMPARE "$tmp/auto.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle \
+  --border 1.0 --camera "$tmp/trial/truth/camera.json"
+# Restricted to a frame without the athlete: refused, naming the frame.
+if "$SKJUMP" track "$tmp/trial/video.mp4" --auto-seed --seed-frame 0 --out "$tmp/none.csv" 2>"$tmp/none.log"; then
+  echo "FAIL: --auto-seed --seed-frame 0 accepted"; exit 1
+fi
+grep -q "frame 0: the frame examined does not show the seven joint markers" "$tmp/none.log" || { cat "$tmp/none.log"; echo "FAIL: no reason for frame 0"; exit 1; }
+[ ! -e "$tmp/none.csv" ] || { echo "FAIL: none.csv written"; exit 1; }
 
 # A seed 15 px off (the knee moved 12 px right and 9 px up).
 /usr/bin/python3 - "$tmp/trial/seeds.csv" "$tmp/bad_seeds.csv" <<'PY'

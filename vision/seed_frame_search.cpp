@@ -21,8 +21,9 @@ struct Rejections {
   int too_few = 0, most_blobs = 0, cluttered = 0, weak = 0, unordered = 0, at_edge = 0, unstable = 0;
 
   std::string Text(int examined, int max_blobs) const {
-    std::string text = "none of the " + std::to_string(examined) +
-                       " frames examined shows the seven joint markers (bright discs in dark rings):";
+    std::string text = (examined == 1 ? std::string("the frame examined does not show")
+                                      : "none of the " + std::to_string(examined) + " frames examined shows") +
+                       " the seven joint markers (bright discs in dark rings):";
     auto add = [&text](int count, const std::string& what) {
       if (count > 0) text += " " + std::to_string(count) + " " + what + ";";
     };
@@ -107,7 +108,7 @@ class Scan {
         best = candidate;
     return best;
   }
-  int examined() const { return static_cast<int>(blobs_.size()); }
+  int examined() const { return static_cast<int>(evaluated_.size()); }  // as seed frames
   Rejections& why() { return why_; }
 
  private:
@@ -117,7 +118,7 @@ class Scan {
     const cv::Mat& image = frames_(frame);
     const double scale = image.cols / 640.0;  // the marker sizes of the default 640x480 view
     auto& blobs = blobs_[frame] = FindMarkers(image, 1.0 * scale, 12 * scale, options_.min_contrast, 40);
-    if (progress_) progress_(examined(), planned_);
+    if (progress_) progress_(static_cast<int>(blobs_.size()), planned_);
     return blobs;
   }
 

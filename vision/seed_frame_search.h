@@ -43,11 +43,11 @@ struct AutoSeeds {
 
 struct SeedFrameSearch {
   std::optional<AutoSeeds> seeds;
-  int frames_examined = 0;
+  int frames_examined = 0;  // as seed frames (besides those sampled for the static scene)
   std::string problem;  // why no frame qualified (empty when seeds were found)
 };
 
-// Called with (frames examined, frames planned so far).
+// Called with (frames searched for blobs, frames planned so far).
 using SeedSearchProgress = std::function<void(int, int)>;
 
 // Scans frames [0, frame_count) of `frames` for the seed frame. `first`/`last` (>= 0) restrict

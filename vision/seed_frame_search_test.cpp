@@ -58,9 +58,10 @@ TEST(FindSeedFrame, FindsAFrameWithTheSevenMarkersNamedRight) {
   for (size_t i = 0; i < 7; ++i) EXPECT_LT((seeds.points[i] - truth[i]).norm(), 0.5) << seeds.names[i];
   EXPECT_EQ(seeds.names.front(), "shoulder");
   EXPECT_EQ(seeds.names.back(), "ski_tail");
-  // Cheap: a few dozen frames of 150, reported as progress.
+  // Cheap: a few dozen frames of 150 (and a dozen for the static scene), reported as progress.
   EXPECT_LE(search.frames_examined, 45);
-  EXPECT_EQ(calls, search.frames_examined);
+  EXPECT_LE(calls, 57);
+  EXPECT_GE(calls, search.frames_examined);
 }
 
 TEST(FindSeedFrame, SkipsClutteredFrames) {
@@ -94,6 +95,8 @@ TEST(FindSeedFrame, RestrictedToOneFrame) {
   // Frame 0 alone: no athlete, and the reason says so.
   const SeedFrameSearch empty = FindSeedFrame(clip.Source(), kFrames, {}, {}, 0, 0);
   EXPECT_FALSE(empty.seeds);
+  EXPECT_EQ(empty.frames_examined, 1);
+  EXPECT_NE(empty.problem.find("the frame examined does not show"), std::string::npos) << empty.problem;
   EXPECT_NE(empty.problem.find("fewer than seven"), std::string::npos) << empty.problem;
 }
 
