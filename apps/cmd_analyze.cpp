@@ -12,6 +12,8 @@
 #include "core/output_files.h"
 #include "core/trial.h"
 #include "study/database.h"
+#include "sync/analog_recording.h"
+#include "sync/force_report.h"
 #include "study/results_store.h"
 #include "vision/landmark_file.h"
 
@@ -34,6 +36,20 @@ struct AnalyzeCommandOptions {
 // results name it by (its final place).
 Trial TrialFromFiles(const AnalyzeCommandOptions& o, const OutputDirectory& out, std::optional<fs::path>& analysis_file) {
   const NewRecordingOptions& r = o.recording;
+  analysis_file = fs::absolute(out.final_path() / "trial.json").lexically_normal();
+  const fs::path staged = out.staging() / "trial.json";
+  const auto load = [&](const std::optional<ChosenSeeds>& seeds) {
+    out.Write("trial.json", DumpJson(NewRecordingTrial(r, seeds, *analysis_file)));
+    try {
+      Trial trial = LoadTrial(staged);
+      // The force file with the options' columns, units and factors, read before the long work.
+      if (trial.force) ReadAnalogRecording(trial.force->file.string(), ImportSettingsOf(trial));
+      return trial;
+    } catch (const InputError& e) {
+      RethrowNamingOption(e, staged);
+    }
+  };
+  load(std::nullopt);  // every field checked before the seed search
   const auto say = [&o](const std::string& message) {
     if (!o.quiet) std::cerr << "analyze: seeds: " << message << "\n";
   };
@@ -44,14 +60,7 @@ Trial TrialFromFiles(const AnalyzeCommandOptions& o, const OutputDirectory& out,
     for (size_t i = 0; i < p.names.size(); ++i) row.points[i][0] = p.points[i];
     out.Write("seeds.csv", LandmarkFileText(row, nullptr));
   }
-  analysis_file = fs::absolute(out.final_path() / "trial.json").lexically_normal();
-  out.Write("trial.json", DumpJson(NewRecordingTrial(r, seeds, *analysis_file)));
-  const fs::path staged = out.staging() / "trial.json";
-  try {
-    return LoadTrial(staged);
-  } catch (const InputError& e) {
-    RethrowNamingOption(e, staged);
-  }
+  return load(seeds);
 }
 
 void PrintSummary(const Json& results, const TrialAnalysis& analysis) {

@@ -10,9 +10,9 @@
 # knee, hip), 0.05 m/s (Vx, Vy) of truth/takeoff.json, the force metrics and sync
 # (check_results.py, reading the trial.json analyze wrote), and that trial.json names what was
 # used (absolute paths, the seeds and how they were found).
-# Errors: missing --athlete, a missing --seeds file, no seeds with --markers off, an origin
-# outside the image, a calibration image of another size: exit 2, the option named, nothing
-# written (the results folder absent).
+# Errors: missing --athlete, a missing --seeds file, no seeds with --markers off (and no markers
+# found), an origin outside the image, a calibration image of another size, force-file options
+# that do not fit the file: exit 2, the option named, nothing written (the results folder absent).
 set -euo pipefail
 skjump="$1"
 src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -55,8 +55,8 @@ run() {  # NAME TRIAL [options]: analyze, timed; the results' own trial.json che
   $py "$checks/check_results.py" "$name" "$name/trial.json" "$trial/truth" || fail "$name: results"
 }
 
-run r_auto markers
-run r_seeds limbs --seeds limbs/seeds.csv --markers off
+run r_auto markers --trigger pc12 --sample-rate 2000
+run r_seeds limbs --seeds limbs/seeds.csv --markers off --label "round 1, limbs"
 run r_dlc markers --landmarks markers/dlc.csv \
   --landmark-names r_shoulder=shoulder,r_hip=hip,r_knee=knee,r_ankle=ankle,r_toe=toe --landmark-names r_ski_tip=ski_tip,r_ski_tail=ski_tail
 run r_lens lens --distortion k1
@@ -86,8 +86,11 @@ assert worst < 0.5, worst
 r = json.load(open(f"{w}/r_auto/results.json"))
 assert r["inputs"]["landmarks"]["path"] == f"{w}/r_auto/seeds.csv", r["inputs"]["landmarks"]
 print(f"auto seeds: {source['detail']}; worst seed {worst:.3f} px from truth")
-# 2: the seeds file named, absolute.
+assert t["force"]["trigger_photocell"] == 12 and t["force"]["sample_rate"] == 2000, t["force"]
+# 2: the seeds file named, absolute; the label is the trial's id.
 t = trial("r_seeds")
+assert t["id"] == "round 1, limbs", t["id"]
+assert json.load(open(f"{w}/r_seeds/results.json"))["trial"]["id"] == "round 1, limbs"
 assert t["seeds"] == f"{w}/limbs/seeds.csv" and t["seeds_source"]["method"] == "file" and t["markers"] == "off", t
 # 3: the landmark file and its names, no seeds.
 t = trial("r_dlc")
@@ -118,5 +121,12 @@ refused origin_outside "--origin 700,300 is outside the 640x480" --video markers
 $py -c "import cv2; cv2.imwrite('small_calib.png', cv2.resize(cv2.imread('markers/calib.png'), (320, 240)))"
 refused calib_size "--calib-image small_calib.png is 320x240 pixels but --video is 640x480" --video markers/video.mp4 \
   --calib-image small_calib.png --athlete markers/athlete.json --origin "$origin"
-refused bad_column "--column" $(files markers) --column Fa
+refused bad_column "--column expects NAME=VALUE" $(files markers) --column Fa
+# Errors found reading the force file with the options' dialect name the option, not trial.json.
+refused unknown_column "error: --column: names column 'Fz_sum', which .* does not have" $(files markers) --column Fa=Fz_sum
+refused unknown_unit "error: --unit: unknown force unit 'lbf'" $(files markers) --unit Fa=lbf
+refused wrong_rate "error: --sample-rate: says 1000 Hz" $(files markers) --sample-rate 1000
+for name in unknown_column unknown_unit wrong_rate; do
+  if grep -q "trial.json" "err_$name.txt"; then fail "$name: the message names trial.json"; fi
+done
 echo "analyze new recording: all checks passed"
