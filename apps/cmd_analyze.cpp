@@ -12,9 +12,9 @@
 #include "core/output_files.h"
 #include "core/trial.h"
 #include "study/database.h"
+#include "study/results_store.h"
 #include "sync/analog_recording.h"
 #include "sync/force_report.h"
-#include "study/results_store.h"
 #include "vision/landmark_file.h"
 
 namespace fs = std::filesystem;

@@ -107,6 +107,44 @@ void CheckCalibrationOptions(const NewRecordingOptions& o, const Eigen::Vector2i
                      "in the calibration image");
 }
 
+// trial.json's "calibration" of the options.
+Json CalibrationJson(const NewRecordingOptions& o) {
+  Json calibration = {{"image", Absolute(o.calib_image)}};
+  if (!o.origin.empty()) {
+    const Eigen::Vector2d origin = ParseOrigin(o.origin);
+    calibration["origin_px"] = {origin.x(), origin.y()};
+  }
+  if (const auto distortion = DistortionField(o.distortion)) calibration["distortion"] = *distortion;
+  if (!o.points.empty()) calibration["points"] = Absolute(o.points);
+  if (!o.intrinsics.empty()) calibration["intrinsics"] = Absolute(o.intrinsics);
+  if (o.plane_offset) calibration["plane_offset"] = *o.plane_offset;
+  if (o.rotation) calibration["rotation_deg"] = *o.rotation;
+  if (o.tag_size) calibration["tag_size"] = *o.tag_size;
+  if (o.frame_size) calibration["frame_size"] = *o.frame_size;
+  return calibration;
+}
+
+// trial.json's "force" of the options.
+Json ForceJson(const NewRecordingOptions& o) {
+  Json force = {{"file", Absolute(o.force_csv)}};
+  for (const auto& text : o.columns) {
+    const auto [name, column] = SplitAssignment(text, "--column");
+    force["columns"][name] = column;
+  }
+  for (const auto& text : o.units) {
+    const auto [name, unit] = SplitAssignment(text, "--unit");
+    force["units"][name] = unit;
+  }
+  for (const auto& text : o.factors) {
+    const auto [name, value] = SplitAssignment(text, "--factor");
+    force["factors"][name] = ParseNumber(value, "--factor");
+  }
+  if (o.sample_rate > 0) force["sample_rate"] = o.sample_rate;
+  if (!o.trigger.empty()) force["trigger_photocell"] = TriggerMetres(o.trigger);
+  if (!o.protocol.empty()) force["protocol"] = o.protocol;
+  return force;
+}
+
 }  // namespace
 
 void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o) {
@@ -196,36 +234,12 @@ std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedP
 }
 
 Json NewRecordingTrial(const NewRecordingOptions& o, const std::optional<ChosenSeeds>& seeds, const fs::path& trial_file) {
-  Json calibration = {{"image", Absolute(o.calib_image)}};
-  if (!o.origin.empty()) {
-    const Eigen::Vector2d origin = ParseOrigin(o.origin);
-    calibration["origin_px"] = {origin.x(), origin.y()};
-  }
-  if (const auto distortion = DistortionField(o.distortion)) calibration["distortion"] = *distortion;
-  if (!o.points.empty()) calibration["points"] = Absolute(o.points);
-  if (!o.intrinsics.empty()) calibration["intrinsics"] = Absolute(o.intrinsics);
-  if (o.plane_offset) calibration["plane_offset"] = *o.plane_offset;
-  if (o.rotation) calibration["rotation_deg"] = *o.rotation;
-  if (o.tag_size) calibration["tag_size"] = *o.tag_size;
-  if (o.frame_size) calibration["frame_size"] = *o.frame_size;
   Json trial = {{"id", o.label.empty() ? fs::absolute(trial_file).lexically_normal().string() : o.label},
                 {"video", Absolute(o.video)}, {"fps", o.fps}, {"trigger_latency", o.latency},
-                {"calibration", calibration}, {"athlete", Absolute(o.athlete)},
+                {"calibration", CalibrationJson(o)}, {"athlete", Absolute(o.athlete)},
                 {"hill", o.hill.empty() ? "hakuba_k90_takeoff" : fs::is_regular_file(o.hill) ? Absolute(o.hill) : o.hill},
                 {"markers", o.markers}};
-  if (!o.force_csv.empty()) {
-    Json force = {{"file", Absolute(o.force_csv)}};
-    for (const auto& text : o.columns) force["columns"][SplitAssignment(text, "--column").first] = SplitAssignment(text, "--column").second;
-    for (const auto& text : o.units) force["units"][SplitAssignment(text, "--unit").first] = SplitAssignment(text, "--unit").second;
-    for (const auto& text : o.factors) {
-      const auto [name, value] = SplitAssignment(text, "--factor");
-      force["factors"][name] = ParseNumber(value, "--factor");
-    }
-    if (o.sample_rate > 0) force["sample_rate"] = o.sample_rate;
-    if (!o.trigger.empty()) force["trigger_photocell"] = TriggerMetres(o.trigger);
-    if (!o.protocol.empty()) force["protocol"] = o.protocol;
-    trial["force"] = force;
-  }
+  if (!o.force_csv.empty()) trial["force"] = ForceJson(o);
   if (!o.landmarks.empty()) trial["landmarks"] = Absolute(o.landmarks);
   for (const auto& text : o.landmark_names) {
     const auto [part, name] = SplitAssignment(text, "--landmark-names");
