@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/landmarks.h"
+#include "core/string_printf.h"
 #include "vision/marker_detector.h"
 
 namespace skjump {
@@ -21,14 +22,14 @@ struct Rejections {
   int too_few = 0, most_blobs = 0, cluttered = 0, weak = 0, unordered = 0, at_edge = 0, unstable = 0;
 
   std::string Text(int examined, int max_blobs) const {
-    std::string text = (examined == 1 ? std::string("the frame examined does not show")
-                                      : "none of the " + std::to_string(examined) + " frames examined shows") +
-                       " the seven joint markers (bright discs in dark rings):";
+    std::string text = examined == 1 ? std::string("the frame examined does not show")
+                                     : StringPrintf("none of the %d frames examined shows", examined);
+    text += " the seven joint markers (bright discs in dark rings):";
     auto add = [&text](int count, const std::string& what) {
-      if (count > 0) text += " " + std::to_string(count) + " " + what + ";";
+      if (count > 0) text += StringPrintf(" %d %s;", count, what.c_str());
     };
-    add(too_few, "with fewer than seven marker-like blobs (at most " + std::to_string(most_blobs) + ")");
-    add(cluttered, "with more than " + std::to_string(max_blobs) + " blobs (clutter)");
+    add(too_few, StringPrintf("with fewer than seven marker-like blobs (at most %d)", most_blobs));
+    add(cluttered, StringPrintf("with more than %d blobs (clutter)", max_blobs));
     add(weak, "where no seven blobs stand out from the rest");
     add(unordered, "without a body-like ordering of the blobs");
     add(at_edge, "with a marker at the image edge");
