@@ -5,7 +5,8 @@
 #  2. no joint markers (synth --markers off): --seeds FILE;
 #  3. a DeepLabCut CSV (tests/data/analysis/make_dlc_csv.py, from truth) with --landmarks and
 #     --landmark-names;
-#  4. lens distortion k1 = -0.08 (synth --k1 -0.08) with --distortion k1.
+#  4. lens distortion k1 = -0.08 (synth --k1 -0.08) with the default --distortion auto (with
+#     --distortion k1 while calibrate does not know "auto").
 # Each: the take-off posture within 1.0 deg (epsilon, theta, tau, kappa, gamma), 1.5 deg (alpha,
 # knee, hip), 0.05 m/s (Vx, Vy) of truth/takeoff.json, the force metrics and sync
 # (check_results.py, reading the trial.json analyze wrote), and that trial.json names what was
@@ -59,9 +60,12 @@ run r_auto markers --trigger pc12 --sample-rate 2000
 run r_seeds limbs --seeds limbs/seeds.csv --markers off --label "round 1, limbs"
 run r_dlc markers --landmarks markers/dlc.csv \
   --landmark-names r_shoulder=shoulder,r_hip=hip,r_knee=knee,r_ankle=ankle,r_toe=toe --landmark-names r_ski_tip=ski_tip,r_ski_tail=ski_tail
-run r_lens lens --distortion k1
+# The default distortion setting is "auto" once calibrate knows it (a model chosen from the
+# frame's corners); before that, k1 is asked for.
+if "$skjump" calibrate --help | grep -- "--distortion" | grep -q auto; then lens=(); else lens=(--distortion k1); fi
+run r_lens lens "${lens[@]}" --hill hakuba_k90_takeoff
 
-$py - "$work" <<'PY' || fail "the results' trial.json"
+$py - "$work" "${lens[1]:-auto}" <<'PY' || fail "the results' trial.json"
 import csv, json, os, sys
 w = sys.argv[1]
 def trial(name):
@@ -95,8 +99,9 @@ assert t["seeds"] == f"{w}/limbs/seeds.csv" and t["seeds_source"]["method"] == "
 # 3: the landmark file and its names, no seeds.
 t = trial("r_dlc")
 assert t["landmarks"] == f"{w}/markers/dlc.csv" and "seeds" not in t and t["landmark_names"]["r_ski_tail"] == "ski_tail", t
-# 4: the distortion model asked for.
-assert trial("r_lens")["calibration"]["distortion"] == "k1", trial("r_lens")["calibration"]
+# 4: the distortion model asked for (the default "auto" passed on once calibrate knows it).
+assert trial("r_lens")["calibration"]["distortion"] in (sys.argv[2],), trial("r_lens")["calibration"]
+assert trial("r_lens")["hill"] == "hakuba_k90_takeoff"
 print("trial.json of each: absolute paths, seeds and their source, landmarks, distortion")
 PY
 
