@@ -15,6 +15,7 @@
 #include "vision/landmark_tracker.h"
 #include "vision/marker_detector.h"
 #include "vision/seed_digitizer.h"
+#include "vision/seed_frame_search.h"
 #include "vision/seed_points.h"
 #include "vision/video_reader.h"
 
@@ -48,6 +49,26 @@ SeedPoints DigitizedSeeds(const TrackOptions& o) {
   return DigitizeSeeds(options);
 }
 
+// The seven joint markers found on a frame: --seed-frame, else the best frame of --first..--last.
+AutoSeeds AutoSeedsOf(VideoReader& reader, int frames, int seed_frame, const TrackOptions& o) {
+  const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+  int reported = -1;
+  const auto progress = [&](int done, int planned) {
+    if (!o.quiet && done / 10 != reported) {
+      reported = done / 10;
+      std::cerr << "track: looking for the seed frame: " << done << " of about " << planned << " frames examined\n";
+    }
+  };
+  const int first = seed_frame >= 0 ? seed_frame : o.first;
+  const int last = seed_frame >= 0 ? seed_frame : o.last;
+  const SeedFrameSearch search = FindSeedFrame(source, frames, {}, progress, first, last);
+  if (!search.seeds)
+    throw InputError(o.video, seed_frame >= 0 ? "frame " + std::to_string(seed_frame) : "", search.problem,
+                     seed_frame >= 0 ? "choose a frame where all seven markers are visible with --seed-frame, or give --seeds"
+                                     : "give the seed points with --seeds (e.g. clicked with skjump digitize)");
+  return *search.seeds;
+}
+
 void Run(const TrackOptions& o) {
   if (o.seeds.empty() && !o.auto_seed && !o.digitize)
     throw UsageError("give the seed points with --seeds FILE, or use --auto-seed or --digitize");
@@ -76,18 +97,13 @@ void Run(const TrackOptions& o) {
   std::string seeds_csv;  // --seeds-out
   int seed_frame = o.seed_frame;
   if (o.auto_seed) {
-    if (seed_frame < 0) seed_frame = 0;
     if (seed_frame >= frames)
       throw UsageError("--seed-frame " + std::to_string(seed_frame) + " is beyond the video's " + std::to_string(frames) + " frames");
-    const double scale = reader.info().width / 640.0;
-    const auto blobs = FindMarkers(reader.Frame(seed_frame), 1.0 * scale, 12 * scale, 50, 40);
-    const auto assigned = AssignMarkers(blobs);
-    if (!assigned)
-      throw InputError(o.video, "frame " + std::to_string(seed_frame),
-                       "could not find the seven joint markers (" + std::to_string(blobs.size()) + " marker-like blobs)",
-                       "choose a frame where all markers are visible with --seed-frame, or give --seeds");
-    names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
-    seeds = *assigned;
+    const AutoSeeds found = AutoSeedsOf(reader, frames, seed_frame, o);
+    seed_frame = found.frame;
+    names = found.names;
+    seeds = found.points;
+    if (!o.quiet) std::cerr << "track: seeds from the joint markers on frame " << seed_frame << "\n";
   } else {
     const SeedPoints seed_points =
         o.digitize ? DigitizedSeeds(o) : ReadSeedPoints(o.seeds, seed_frame, reader.info().width, reader.info().height, frames);
@@ -157,7 +173,7 @@ void AddTrackCommand(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "Frame rate of the camera, overriding the container's")->check(CLI::PositiveNumber);
   cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
   cmd->add_option("--seed-frame", o->seed_frame, "Use the seeds of this frame (default: the first row with seeds)");
-  cmd->add_flag("--auto-seed", o->auto_seed, "Find the seven joint markers on the seed frame (default 0) automatically");
+  cmd->add_flag("--auto-seed", o->auto_seed, "Seeds from the seven joint markers: the frame where all are seen is found automatically (--seed-frame restricts it to one frame)");
   cmd->add_flag("--digitize", o->digitize,
                 "Click the seven seeds in a window (needs a display), on a frame chosen automatically (or --seed-frame); "
                 "Esc cancels and writes nothing");
