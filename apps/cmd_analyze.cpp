@@ -36,7 +36,8 @@ struct AnalyzeCommandOptions {
 // results folder and read back; errors name the options. `analysis_file` receives the place the
 // results name it by (its final place).
 Trial TrialFromFiles(const AnalyzeCommandOptions& o, const OutputDirectory& out, std::optional<fs::path>& analysis_file) {
-  const NewRecordingOptions& r = o.recording;
+  NewRecordingOptions r = o.recording;
+  PickOriginIfAsked(r);  // after the results folder is known to be free: nothing clicked in vain
   analysis_file = fs::absolute(out.final_path() / "trial.json").lexically_normal();
   const fs::path staged = out.staging() / "trial.json";
   const auto load = [&](const std::optional<ChosenSeeds>& seeds) {

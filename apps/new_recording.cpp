@@ -11,6 +11,9 @@
 #include "core/data_path.h"
 #include "core/landmarks.h"
 #include "core/string_printf.h"
+#include "vision/image_window.h"
+#include "vision/point_picker.h"
+#include "vision/seed_digitizer.h"
 #include "vision/seed_frame_search.h"
 #include "vision/video_reader.h"
 
@@ -32,6 +35,14 @@ Eigen::Vector2d ParseOrigin(const std::string& text) {
   if (std::sscanf(text.c_str(), "%lf,%lf%c", &u, &v, &rest) != 2 || !std::isfinite(u) || !std::isfinite(v))
     throw UsageError("--origin must be U,V in pixels, e.g. 412.5,300 (the take-off edge in the calibration image)");
   return {u, v};
+}
+
+Eigen::Vector2d FramePosition(const std::string& text) {
+  double x = 0, y = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf%c", &x, &y, &rest) != 2 || !std::isfinite(x) || !std::isfinite(y))
+    throw UsageError("--frame-position must be X,Y in metres, e.g. -3.5,0.2 (the frame tag's centre relative to the take-off edge)");
+  return {x, y};
 }
 
 // The photocell (m before the edge) of --trigger pc12 or 12.
@@ -83,6 +94,17 @@ void CheckForceOptions(const NewRecordingOptions& o) {
     throw UsageError("--protocol must be experiment_1, experiment_2 or both");
 }
 
+// One way to place the world origin: --origin, --pick-origin or --frame-position.
+void CheckOriginOptions(const NewRecordingOptions& o) {
+  const int ways = !o.origin.empty() + o.pick_origin + !o.frame_position.empty();
+  if (ways > 1)
+    throw UsageError("give one of --origin U,V, --pick-origin and --frame-position X,Y: each places the world origin (the take-off edge)");
+  if (o.frame_position_tag && o.frame_position.empty()) throw UsageError("--frame-position-tag needs --frame-position X,Y");
+  if (o.frame_position_tag && (*o.frame_position_tag < 0 || *o.frame_position_tag > 3))
+    throw UsageError("--frame-position-tag must be a frame tag id, 0 (bottom-left) to 3 (top-left)");
+  if (!o.frame_position.empty()) FramePosition(o.frame_position);
+}
+
 void CheckCalibrationOptions(const NewRecordingOptions& o, const Eigen::Vector2i& video_size) {
   RequireFile(o.calib_image, "--calib-image", "a still image or clip of the 2 m calibration frame");
   RequireFile(o.points, "--points", "control points u,v,x,y");
@@ -99,6 +121,7 @@ void CheckCalibrationOptions(const NewRecordingOptions& o, const Eigen::Vector2i
     throw UsageError("--calib-image " + o.calib_image + " is " + std::to_string(calib_size->x()) + "x" + std::to_string(calib_size->y()) +
                      " pixels but --video is " + std::to_string(video_size.x()) + "x" + std::to_string(video_size.y()) +
                      ": film the calibration frame with the camera setting of the jump");
+  CheckOriginOptions(o);
   if (o.origin.empty()) return;
   const Eigen::Vector2d origin = ParseOrigin(o.origin);
   if (origin.x() < 0 || origin.y() < 0 || origin.x() > video_size.x() - 1 || origin.y() > video_size.y() - 1)
@@ -113,6 +136,12 @@ Json CalibrationJson(const NewRecordingOptions& o) {
   if (!o.origin.empty()) {
     const Eigen::Vector2d origin = ParseOrigin(o.origin);
     calibration["origin_px"] = {origin.x(), origin.y()};
+  }
+  if (o.pick_origin) calibration["origin_source"] = "clicked in a window (--pick-origin)";
+  if (!o.frame_position.empty()) {
+    const Eigen::Vector2d position = FramePosition(o.frame_position);
+    calibration["frame_position"] = {position.x(), position.y()};
+    calibration["frame_position_tag"] = o.frame_position_tag.value_or(0);
   }
   if (const auto distortion = DistortionField(o.distortion)) calibration["distortion"] = *distortion;
   if (!o.points.empty()) calibration["points"] = Absolute(o.points);
@@ -157,9 +186,15 @@ void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o) {
   add("--athlete", o.athlete, "Athlete file (name, height, body_mass, total_mass, equipment)");
   add("--force-csv", o.force_csv, "The force-plate recording (t,Fa,pc12,pc10,pc6,pc0; other names with --column)");
   add("--origin", o.origin, "U,V pixel of the take-off edge in the calibration image");
+  cmd.add_flag("--pick-origin", o.pick_origin, "Click the take-off edge on the calibration image in a window (zoom + -, Enter confirms)")
+      ->group(group);
+  add("--frame-position", o.frame_position, "X,Y (m): the frame tag's centre relative to the take-off edge, instead of --origin");
+  add("--frame-position-tag", o.frame_position_tag, "The tag --frame-position places: 0 bottom-left (default), 1, 2, 3");
   add("--fps", o.fps, "Camera frame rate (frames/s)")->capture_default_str();
   add("--latency", o.latency, "Trigger latency: video frame 0 = trigger photocell time + this (s)")->capture_default_str();
   add("--seeds", o.seeds, "Seed points to track from: frame,<name>_u,<name>_v on one frame (default: found on the joint markers)");
+  cmd.add_flag("--digitize", o.digitize, "Click the seven seed points in a window, on a frame chosen automatically (needs a display)")
+      ->group(group);
   add("--landmarks", o.landmarks, "Landmarks of every frame instead of tracking: a landmark file or a DeepLabCut CSV");
   add("--landmark-names", o.landmark_names, "DeepLabCut body part to landmark, BODYPART=LANDMARK (repeatable or comma-separated)")
       ->delimiter(',');
@@ -206,13 +241,30 @@ void CheckNewRecording(const NewRecordingOptions& o) {
   CheckCalibrationOptions(o, *size);
   CheckLandmarkOptions(o);
   CheckForceOptions(o);
+  if (o.digitize && (!o.seeds.empty() || !o.landmarks.empty()))
+    throw UsageError("--digitize clicks the seed points: give it without --seeds or --landmarks");
+  if (o.digitize) RequireDisplay(kNoDisplayForDigitize);
+  if (o.pick_origin) RequireDisplay(kNoDisplayForPick);
+}
+
+void PickOriginIfAsked(NewRecordingOptions& o) {
+  if (!o.pick_origin) return;
+  PickPointOptions pick;
+  pick.image = o.calib_image;
+  const Eigen::Vector2d origin = PickPoint(pick);
+  o.origin = StringPrintf("%.3f,%.3f", origin.x(), origin.y());
 }
 
 std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedProgress& progress) {
   if (!o.landmarks.empty()) return std::nullopt;  // every frame is given: nothing to track
   if (!o.seeds.empty()) return ChosenSeeds{Absolute(o.seeds), std::nullopt, {{"method", "file"}, {"file", Absolute(o.seeds)}}};
-  // --digitize (the seed digitiser window) is to be wired here: its SeedPoints with
-  // {"method", "digitized"} as the source.
+  if (o.digitize) {
+    SeedDigitizerOptions window;
+    window.video = o.video;
+    window.fps = o.fps;
+    const SeedPoints clicked = DigitizeSeeds(window);
+    return ChosenSeeds{std::nullopt, clicked, {{"method", "digitized"}, {"frame", clicked.frame}}};
+  }
   const std::string three_ways =
       "give the seed points on one frame with --seeds FILE (e.g. clicked with skjump digitize), film with joint markers on "
       "the suit for automatic seeds, or click them in a window with --digitize";
@@ -258,7 +310,8 @@ Json NewRecordingTrial(const NewRecordingOptions& o, const std::optional<ChosenS
   static const std::pair<const char*, const char*> kOptionOfField[] = {
       {"video", "--video"}, {"fps", "--fps"}, {"trigger_latency", "--latency"},
       {"calibration.points", "--points"}, {"calibration.intrinsics", "--intrinsics"},
-      {"calibration.origin_px", "--origin"}, {"calibration.distortion", "--distortion"},
+      {"calibration.origin_px", "--origin"}, {"calibration.frame_position", "--frame-position"},
+      {"calibration.distortion", "--distortion"},
       {"calibration.plane_offset", "--plane-offset"}, {"calibration.rotation_deg", "--rotation"},
       {"calibration.tag_size", "--tag-size"}, {"calibration.frame_size", "--frame-size"}, {"calibration", "--calib-image"},
       {"force.columns", "--column"}, {"force.units", "--unit"}, {"force.factors", "--factor"},

@@ -19,10 +19,16 @@
 namespace skjump::apps {
 
 struct NewRecordingOptions {
-  std::string video, calib_image, force_csv, athlete, origin;
+  std::string video, calib_image, force_csv, athlete;
+  // The world origin: the take-off edge's pixel (--origin, or clicked with --pick-origin), or where
+  // the frame stands relative to the edge (--frame-position of tag --frame-position-tag).
+  std::string origin, frame_position;
+  std::optional<int> frame_position_tag;
+  bool pick_origin = false;
   double fps = 240, latency = 0;
   // Landmarks: a landmark file (digitised or DeepLabCut), or seeds to track from.
   std::string landmarks, seeds, markers = "auto";
+  bool digitize = false;  // the seeds clicked in a window (vision/seed_digitizer.h)
   std::vector<std::string> landmark_names;  // DeepLabCut BODYPART=LANDMARK
   // Calibration.
   std::string distortion = "auto", points, intrinsics;
@@ -41,6 +47,10 @@ void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o);
 // Every option's file and value, before any work or output: UsageError naming the option.
 void CheckNewRecording(const NewRecordingOptions& o);
 
+// --pick-origin: the take-off edge clicked on the calibration image, stored in `o.origin`
+// (nothing without --pick-origin). Call after CheckNewRecording, before NewRecordingTrial.
+void PickOriginIfAsked(NewRecordingOptions& o);
+
 // The seed points and how they were found.
 struct ChosenSeeds {
   std::optional<std::filesystem::path> file;  // a seeds file given with --seeds
@@ -52,7 +62,7 @@ struct ChosenSeeds {
 using SeedProgress = std::function<void(const std::string&)>;
 
 // The one place where a new recording's seeds are chosen: nothing with --landmarks; --seeds FILE;
-// else, with joint markers (--markers auto|on), the frame where all seven are seen. Without
+// --digitize (clicked in a window); else, with joint markers (--markers auto|on), the frame where all seven are seen. Without
 // markers, or when no frame shows them: UsageError naming the three ways (--seeds, joint
 // markers, --digitize).
 std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedProgress& progress);

@@ -60,12 +60,18 @@ run r_auto markers --trigger pc12 --sample-rate 2000
 run r_seeds limbs --seeds limbs/seeds.csv --markers off --label "round 1, limbs"
 run r_dlc markers --landmarks markers/dlc.csv \
   --landmark-names r_shoulder=shoulder,r_hip=hip,r_knee=knee,r_ankle=ankle,r_toe=toe --landmark-names r_ski_tip=ski_tip,r_ski_tail=ski_tail
-# The default distortion setting is "auto" once calibrate knows it (a model chosen from the
-# frame's corners); before that, k1 is asked for.
-if "$skjump" calibrate --help | grep -- "--distortion" | grep -q auto; then lens=(); else lens=(--distortion k1); fi
-run r_lens lens "${lens[@]}" --hill hakuba_k90_takeoff
+# The default distortion setting, auto: the model chosen from the frame's corners (k1 here).
+run r_lens lens --hill hakuba_k90_takeoff
+# The origin placed by the frame's position relative to the edge instead of a pixel: tag 2's
+# centre where the synthetic truth has it.
+frame_position=$($py -c "import json, sys; print('%.6f,%.6f' % tuple(json.load(open(sys.argv[1]))['truth']['frame_tag_centres_m'][2]))" markers/trial.json)
+# shellcheck disable=SC2046
+"$skjump" analyze $(files markers | sed 's/--origin [^ ]*//') --frame-position "$frame_position" --frame-position-tag 2 \
+  --out r_frame_position --no-overlay --no-report >r_frame_position.txt 2>r_frame_position.err \
+  || { cat r_frame_position.err; fail "r_frame_position: exit"; }
+$py "$checks/check_results.py" r_frame_position r_frame_position/trial.json markers/truth || fail "r_frame_position: results"
 
-$py - "$work" "${lens[1]:-auto}" <<'PY' || fail "the results' trial.json"
+$py - "$work" auto <<'PY' || fail "the results' trial.json"
 import csv, json, os, sys
 w = sys.argv[1]
 def trial(name):
@@ -102,6 +108,10 @@ assert t["landmarks"] == f"{w}/markers/dlc.csv" and "seeds" not in t and t["land
 # 4: the distortion model asked for (the default "auto" passed on once calibrate knows it).
 assert trial("r_lens")["calibration"]["distortion"] in (sys.argv[2],), trial("r_lens")["calibration"]
 assert trial("r_lens")["hill"] == "hakuba_k90_takeoff"
+chosen = json.load(open(f"{w}/r_lens/results.json"))["calibration"]["report"]["distortion"]
+assert chosen["requested"] == "auto" and chosen["model"] == "k1", chosen
+c = trial("r_frame_position")["calibration"]
+assert "origin_px" not in c and c["frame_position_tag"] == 2 and len(c["frame_position"]) == 2, c
 print("trial.json of each: absolute paths, seeds and their source, landmarks, distortion")
 PY
 
@@ -131,6 +141,11 @@ refused bad_column "--column expects NAME=VALUE" $(files markers) --column Fa
 refused unknown_column "error: --column: names column 'Fz_sum', which .* does not have" $(files markers) --column Fa=Fz_sum
 refused unknown_unit "error: --unit: unknown force unit 'lbf'" $(files markers) --unit Fa=lbf
 refused wrong_rate "error: --sample-rate: says 1000 Hz" $(files markers) --sample-rate 1000
+refused origin_and_frame "give one of --origin U,V, --pick-origin and --frame-position" $(files markers) --frame-position -3,1.2
+refused frame_position_nan "--frame-position must be X,Y in metres" $(files markers | sed 's/--origin [^ ]*//') --frame-position nan,1
+refused frame_tag_alone "--frame-position-tag needs --frame-position" $(files markers) --frame-position-tag 1
+refused digitize_and_seeds "--digitize clicks the seed points: give it without --seeds" $(files limbs) --seeds limbs/seeds.csv --digitize
+DISPLAY= WAYLAND_DISPLAY= refused digitize_no_display "no display: --digitize needs a window" $(files limbs) --digitize
 for name in unknown_column unknown_unit wrong_rate; do
   if grep -q "trial.json" "err_$name.txt"; then fail "$name: the message names trial.json"; fi
 done

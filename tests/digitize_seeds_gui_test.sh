@@ -121,4 +121,54 @@ wait_ack "event [0-9]+: cancelled \(Esc\)"
 app_wait 2
 grep -q "digitising cancelled, nothing written" "$tmp/app.log" || fail "Esc: no 'digitising cancelled, nothing written'"
 [ ! -e "$tmp/cancel.csv" ] && [ ! -e "$tmp/cancel_seeds.csv" ] || fail "Esc: something was written"
+echo "session 3: skjump analyze --video ... --digitize (the new-recording form): seven clicks, a completed analysis"
+# On a trial with joint markers (the case where the automatic marker search would be the other
+# way): tracked from the clicked seeds, the posture must meet the analysis bounds. (Without
+# markers, the limb-model tracker seeded on the frame chosen here loses the feet before the edge
+# on this trial: its robustness to the seed frame is the tracking issue's, not the digitiser's.)
+"$SKJUMP" synth --out "$tmp/marked" >/dev/null 2>&1 || fail "synth (markers on)"
+rm -rf "$tmp/trial"; mv "$tmp/marked" "$tmp/trial"
+VIDEO="$tmp/trial/video.mp4"
+$PY - "$tmp/trial" <<'PY'
+import json, sys
+t = sys.argv[1]
+trial = json.load(open(f"{t}/trial.json"))
+json.dump(trial["athlete"], open(f"{t}/athlete.json", "w"))
+open(f"{t}/origin.txt", "w").write("%.4f,%.4f" % tuple(trial["calibration"]["origin_px"]))
+PY
+R="$tmp/results"
+: >"$tmp/clicks.txt"
+app_start "$SKJUMP" analyze --video "$VIDEO" --calib-image "$tmp/trial/calib.png" --athlete "$tmp/trial/athlete.json" \
+  --force-csv "$tmp/trial/force.csv" --origin "$(cat "$tmp/trial/origin.txt")" --digitize --no-overlay --out "$R"
+wait_ack "event [0-9]+: ready frame [0-9]+ view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the shoulder$"
+[[ $LAST_LINE =~ ready\ frame\ ([0-9]+)\ view\ scale\ ([0-9.]+)\ origin\ ([-0-9.]+),([-0-9.]+) ]] || fail "ready line: $LAST_LINE"
+FRAME=${BASH_REMATCH[1]} S=${BASH_REMATCH[2]} OU=${BASH_REMATCH[3]} OV=${BASH_REMATCH[4]}
+ready=$LAST_LINE
+find_window '^skjump digitize seeds$' "$($PY -c "print(round(640 * $S) + 150)")" 900
+LAST_LINE=$ready
+for name in $NAMES; do click_landmark "$name"; done
+xdotool key Return
+wait_ack "event [0-9]+: accepted frame $FRAME:"
+app_wait 0
+$PY - "$R" "$FRAME" "$S" "$OU" "$OV" "$tmp/clicks.txt" <<'PY' || fail "analyze --digitize: seeds or trial.json"
+import csv, json, math, sys
+r, frame, s, ou, ov, clicks = sys.argv[1], int(sys.argv[2]), *map(float, sys.argv[3:6]), sys.argv[6]
+trial = json.load(open(f"{r}/trial.json"))
+bad = []
+if trial.get("seeds_source", {}).get("method") != "digitized" or trial["seeds_source"].get("frame") != frame:
+    bad.append(f"trial.json seeds_source is {trial.get('seeds_source')}, expected digitized on frame {frame}")
+row = next(csv.DictReader(open(f"{r}/seeds.csv")))
+for line in open(clicks):
+    name, x, y = line.split()
+    want = ((int(x) + 0.5) / s + ou - 0.5, (int(y) + 0.5) / s + ov - 0.5)
+    got = (float(row[name + "_u"]), float(row[name + "_v"]))
+    if math.dist(got, want) > 1e-3: bad.append(f"{name}: seed {got} is not the clicked point {want}")
+results = json.load(open(f"{r}/results.json"))
+if not results.get("takeoff_posture"): bad.append("no take-off posture: " + str(results.get("takeoff_posture_error")))
+print(f"  analyze --digitize: seeds on frame {frame} equal the clicks; take-off posture computed")
+for b in bad: print("  " + b)
+sys.exit(1 if bad else 0)
+PY
+$PY "$HERE/data/analysis/check_results.py" "$R" "$R/trial.json" "$tmp/trial/truth" || fail "analyze --digitize: posture off the truth"
+
 echo "digitize seeds GUI test passed"

@@ -96,4 +96,32 @@ wait_ack "event [0-9]+: cancelled \(Esc\)"
 app_wait 2
 grep -q "digitising cancelled, nothing written" "$tmp/app.log" || fail "Esc: no 'digitising cancelled, nothing written'"
 [ ! -e "$tmp/cancel.json" ] || fail "Esc: calib.json was written"
+echo "session 4: skjump analyze --video ... --pick-origin (the new-recording form): one click at 2x, a completed analysis"
+$PY -c "import json, sys; json.dump(json.load(open(sys.argv[1]))['athlete'], open(sys.argv[2], 'w'))" \
+  "$tmp/trial/trial.json" "$tmp/trial/athlete.json"
+R="$tmp/results"
+app_start "$SKJUMP" analyze --video "$tmp/trial/video.mp4" --calib-image "$IMAGE" --athlete "$tmp/trial/athlete.json" \
+  --force-csv "$tmp/trial/force.csv" --pick-origin --no-overlay --out "$R"
+wait_ack "event [0-9]+: ready frame 0 view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the take-off edge$"
+read_view
+find_window '^skjump pick point$' "$($PY -c "print(round(640 * $S) + 150)")" 900
+read -r X Y < <(canvas "$TU" "$TV")
+click "$X" "$Y"
+xdotool key Return
+wait_ack "event [0-9]+: accepted frame 0:"
+app_wait 0
+$PY - "$R/trial.json" "$TU" "$TV" <<'PY' || fail "analyze --pick-origin: trial.json"
+import json, math, sys
+c = json.load(open(sys.argv[1]))["calibration"]
+e = math.dist(c["origin_px"], (float(sys.argv[2]), float(sys.argv[3])))
+print(f"  analyze trial.json origin_px {c['origin_px']} ({c.get('origin_source')}): {e:.4f} px from the truth")
+sys.exit(0 if e <= 0.5 and "pick-origin" in c.get("origin_source", "") else 1)
+PY
+$PY "$HERE/data/analysis/check_results.py" "$R" "$R/trial.json" "$tmp/trial/truth" || fail "analyze --pick-origin: results off the truth"
+code=0
+"$SKJUMP" analyze --video "$tmp/trial/video.mp4" --calib-image "$IMAGE" --athlete "$tmp/trial/athlete.json" --pick-origin \
+  --origin 1,2 --out "$tmp/both" >"$tmp/both.txt" 2>&1 || code=$?
+[ "$code" -eq 2 ] && grep -q -- "--pick-origin" "$tmp/both.txt" && [ ! -e "$tmp/both" ] \
+  || fail "analyze --origin with --pick-origin: exit $code, $(cat "$tmp/both.txt")"
+
 echo "pick origin GUI test passed"

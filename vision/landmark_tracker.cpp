@@ -248,8 +248,11 @@ class Tracker {
       if (result_.marked && fits[i].is_marker) {
         point.marker = true;
         report.on_marker = true;
+        // On a marked clip the landmark is the marker's centre, found to a few hundredths of a
+        // pixel; a clicked seed is a few tenths off, and that offset would stay in every frame
+        // (0.25 px moves the knee angle by about 1.5 deg at 50 px of athlete height).
+        report.used = fits[i].centre;
         if ((fits[i].centre - seeds_[i]).norm() > 0.75) {
-          report.used = fits[i].centre;
           result_.warnings.push_back("seed of " + names_[i] + " moved " + Fixed((fits[i].centre - seeds_[i]).norm()) +
                                      " px onto its marker's centre");
         }
