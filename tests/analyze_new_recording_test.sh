@@ -70,6 +70,45 @@ frame_position=$($py -c "import json, sys; print('%.6f,%.6f' % tuple(json.load(o
   --out r_frame_position --no-overlay --no-report >r_frame_position.txt 2>r_frame_position.err \
   || { cat r_frame_position.err; fail "r_frame_position: exit"; }
 $py "$checks/check_results.py" r_frame_position r_frame_position/trial.json markers/truth || fail "r_frame_position: results"
+# The remaining calibration and force options at once: control points across the field (posts
+# and the edge, truth pixels), the truth intrinsics with the athlete's plane on the frame's, the
+# frame's geometry stated, a force file in volts with its factor (N per V), both protocols.
+calib_check="$src/tests/data/calib/check_synth.py"
+posts="-5.8995,1.0934;-5.8995,2.5934;-2.9498,0.5467;-2.9498,2.0467;0,0;4,-1.5"
+{
+  echo "u,v,x,y"
+  paste -d' ' <($py "$calib_check" pixels markers/truth/camera.json "$posts") <(echo "$posts" | tr ';' '\n') \
+    | awk '{split($3, w, ","); print $1 "," $2 "," w[1] "," w[2]}'
+} > posts.csv
+$py "$calib_check" intrinsics markers/truth/camera.json K.yml
+$py - <<'PY'
+import csv
+rows = list(csv.reader(open("markers/force.csv")))
+fa = rows[0].index("Fa")
+with open("force_volts.csv", "w", newline="") as out:
+    w = csv.writer(out)
+    w.writerow(rows[0])
+    for r in rows[1:]:
+        r[fa] = repr(float(r[fa]) / 250.0)
+        w.writerow(r)
+PY
+# shellcheck disable=SC2046
+"$skjump" analyze $(files markers | sed 's/--force-csv [^ ]*//') --force-csv force_volts.csv --unit Fa=V --factor Fa=250 \
+  --protocol both --points posts.csv --intrinsics K.yml --plane-offset 0 --rotation 0 --tag-size 0.5 --frame-size 2.0 \
+  --fps 240 --latency 0 --out r_options --no-overlay --no-report >r_options.txt 2>r_options.err \
+  || { cat r_options.err; fail "r_options: exit"; }
+$py "$checks/check_results.py" r_options r_options/trial.json markers/truth || fail "r_options: results"
+$py - <<'PY' || fail "r_options: trial.json"
+import json, os
+t = json.load(open("r_options/trial.json"))
+c, f = t["calibration"], t["force"]
+assert os.path.isabs(c["points"]) and os.path.isabs(c["intrinsics"]), c
+assert (c["plane_offset"], c["rotation_deg"], c["tag_size"], c["frame_size"]) == (0, 0, 0.5, 2.0), c
+assert f["units"] == {"Fa": "V"} and f["factors"] == {"Fa": 250} and f["protocol"] == "both", f
+r = json.load(open("r_options/results.json"))
+assert r["calibration"]["points"] > 16, r["calibration"]["points"]  # tags and the posts
+print(f"options: {r['calibration']['points']} control points, force in V x 250 N/V, protocol both")
+PY
 
 $py - "$work" auto <<'PY' || fail "the results' trial.json"
 import csv, json, os, sys
