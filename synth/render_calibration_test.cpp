@@ -110,8 +110,8 @@ TEST(RenderCalibration, LayoutFollowsTheSpec) {
   EXPECT_GT(layout.corners_px[0].y(), layout.corners_px[3].y());
   // The bottom tags' plates (0.3125 m half width + margin) stand clear of the in-run surface.
   EXPECT_GT(c[0].y() - 0.36, InrunSurfaceY(Hill(), c[0].x() - 0.36));
-  // The frame is about 107 px wide at 640x480 (SyntheticCamera's scale).
-  EXPECT_NEAR(layout.corners_px[1].x() - layout.corners_px[0].x(), 2.0 * 640 / 12, 0.5);
+  // The frame is about 78 px wide at 640x480 (SyntheticCamera's scale).
+  EXPECT_NEAR(layout.corners_px[1].x() - layout.corners_px[0].x(), 2.0 * 640 / 16.5, 0.5);
   EXPECT_EQ(layout.origin_px, camera.Project({0, 0, 0}));
   EXPECT_DOUBLE_EQ(layout.tag_size, 0.5);
   EXPECT_DOUBLE_EQ(layout.frame_size, 2.0);

@@ -14,16 +14,16 @@ TEST(RenderCamera, FramesTheEndOfTheInrunAndTheFirstMetresOfFlight) {
   EXPECT_NEAR(camera.Centre().z(), 10.0, 1e-12);
   const Eigen::Vector3d axis = camera.R.transpose() * Eigen::Vector3d(0, 0, 1);
   EXPECT_NEAR((axis - Eigen::Vector3d(0, 0, -1)).norm(), 0, 1e-12);
-  // X = -7 m at the left border, +5 m at the right (pixel edges at -0.5 and width - 0.5).
-  EXPECT_NEAR(camera.Project({-7, 0.8, 0}).x(), -0.5, 1e-9);
-  EXPECT_NEAR(camera.Project({5, 0.8, 0}).x(), 639.5, 1e-9);
-  // The 2 m frame is about 107 px wide; the edge and 1 m below it are in the image.
-  EXPECT_NEAR(camera.Project({-1, 1, 0}).x() - camera.Project({-3, 1, 0}).x(), 106.7, 0.1);
+  // X = -8.5 m at the left border, +8 m at the right (pixel edges at -0.5 and width - 0.5).
+  EXPECT_NEAR(camera.Project({-8.5, 0.8, 0}).x(), -0.5, 1e-9);
+  EXPECT_NEAR(camera.Project({8, 0.8, 0}).x(), 639.5, 1e-9);
+  // The 2 m frame is about 78 px wide; the edge and 1 m below it are in the image.
+  EXPECT_NEAR(camera.Project({-1, 1, 0}).x() - camera.Project({-3, 1, 0}).x(), 77.58, 0.01);
   const Eigen::Vector2d edge = camera.Project({0, 0, 0});
   EXPECT_GT(edge.y(), 0);
   EXPECT_LT(camera.Project({0, -1, 0}).y(), 479);
-  EXPECT_GT(camera.Project({-7, 2.5, 0}).y(), 0);  // the athlete's head 1.2 m above the in-run at X = -7
-  EXPECT_NEAR(edge.x(), 372.83, 0.01);
+  EXPECT_GT(camera.Project({-8.5, 3.0, 0}).y(), 0);  // the athlete's head above the in-run at X = -8.5
+  EXPECT_NEAR(edge.x(), 329.20, 0.01);
 }
 
 TEST(RenderCamera, SameAngleOfViewAtEverySize) {
@@ -49,9 +49,9 @@ TEST(RenderCamera, AthletePlaneIsNearerTheCamera) {
 TEST(RenderCamera, DistortionIsTheCamerasAndFoldingIsRefused) {
   const CameraModel camera = DefaultSyntheticCamera(640, 480, -0.1);
   EXPECT_DOUBLE_EQ(camera.k1, -0.1);
-  EXPECT_NO_THROW(DefaultSyntheticCamera(640, 480, -0.2));
+  EXPECT_NO_THROW(DefaultSyntheticCamera(640, 480, -0.12));
   EXPECT_NO_THROW(DefaultSyntheticCamera(640, 480, 0.5));
-  EXPECT_THROW(DefaultSyntheticCamera(640, 480, -0.3), UsageError);
+  EXPECT_THROW(DefaultSyntheticCamera(640, 480, -0.15), UsageError);
   EXPECT_THROW(DefaultSyntheticCamera(8, 8), UsageError);
 }
 

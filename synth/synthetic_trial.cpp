@@ -36,7 +36,7 @@ RenderOptions RenderOptionsFor(const SynthOptions& o) {
 }
 
 Json OptionsJson(const SynthOptions& o) {
-  Json j = {{"seed", o.seed},          {"posture", o.posture},     {"fps", o.fps},
+  Json j = {{"seed", o.seed},          {"posture", o.individual ? o.individual->name : o.posture},    {"fps", o.fps},
             {"width", o.width},        {"height", o.height},       {"k1", o.k1},
             {"noise", o.noise},        {"blur", o.blur},           {"barrier", o.barrier},
             {"markers", o.markers},    {"plane_offset", o.plane_offset}, {"force_rate", o.force_rate},
@@ -48,7 +48,7 @@ Json OptionsJson(const SynthOptions& o) {
 }  // namespace
 
 void ValidateSynthOptions(const SynthOptions& o) {
-  PosturePresetByName(o.posture);  // UsageError for an unknown name
+  if (!o.individual) PosturePresetByName(o.posture);  // UsageError for an unknown name
   Require(std::isfinite(o.fps) && o.fps >= 1 && o.fps <= 10000, "--fps", "between 1 and 10000 frames per second");
   Require(o.width >= 64 && o.width <= 8192 && o.height >= 64 && o.height <= 8192, "--width/--height",
           "between 64 and 8192 pixels");
@@ -80,7 +80,7 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   // Athlete of thesis Table 6 unless told otherwise.
   const std::filesystem::path equipment_file =
       options.equipment.empty() ? DataDirectory() / "equipment" / "thesis_table6.json" : std::filesystem::path(options.equipment);
-  Json athlete_json = {{"name", "synthetic athlete"}, {"height", options.athlete_height}, {"body_mass", options.body_mass}};
+  Json athlete_json = {{"name", options.athlete_name}, {"height", options.athlete_height}, {"body_mass", options.body_mass}};
   athlete_json["equipment"] = ReadJsonFile(equipment_file);
   data.athlete = ParseAthlete(athlete_json, equipment_file.parent_path(), equipment_file.string());
   data.hill = std::make_unique<InrunProfile>(InrunProfile::Load(ResolveDataFile(options.hill, "hills")));
@@ -88,7 +88,7 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   data.athlete.total_mass = data.body->model.total_mass;
 
   SynthMotionSettings settings;
-  settings.preset = PosturePresetByName(options.posture);
+  settings.preset = options.individual ? *options.individual : PosturePresetByName(options.posture);
   if (options.speed) settings.preset.edge_speed = *options.speed;
   if (options.vmax) settings.preset.vmax = *options.vmax;
   if (options.f2_f1) settings.preset.f2_f1 = *options.f2_f1;
@@ -203,7 +203,8 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
       {"hill", options.hill},
       {"seeds", "seeds.csv"},
       {"truth", {{"frames", "truth/frames.csv"}, {"takeoff", "truth/takeoff.json"}, {"camera", "truth/camera.json"}}},
-      {"synthetic", {{"seed", options.seed}, {"posture", options.posture}}}};
+      {"synthetic", {{"seed", options.seed}, {"posture", options.individual ? options.individual->name : options.posture}}}};
+  for (const auto& [key, value] : options.trial_fields.items()) trial[key] = value;
   dir.Write("trial.json", DumpJson(trial));
 
   say("video (" + std::to_string(data.video.frames) + " frames)");

@@ -16,6 +16,7 @@
 #include "core/json_file.h"
 #include "synth/force_recording.h"
 #include "synth/motion_model.h"
+#include "synth/posture_presets.h"
 #include "synth/truth_files.h"
 
 namespace skjump {
@@ -25,7 +26,7 @@ struct SynthOptions {
   std::string posture = "hip_large";
   // Video and camera (the renderer's RenderOptions).
   double fps = 240;
-  int width = 640, height = 480;
+  int width = 1280, height = 720;  // px: 77.6 px per metre in the study's view (render_camera.h)
   double k1 = 0;             // radial distortion
   double noise = 2.0;        // grey levels, sensor noise
   bool blur = true;          // motion blur over a 1/1000 s exposure
@@ -44,6 +45,11 @@ struct SynthOptions {
   // Take-off (defaults from the posture preset).
   std::optional<double> speed, vmax, f2_f1;
   std::string hill = "hakuba_k90_takeoff";
+  // A season's individual (synth/season.h): its posture replaces --posture's preset, its name
+  // and trial fields (id, round, session) go into trial.json.
+  std::optional<PosturePreset> individual;
+  std::string athlete_name = "synthetic athlete";
+  Json trial_fields = Json::object();
 };
 
 // Throws UsageError naming the option for anything out of range (before any work is done).

@@ -52,7 +52,7 @@ status=$(timeout 120 "${chrome[@]}" --user-data-dir="$work/chrome1" --dump-dom "
 echo "report: $status"
 read -r done total <<< "$(echo "$status" | sed -E 's/charts rendered ([0-9]+)\/([0-9]+).*/\1 \2/')"
 [ -n "${done:-}" ] && [ "$done" = "$total" ] && [ "$done" -ge 8 ] || fail "not every plot rendered: $status"
-echo "$status" | grep -Eq 'video loaded 640x480 readyState [234] duration' || fail "the video did not load: $status"
+echo "$status" | grep -Eq 'video loaded 1280x720 readyState [234] duration' || fail "the video did not load: $status"
 duration=$(echo "$status" | sed -E 's/.*duration ([0-9.]+).*/\1/')
 $py -c "import sys; d, n = float('$duration'), $in_frames; sys.exit(0 if abs(d - n / 240) < 2 / 240 else 1)" \
   || fail "the browser's video lasts $duration s, expected $in_frames frames / 240 fps"

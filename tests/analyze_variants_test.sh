@@ -60,9 +60,10 @@ with open(f"{T}/truth/frames.csv") as f, open(f"{T}/lost_ankle.csv", "w", newlin
             cells += ["", "", ""] if lost_here or outside else [u, v, 1]
         w.writerow(cells)
 PY
-# 0.1 px: the athlete is ~50 px tall here (19 mm/px), and white jitter of 0.3 px puts the one-sided
+# 0.1 px: the athlete is about 90 px tall here (13 mm/px), and white jitter of 0.3 px puts the one-sided
 # take-off estimates past the posture bounds (Vy 0.08 m/s, epsilon 1.2 deg off): a noise floor.
-$py "$checks/make_dlc_csv.py" "$T/truth/frames.csv" "$T/dlc.csv" --noise 0.1 --seed 7
+$py "$checks/make_dlc_csv.py" "$T/truth/frames.csv" "$T/dlc.csv" --noise 0.1 --seed 7 \
+  --size "$(jq -r '.image_size | join("x")' "$T/truth/camera.json")"
 
 chrome=(chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
         --disable-component-update --disable-sync --virtual-time-budget=30000)
@@ -76,7 +77,7 @@ check_report() {  # DIR NAME: every plot rendered, the video loaded
   echo "$2 report: $status"
   read -r done total <<< "$(echo "$status" | sed -E 's/charts rendered ([0-9]+)\/([0-9]+).*/\1 \2/')"
   [ -n "${done:-}" ] && [ "$done" = "$total" ] && [ "$done" -ge 6 ] || fail "$2: not every plot rendered: $status"
-  echo "$status" | grep -Eq 'video loaded 640x480 readyState [234]' || fail "$2: the video did not load: $status"
+  echo "$status" | grep -Eq 'video loaded 1280x720 readyState [234]' || fail "$2: the video did not load: $status"
 }
 
 echo "== 1. video only"

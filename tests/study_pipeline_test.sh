@@ -39,14 +39,13 @@ info = json.load(open(sys.argv[1]))
 rows = info["rows"]
 assert info["integrity_check"] == "ok", info
 assert rows["trials"] == 36 and rows["athletes"] == 12 and rows["takeoff_posture"] == 36, rows
-# The database holds every by-distance row of the trials' results.json: 0..3 m in each; 4 m where
-# the shoulder is still in view when the ankle reaches it; never 5 m, where the ankle leaves SPEC
-# 1's field of view (-7..5 m).
+# The database holds every by-distance row of the trials' results.json: 0..5 m in each (the
+# synthetic camera has the study's view, the whole athlete until the ankle is 6 m past the edge).
 distances = [[row["distance"] for row in json.load(open(f))["by_distance"]]
              for f in sorted(glob.glob(sys.argv[2] + "/*/results/results.json"))]
-assert len(distances) == 36 and all(d[:4] == [0, 1, 2, 3] and 5 not in d for d in distances), distances
+assert len(distances) == 36 and all(d == [0, 1, 2, 3, 4, 5] for d in distances), distances
 assert rows["by_distance"] == sum(map(len, distances)) and rows["sessions"] == 3, rows
-print("by-distance rows:", rows["by_distance"], "(trials with a 4 m row: %d)" % sum(4 in d for d in distances))
+print("by-distance rows:", rows["by_distance"])
 PYEOF
 
 # re-analysing a trial replaces its results, never duplicates them

@@ -30,9 +30,9 @@ probe=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=
 echo "$probe"
 echo "$probe" | grep -q "^nb_read_frames=$frames$" || fail "video has not $frames frames"
 echo "$probe" | grep -q "^r_frame_rate=240/1$" || fail "video is not 240 fps"
-echo "$probe" | grep -q "^width=640$" || fail "video is not 640 wide"
-echo "$probe" | grep -q "^height=480$" || fail "video is not 480 high"
-[ "$(ffprobe -v error -show_entries stream=width -of csv=p=0 "$TMP/trial/calib.png")" = "640" ] || fail "calib.png size"
+echo "$probe" | grep -q "^width=1280$" || fail "video is not 1280 wide"
+echo "$probe" | grep -q "^height=720$" || fail "video is not 720 high"
+[ "$(ffprobe -v error -show_entries stream=width -of csv=p=0 "$TMP/trial/calib.png")" = "1280" ] || fail "calib.png size"
 
 # ---- truth self-consistency, independently of the C++ code ----
 "$SKJUMP" segments --height 1.75 --body-mass 61.6 --equipment "$SKJUMP_DATA/equipment/thesis_table6.json" --json \

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# skjump track on a synthetic trial with joint markers (default 640x480 view): against the
+# skjump track on a synthetic trial with joint markers (default 1280x720, the study's view): against the
 # truth, RMS <= 0.3 px and max <= 1.0 px over every visible landmark and frame, and no visible
 # point flagged (points within 1 px of the image border, i.e. markers more than half cut off,
-# are not counted either way); a seed 15 px off its marker is reported with low quality, not tracked with confidence.
+# are not counted either way, nor the frame where the ankle comes out from behind the barrier,
+# part of its marker already seen); a seed 15 px off its marker is reported with low quality, not tracked with confidence.
 set -euo pipefail
 SKJUMP=${1:?usage: track_markers_test.sh path/to/skjump}
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -13,7 +14,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$SKJUMP" synth --out "$tmp/trial" >"$tmp/synth.log"
 "$SKJUMP" track "$tmp/trial/video.mp4" --seeds "$tmp/trial/seeds.csv" --out "$tmp/lm.csv" --json >"$tmp/track.json" 2>"$tmp/track.log"
 echo "markers on, default view:"
-$COMPARE "$tmp/lm.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle \
+$COMPARE "$tmp/lm.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle --hidden-margin 1 \
   --border 1.0 --camera "$tmp/trial/truth/camera.json"
 
 # A seed 15 px off (the knee moved 12 px right and 9 px up).

@@ -73,7 +73,7 @@ class Tracker {
     const cv::Mat seed_image = Grey(frames_(seed_frame_));
     width_ = seed_image.cols;
     height_ = seed_image.rows;
-    scale_ = width_ / 640.0;
+    scale_ = ImageScale();
     half_ = options_.template_half > 0 ? options_.template_half : std::clamp(int(std::lround(6 * scale_)), 5, 14);
     if (options_.use_background && last_ - first_ + 1 >= 9) BuildBackground();
     InitialisePoints(seed_image);
@@ -161,6 +161,22 @@ class Tracker {
     // Up to a pixel beyond the border still counts: a marker whose centre is on the last
     // pixel column is still seen, and its estimate may land just outside.
     return p.allFinite() && p.x() >= -1.5 && p.y() >= -1.5 && p.x() <= width_ + 0.5 && p.y() <= height_ + 0.5;
+  }
+
+  // Sizes (templates, searches, marker radii) are tuned for an athlete 2.55 m of skis = 136 px
+  // long (53 px per metre, the former 640 px synthetic view); the seeds' ski length gives the
+  // video's scale, so a wider view at a larger image tracks alike. Without both ski seeds:
+  // the image width relative to 640 px.
+  double ImageScale() const {
+    constexpr double kReferenceSkiPx = 136.3;
+    Eigen::Vector2d tip(kNaN, kNaN), tail(kNaN, kNaN);
+    for (size_t i = 0; i < names_.size(); ++i) {
+      if (names_[i] == "ski_tip") tip = seeds_[i];
+      if (names_[i] == "ski_tail") tail = seeds_[i];
+    }
+    const double ski = (tip - tail).norm();
+    if (std::isfinite(ski) && ski > 20) return std::clamp(ski / kReferenceSkiPx, 0.3, 6.0);
+    return width_ / 640.0;
   }
 
   void InitialisePoints(const cv::Mat& image) {

@@ -51,6 +51,9 @@ def main():
     p.add_argument("--border", type=float, default=0.0,
                    help="points whose truth lies within this many px of the image border are not counted by "
                         "--no-flag-visible / --flag-hidden (a marker cut by the border); needs --camera")
+    p.add_argument("--hidden-margin", type=int, default=0,
+                   help="--flag-hidden does not count the hidden frames within this many frames of one where the "
+                        "landmark is visible (emerging from behind the barrier, part of it is already seen)")
     p.add_argument("--camera", help="truth/camera.json (image width and height) for --border")
     a = p.parse_args()
     _, tracked = read(a.tracked)
@@ -108,6 +111,9 @@ def main():
         failures.append(f"{len(flagged_visible)} visible points flagged or missing")
     for name in a.flag_hidden:
         hidden = [f for f, t in truth.items() if f in tracked and num(t, name + "_visible") == 0 and not at_border(t, name)]
+        near_visible = lambda f: any(num(truth[g], name + "_visible") == 1 for g in range(f - a.hidden_margin, f + a.hidden_margin + 1)
+                                     if g in truth)
+        hidden = [f for f in hidden if a.hidden_margin == 0 or not near_visible(f)]
         wrong = [f for f in hidden if not (math.isnan(num(tracked[f], name + "_u")) or num(tracked[f], name + "_q") < 0.5)]
         lines.append(f"{name} hidden in {len(hidden)} frames, unflagged there: {len(wrong)} {wrong[:10]}")
         if not hidden:
