@@ -1,5 +1,7 @@
 // skjump synth: a synthetic trial with known truth (the virtual hill, synth/README.md).
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -8,6 +10,7 @@
 #include "core/error.h"
 #include "core/json_file.h"
 #include "synth/posture_presets.h"
+#include "synth/season.h"
 #include "synth/synthetic_trial.h"
 
 namespace skjump::apps {
@@ -19,18 +22,51 @@ bool OnOff(const std::string& value, const std::string& option) {
   throw UsageError(option + " must be on or off, not '" + value + "'");
 }
 
+struct Options {
+  std::string out;
+  bool force = false, json = false;
+  SynthOptions synth;
+  std::string blur = "on", barrier = "on", markers = "on";
+  double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
+  int season = 0;
+  SeasonOptions season_options;
+  std::string relation = "on";
+};
+
+
+// --season N: N athletes x --jumps trials and season.json (synth/season.h).
+void RunSeason(const Options& o, const SynthOptions& trial, bool posture_given) {
+  if (posture_given) throw UsageError("--posture does not apply to --season (each athlete's posture is drawn)");
+  SeasonOptions season = o.season_options;
+  season.athletes = o.season;
+  season.seed = trial.seed;
+  season.trial = trial;
+  if (o.relation != "on" && o.relation != "off") throw UsageError("--relation must be on or off, not '" + o.relation + "'");
+  season.relation.on = o.relation == "on";
+  const auto start = std::chrono::steady_clock::now();
+  WriteSeason(season, o.out, o.force, [](const std::string& message) { std::cerr << "synth: " << message << "\n"; });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Json summary = ReadJsonFile(std::filesystem::path(o.out) / "season.json");
+  const Json& truth = summary["truth"];
+  if (o.json) {
+    std::cout << DumpJson({{"out", o.out}, {"season", (std::filesystem::path(o.out) / "season.json").string()},
+                           {"trials", summary["jumps"].size()}, {"seconds", seconds},
+                           {"epsilon_0m_vs_delta_tau", truth["epsilon_0m_vs_delta_tau"]},
+                           {"epsilon_0m_vs_delta_kappa", truth["epsilon_0m_vs_delta_kappa"]}});
+    return;
+  }
+  std::printf("season of %d athletes x %d jumps in %s (%.0f s): season.json and one trial folder per jump\n", season.athletes,
+              season.jumps, o.out.c_str(), seconds);
+  for (const char* line : {"epsilon_0m_vs_delta_tau", "epsilon_0m_vs_delta_kappa"})
+    std::printf("  truth %-26s r %+.3f, slope %+.3f deg/deg (athlete means)\n", line, truth[line]["r"].get<double>(),
+                truth[line]["slope"].get<double>());
+}
+
 }  // namespace
 
 void AddSynthCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("synth", "Generate a synthetic trial with known truth (video, calibration image, "
                                           "force plate, truth files)");
-  struct Options {
-    std::string out;
-    bool force = false, json = false;
-    SynthOptions synth;
-    std::string blur = "on", barrier = "on", markers = "on";
-    double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
-  };
   auto o = std::make_shared<Options>();
   SynthOptions& s = o->synth;
   cmd->add_option("--out", o->out, "Output folder (must not exist unless --force)")->required();
@@ -65,6 +101,21 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--speed", o->speed, "CoG speed along the track at the edge, m/s (default from --posture)");
   cmd->add_option("--vmax", o->vmax, "Maximum CoG velocity normal to the in-run, m/s (default from --posture)");
   cmd->add_option("--f2-f1", o->f2_f1, "Force style Fmax2/Fmax1, 1.0-1.6 (default from --posture)");
+  cmd->add_option("--season", o->season,
+                  "Write a season of N individual athletes (postures drawn from the study's groups) instead of one trial");
+  SeasonOptions& so = o->season_options;
+  cmd->add_option("--jumps", so.jumps, "Jumps per athlete of --season")->capture_default_str();
+  cmd->add_option("--relation", o->relation,
+                  "--season: delta_tau and delta_kappa follow epsilon_0m (on, the study's Fig. 20) or not (off)")
+      ->capture_default_str();
+  cmd->add_option("--relation-tau-slope", so.relation.tau_slope, "--season: delta_tau per deg of epsilon_0m")
+      ->capture_default_str();
+  cmd->add_option("--relation-tau-r", so.relation.tau_r, "--season: correlation of epsilon_0m and delta_tau")
+      ->capture_default_str();
+  cmd->add_option("--relation-kappa-slope", so.relation.kappa_slope, "--season: delta_kappa per deg of epsilon_0m")
+      ->capture_default_str();
+  cmd->add_option("--relation-kappa-r", so.relation.kappa_r, "--season: correlation of epsilon_0m and delta_kappa")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->callback([o, cmd] {
     SynthOptions options = o->synth;
@@ -75,6 +126,13 @@ void AddSynthCommand(CLI::App& app) {
     if (cmd->count("--vmax")) options.vmax = o->vmax;
     if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;
     if (cmd->count("--trigger-photocell")) options.trigger_photocell = o->trigger_photocell;
+    if (cmd->count("--season")) {
+      RunSeason(*o, options, cmd->count("--posture") > 0);
+      return;
+    }
+    for (const char* season_only : {"--jumps", "--relation", "--relation-tau-slope", "--relation-tau-r",
+                                    "--relation-kappa-slope", "--relation-kappa-r"})
+      if (cmd->count(season_only)) throw UsageError(std::string(season_only) + " needs --season N");
     const SynthReport report = WriteSyntheticTrial(options, o->out, o->force, [](const std::string& message) {
       std::cerr << "synth: " << message << "\n";
     });
