@@ -12,6 +12,7 @@
 #include "study/report_html.h"
 #include "study/study_data.h"
 #include "study/study_report.h"
+#include "study/thesis_comparison.h"
 #include "study/xlsx_export.h"
 
 namespace fs = std::filesystem;
@@ -26,6 +27,7 @@ void AddStudyCommand(CLI::App& app) {
     study::StudyOptions study;
     bool force = false, json = false, xlsx = false, list_metrics = false;
     std::string unequal = "mann-whitney";
+    std::string thesis;  // empty: data/thesis_reference.json
   };
   auto options = std::make_shared<Options>();
   auto& s = options->study;
@@ -48,6 +50,8 @@ void AddStudyCommand(CLI::App& app) {
   cmd->add_option("--regress", s.regressions, "Regression(s) X:Y (e.g. epsilon_0m:delta_tau)")->capture_default_str();
   cmd->add_option("--curves-athlete", s.curve_athletes, "Athlete(s) whose force curves are overlaid (default all)");
   cmd->add_option("--scatter", s.scatter_metrics, "Metrics plotted against the target")->capture_default_str();
+  cmd->add_option("--thesis-reference", options->thesis,
+                  "The study's values shown beside ours (default data/thesis_reference.json; 'none' to leave them out)");
   cmd->add_flag("--xlsx", options->xlsx, "Also write study.xlsx (one sheet per table)");
   cmd->add_flag("--force", options->force, "Replace an existing output folder");
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
@@ -65,7 +69,11 @@ void AddStudyCommand(CLI::App& app) {
     const auto data = study::LoadStudyData(db);
     if (data.trials.empty())
       throw InputError(options->db, "trials", "has no trials", "store results with skjump db add or skjump analyze --db");
-    const auto report = study::BuildStudyReport(data, options->study);
+    auto report = study::BuildStudyReport(data, options->study);
+    if (options->thesis != "none") {
+      const fs::path file = options->thesis.empty() ? DataDirectory() / "thesis_reference.json" : fs::path(options->thesis);
+      study::AddThesisComparison(report, study::ParseThesisChapter4(ReadJsonFile(file), file.string()));
+    }
     OutputDirectory out(options->out, options->force);
     for (const auto& table : report.tables) out.Write(table.name + ".csv", study::TableCsv(table));
     out.Write("report.html", study::StudyHtml(report, "skjump study report",

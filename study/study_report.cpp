@@ -93,8 +93,9 @@ std::vector<const StudyTrial*> RankedByTarget(const StudyData& data, int round, 
 
 std::string RoundName(int round) { return round == 0 ? "all" : std::to_string(round); }
 
-const std::vector<std::string> kSplitFigureQuantities = {"epsilon", "theta", "alpha", "gamma",
-                                                          "tau", "tau_dot", "kappa", "kappa_dot"};
+// Figs. 18-19 (angles), 22-24 (velocities, flight path, CoG drop).
+const std::vector<std::string> kSplitFigureQuantities = {"epsilon", "theta", "alpha", "gamma", "tau", "tau_dot",
+                                                          "kappa", "kappa_dot", "Vx", "Vy", "dVy", "beta", "DCGy"};
 
 }  // namespace
 
@@ -350,9 +351,10 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
       }
       for (const auto& q : kSplitFigureQuantities) {
         Figure figure;
+        figure.key = "split:" + q;
         figure.title = q + ": " + large + " vs " + small;
         figure.x_label = "distance from the edge (m)";
-        figure.y_label = q + " (" + (q.find("_dot") != std::string::npos ? "deg/s" : "deg") + ")";
+        figure.y_label = q + " (" + metrics[MetricIndex(q + "_1m")].unit + ")";
         figure.note = "group means of the athletes' means, bars +-SD";
         for (const auto* group : {&group_large, &group_small}) {
           Series s;
@@ -400,6 +402,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
                               SignificanceMark(line.p), line.slope_stderr, line.intercept_stderr});
         if (by_athlete && std::isfinite(line.slope)) {
           Figure figure;
+          figure.key = "regression:" + metrics[mx].name + ":" + metrics[my].name;
           figure.title = metrics[my].name + " vs " + metrics[mx].name + " (athlete means)";
           figure.x_label = metrics[mx].name + " (" + metrics[mx].unit + ")";
           figure.y_label = metrics[my].name + " (" + metrics[my].unit + ")";

@@ -40,6 +40,7 @@ struct Series {
 };
 
 struct Figure {
+  std::string key;  // what it shows, e.g. "split:epsilon", "regression:epsilon_0m:delta_tau"
   std::string title, x_label, y_label, note;
   std::vector<Series> series;
 };
