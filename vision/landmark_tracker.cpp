@@ -74,7 +74,7 @@ class Tracker {
     width_ = seed_image.cols;
     height_ = seed_image.rows;
     scale_ = ImageScale();
-    half_ = options_.template_half > 0 ? options_.template_half : std::clamp(int(std::lround(6 * scale_)), 5, 14);
+    half_ = options_.template_half > 0 ? options_.template_half : std::clamp(int(std::ceil(6 * scale_ - 1e-9)), 5, 14);
     if (options_.use_background && last_ - first_ + 1 >= 9) BuildBackground();
     InitialisePoints(seed_image);
     total_ = last_ - first_;
