@@ -4,7 +4,8 @@
 # analysed with `skjump analyze --db` into one database, then `skjump study`; the statistics are
 # recomputed from the study's CSV export with scipy (check_study.py) to 1e-6, and the season's
 # design is visible in them (Hip_Large/Hip_Small split, F2/F1 range, measured vs generated F2/F1).
-# Extra synth options (e.g. --barrier off) can be given after the skjump path.
+# The trials are 960x540 (58 px/m in the study's view; the 1280x720 default would double the time
+# of 36 trials). Extra synth options (e.g. --barrier off) can be given after the skjump path.
 set -euo pipefail
 SKJUMP=$1; shift
 DATA="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}/tests/data/study"
@@ -20,7 +21,7 @@ while IFS=, read -r folder id athlete round date seed posture f2_f1 vmax speed h
   n=$((n + 1))
   T="$TMP/$folder"
   "$SKJUMP" synth --out "$T" --seed "$seed" --posture "$posture" --f2-f1 "$f2_f1" --vmax "$vmax" --speed "$speed" \
-    --athlete-height "$height" --body-mass "$body_mass" "$@" > /dev/null 2> "$TMP/synth.err" \
+    --athlete-height "$height" --body-mass "$body_mass" --width 960 --height 540 "$@" > /dev/null 2> "$TMP/synth.err" \
     || fail "synth $folder: $(cat "$TMP/synth.err")"
   jq --arg id "$id" --arg name "$athlete" --argjson round "$round" --arg date "$date" --argjson distance "$distance" \
      --argjson speed "$speed" \

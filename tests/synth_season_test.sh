@@ -40,6 +40,11 @@ for T in "$TMP"/season/S*_j*/; do
 done
 "$SKJUMP" study --db "$DB" --out "$TMP/study" --json > "$TMP/summary.json" || fail "study"
 $PY "$SRC/tests/data/study/check_season_truth.py" "$TMP/season/season.json" "$TMP/study" --relation on || fail "season vs truth"
+[ -s "$TMP/study/thesis_comparison.csv" ] || fail "no thesis_comparison.csv"
+"$SKJUMP" study --db "$DB" --out "$TMP/plain" --thesis-reference none > /dev/null || fail "study --thesis-reference none"
+[ ! -e "$TMP/plain/thesis_comparison.csv" ] || fail "--thesis-reference none still wrote the comparison"
+set +e; "$SKJUMP" study --db "$DB" --out "$TMP/nothesis" --thesis-reference "$TMP/missing.json" > /dev/null 2> "$TMP/err"; rc=$?; set -e
+[ $rc -eq 2 ] && grep -q "missing.json" "$TMP/err" && [ ! -e "$TMP/nothesis" ] || fail "a missing --thesis-reference: exit $rc, $(cat "$TMP/err")"
 ARTIFACTS="${SKJUMP_ARTIFACTS:-$(pwd)/artifacts}"
 mkdir -p "$ARTIFACTS"
 $PY "$SRC/tests/report_check.py" "$TMP/study/report.html" --min-charts 10 --render --data-out "$TMP/report_data.json" \
