@@ -2,7 +2,7 @@
 # skjump analyze on bad input: a trial naming a missing file (video, calibration image, force
 # file, landmark file), a landmark file for another video (frames beyond this video's; pixels of
 # a larger image), a calibration for another image size (calib.png resized; a calib.json for
-# 1280x720). Each: exit 2, the message names the offending file, the results folder is not
+# 1920x1080). Each: exit 2, the message names the offending file, the results folder is not
 # created, and an existing results folder given with --force is left exactly as it was.
 set -euo pipefail
 skjump="$1"
@@ -35,12 +35,12 @@ def landmark_file(path, frame_shift, scale):
             cells = [int(row["frame"]) + frame_shift]
             for n in names:
                 u, v = float(row[f"{n}_u"]), float(row[f"{n}_v"])
-                inside = 0 <= u <= 639 and 0 <= v <= 479  # of this video: not yet in the picture otherwise
+                inside = 0 <= u <= 1279 and 0 <= v <= 719  # of this 1280x720 video: not yet in the picture otherwise
                 cells += [u * scale, v * scale, 1] if inside else ["", "", ""]
             w.writerow(cells)
 landmark_file(f"{T}/this_video.csv", 0, 1.0)                    # the control: accepted
 landmark_file(f"{T}/other_video_frames.csv", len(rows), 1.0)   # the frames of a longer clip
-landmark_file(f"{T}/other_video_size.csv", 0, 2.0)              # pixels of a 1280x960 video
+landmark_file(f"{T}/other_video_size.csv", 0, 2.0)              # pixels of a 2560x1440 video
 variant("this_video", lambda t: (t.pop("seeds"), t.__setitem__("landmarks", "this_video.csv")))
 variant("other_video_frames", lambda t: (t.pop("seeds"), t.__setitem__("landmarks", "other_video_frames.csv")))
 variant("other_video_size", lambda t: (t.pop("seeds"), t.__setitem__("landmarks", "other_video_size.csv")))
@@ -59,13 +59,13 @@ T, calib = sys.argv[1:3]
 trial = json.load(open(f"{T}/trial.json"))
 c = json.load(open(calib))
 if "width" in c:
-    c["width"], c["height"] = 1280, 720
+    c["width"], c["height"] = 1920, 1080
 elif "image_size" in c:
-    c["image_size"] = [1280, 720]
+    c["image_size"] = [1920, 1080]
 else:
     sys.exit(f"calib.json has no image size field: {sorted(c)}")
-json.dump(c, open(f"{T}/calib_1280x720.json", "w"), indent=1)
-trial["calibration"]["file"] = "calib_1280x720.json"
+json.dump(c, open(f"{T}/calib_1920x1080.json", "w"), indent=1)
+trial["calibration"]["file"] = "calib_1920x1080.json"
 json.dump(trial, open(f"{T}/calib_file_size.json", "w"), indent=1)
 PY
 
@@ -104,5 +104,5 @@ bad missing_landmarks missing_landmarks.csv
 bad other_video_frames other_video_frames.csv
 bad other_video_size other_video_size.csv
 bad calib_image_size calib_800x600.png
-bad calib_file_size calib_1280x720.json
+bad calib_file_size calib_1920x1080.json
 echo "analyze bad input: $cases cases refused with exit 2, nothing created or changed"
