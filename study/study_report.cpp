@@ -406,8 +406,9 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
           figure.title = metrics[my].name + " vs " + metrics[mx].name + " (athlete means)";
           figure.x_label = metrics[mx].name + " (" + metrics[mx].unit + ")";
           figure.y_label = metrics[my].name + " (" + metrics[my].unit + ")";
-          figure.note = "r = " + FormatNumber(std::round(line.r * 1000) / 1000) + ", p = " +
-                        FormatNumber(std::round(line.p * 1e4) / 1e4) + ", n = " + std::to_string(line.n);
+          figure.note = "r = " + FormatNumber(std::round(line.r * 1000) / 1000) +
+                        (line.p < 1e-4 ? std::string(", p < 0.0001") : ", p = " + FormatNumber(std::round(line.p * 1e4) / 1e4)) +
+                        ", n = " + std::to_string(line.n);
           figure.series.push_back({"athletes", x, y, {}, false});
           const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
           figure.series.push_back({"fit", {*lo, *hi}, {line.intercept + line.slope * *lo, line.intercept + line.slope * *hi}, {}, true});

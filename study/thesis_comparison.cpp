@@ -138,6 +138,8 @@ ThesisChapter4 ParseThesisChapter4(const Json& reference, const std::string& fil
     out.fig20.push_back({"delta_kappa", c.at("eps0m_vs_delta_kappa").at("value").get<double>(),
                          c["eps0m_vs_delta_kappa"].value("unit", ""),
                          c.at("delta_kappa_per_10deg_eps0m").at("value").get<double>(), c["eps0m_vs_delta_kappa"].value("source", "")});
+    for (ThesisFig20& f : out.fig20)  // "r (p=0.0001, n=12)" -> "p=0.0001, n=12"
+      if (f.p.rfind("r (", 0) == 0 && f.p.back() == ')') f.p = f.p.substr(3, f.p.size() - 4);
   } catch (const Json::exception& e) {
     throw InputError(file, "experiment3_chapter4", std::string("is not the reference layout: ") + e.what(),
                      "use the project's data/thesis_reference.json");
