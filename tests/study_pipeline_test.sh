@@ -4,7 +4,8 @@
 # analysed with `skjump analyze --db` into one database, then `skjump study`; the statistics are
 # recomputed from the study's CSV export with scipy (check_study.py) to 1e-6, and the season's
 # design is visible in them (Hip_Large/Hip_Small split, F2/F1 range, measured vs generated F2/F1).
-# Extra synth options (e.g. --barrier off) can be given after the skjump path.
+# The trials are 960x540 (58 px/m in the study's view; the 1280x720 default would double the time
+# of 36 trials). Extra synth options (e.g. --barrier off) can be given after the skjump path.
 set -euo pipefail
 SKJUMP=$1; shift
 DATA="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}/tests/data/study"
@@ -20,7 +21,7 @@ while IFS=, read -r folder id athlete round date seed posture f2_f1 vmax speed h
   n=$((n + 1))
   T="$TMP/$folder"
   "$SKJUMP" synth --out "$T" --seed "$seed" --posture "$posture" --f2-f1 "$f2_f1" --vmax "$vmax" --speed "$speed" \
-    --athlete-height "$height" --body-mass "$body_mass" "$@" > /dev/null 2> "$TMP/synth.err" \
+    --athlete-height "$height" --body-mass "$body_mass" --width 960 --height 540 "$@" > /dev/null 2> "$TMP/synth.err" \
     || fail "synth $folder: $(cat "$TMP/synth.err")"
   jq --arg id "$id" --arg name "$athlete" --argjson round "$round" --arg date "$date" --argjson distance "$distance" \
      --argjson speed "$speed" \
@@ -39,14 +40,13 @@ info = json.load(open(sys.argv[1]))
 rows = info["rows"]
 assert info["integrity_check"] == "ok", info
 assert rows["trials"] == 36 and rows["athletes"] == 12 and rows["takeoff_posture"] == 36, rows
-# The database holds every by-distance row of the trials' results.json: 0..3 m in each; 4 m where
-# the shoulder is still in view when the ankle reaches it; never 5 m, where the ankle leaves SPEC
-# 1's field of view (-7..5 m).
+# The database holds every by-distance row of the trials' results.json: 0..5 m in each (the
+# synthetic camera has the study's view, the whole athlete until the ankle is 6 m past the edge).
 distances = [[row["distance"] for row in json.load(open(f))["by_distance"]]
              for f in sorted(glob.glob(sys.argv[2] + "/*/results/results.json"))]
-assert len(distances) == 36 and all(d[:4] == [0, 1, 2, 3] and 5 not in d for d in distances), distances
+assert len(distances) == 36 and all(d == [0, 1, 2, 3, 4, 5] for d in distances), distances
 assert rows["by_distance"] == sum(map(len, distances)) and rows["sessions"] == 3, rows
-print("by-distance rows:", rows["by_distance"], "(trials with a 4 m row: %d)" % sum(4 in d for d in distances))
+print("by-distance rows:", rows["by_distance"])
 PYEOF
 
 # re-analysing a trial replaces its results, never duplicates them
