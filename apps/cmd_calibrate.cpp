@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands.h"
+#include "apps/option_parsing.h"
 #include "calib/calibrate.h"
 #include "calib/debug_image.h"
 #include "core/csv.h"
@@ -19,17 +20,7 @@ namespace skjump::apps {
 namespace {
 
 Eigen::Vector2d ParsePair(const std::string& text, char separator, const std::string& option) {
-  const size_t at = text.find(separator);
-  try {
-    if (at == std::string::npos) throw std::invalid_argument("no separator");
-    size_t used1 = 0, used2 = 0;
-    const double a = std::stod(text.substr(0, at), &used1);
-    const double b = std::stod(text.substr(at + 1), &used2);
-    if (used1 != at || used2 != text.size() - at - 1) throw std::invalid_argument("trailing text");
-    return {a, b};
-  } catch (const std::exception&) {
-    throw UsageError(option + " must be given as A" + std::string(1, separator) + "B (numbers), not '" + text + "'");
-  }
+  return ParseNumberPair(text, separator, option + " must be given as A" + std::string(1, separator) + "B (finite numbers), not '" + text + "'");
 }
 
 // --pick-origin: the take-off edge clicked on the calibration image (IMAGE or the trial's).
@@ -105,11 +96,7 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance, frame_tag, distortion] {
     CalibrateOptions options;
     if (!o->origin.empty()) options.origin_px = ParsePair(o->origin, ',', "--origin");
-    if (!o->frame_position.empty()) {
-      options.frame_position = ParsePair(o->frame_position, ',', "--frame-position");
-      if (!options.frame_position->allFinite())
-        throw UsageError("--frame-position must be X,Y in metres (finite numbers), not '" + o->frame_position + "'");
-    }
+    if (!o->frame_position.empty()) options.frame_position = ParsePair(o->frame_position, ',', "--frame-position");
     if (options.origin_px && options.frame_position)
       throw UsageError("give either --origin U,V (the take-off edge's pixel) or --frame-position X,Y (the frame's position "
                        "relative to the edge), not both");

@@ -30,19 +30,12 @@ void RequireFile(const std::string& path, const std::string& option, const std::
 }
 
 Eigen::Vector2d ParseOrigin(const std::string& text) {
-  double u = 0, v = 0;
-  char rest = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf%c", &u, &v, &rest) != 2 || !std::isfinite(u) || !std::isfinite(v))
-    throw UsageError("--origin must be U,V in pixels, e.g. 412.5,300 (the take-off edge in the calibration image)");
-  return {u, v};
+  return ParseNumberPair(text, ',', "--origin must be U,V in pixels, e.g. 412.5,300 (the take-off edge in the calibration image)");
 }
 
 Eigen::Vector2d FramePosition(const std::string& text) {
-  double x = 0, y = 0;
-  char rest = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf%c", &x, &y, &rest) != 2 || !std::isfinite(x) || !std::isfinite(y))
-    throw UsageError("--frame-position must be X,Y in metres, e.g. -3.5,0.2 (the frame tag's centre relative to the take-off edge)");
-  return {x, y};
+  return ParseNumberPair(text, ',',
+                         "--frame-position must be X,Y in metres, e.g. -3.5,0.2 (the frame tag's centre relative to the take-off edge)");
 }
 
 // The photocell (m before the edge) of --trigger pc12 or 12.

@@ -23,4 +23,17 @@ double ParseNumber(const std::string& text, const std::string& option) {
   throw UsageError(option + ": '" + text + "' is not a number");
 }
 
+Eigen::Vector2d ParseNumberPair(const std::string& text, char separator, const std::string& usage) {
+  const size_t at = text.find(separator);
+  if (at == std::string::npos) throw UsageError(usage);
+  try {
+    size_t used_a = 0, used_b = 0;
+    const double a = std::stod(text.substr(0, at), &used_a);
+    const double b = std::stod(text.substr(at + 1), &used_b);
+    if (used_a == at && used_b == text.size() - at - 1 && std::isfinite(a) && std::isfinite(b)) return {a, b};
+  } catch (const std::exception&) {
+  }
+  throw UsageError(usage);
+}
+
 }  // namespace skjump::apps

@@ -3,6 +3,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Core>
+
 namespace skjump::apps {
 
 // "NAME=VALUE" -> (NAME, VALUE); UsageError naming `option` otherwise.
@@ -10,5 +12,8 @@ std::pair<std::string, std::string> SplitAssignment(const std::string& text, con
 
 // A finite number, all of `text`; UsageError naming `option` otherwise.
 double ParseNumber(const std::string& text, const std::string& option);
+
+// "A<separator>B", two finite numbers and nothing else; UsageError(`usage`) otherwise.
+Eigen::Vector2d ParseNumberPair(const std::string& text, char separator, const std::string& usage);
 
 }  // namespace skjump::apps

@@ -38,7 +38,7 @@ u, v = trial["calibration"]["origin_px"]
 open(f"{t}/origin.txt", "w").write(f"{u},{v}")
 PY
 done
-$py "$checks/make_dlc_csv.py" markers/truth/frames.csv markers/dlc.csv --noise 0.1 --seed 7
+$py "$checks/make_dlc_csv.py" markers/truth/frames.csv markers/dlc.csv --noise 0.1 --seed 7 --size "$(jq -r '.image_size | join("x")' markers/truth/camera.json)"
 
 files() {  # TRIAL: the new-recording options of that synthetic trial
   echo --video "$1/video.mp4" --calib-image "$1/calib.png" --athlete "$1/athlete.json" --force-csv "$1/force.csv" \
@@ -170,10 +170,11 @@ refused no_athlete "needs --athlete" --video markers/video.mp4 --calib-image mar
 refused missing_seeds "--seeds no_such_seeds.csv: no such file" $(files limbs) --seeds no_such_seeds.csv
 refused markers_off "--seeds FILE.*joint markers.*--digitize" $(files limbs) --markers off
 refused no_markers_found "none of the .* frames.*--seeds FILE.*joint markers.*--digitize" $(files limbs)
-refused origin_outside "--origin 700,300 is outside the 640x480" --video markers/video.mp4 --calib-image markers/calib.png \
-  --athlete markers/athlete.json --origin 700,300
+size=$(jq -r '.image_size | join("x")' markers/truth/camera.json)
+refused origin_outside "--origin 5000,300 is outside the $size" --video markers/video.mp4 --calib-image markers/calib.png \
+  --athlete markers/athlete.json --origin 5000,300
 $py -c "import cv2; cv2.imwrite('small_calib.png', cv2.resize(cv2.imread('markers/calib.png'), (320, 240)))"
-refused calib_size "--calib-image small_calib.png is 320x240 pixels but --video is 640x480" --video markers/video.mp4 \
+refused calib_size "--calib-image small_calib.png is 320x240 pixels but --video is $size" --video markers/video.mp4 \
   --calib-image small_calib.png --athlete markers/athlete.json --origin "$origin"
 refused bad_column "--column expects NAME=VALUE" $(files markers) --column Fa
 # Errors found reading the force file with the options' dialect name the option, not trial.json.

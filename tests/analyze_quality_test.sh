@@ -5,7 +5,8 @@
 #     {"distortion": "none"}): the lens-distortion warning is in the summary's quality section,
 #     in results.json's "quality" (code lens_distortion) and in the report's quality box;
 #  b. landmarks from a file made of the truth's pixels with every point cut where it leaves the
-#     picture (ski tip and shoulder in the early flight): the missing frames per landmark and the
+#     picture of a narrower set-up (X -7 .. +5 m, the 12 m view; ski tip and shoulder in the early
+#     flight) or is hidden: the missing frames per landmark and the
 #     by-distance rows without values are listed with the landmark's name;
 #  a'. the same calibration made beforehand (skjump calibrate) and named by calibration.file: its
 #     report's warnings still reach the quality section;
@@ -48,7 +49,8 @@ with open(f"{T}/truth/frames.csv") as f, open(f"{T}/cut.csv", "w", newline="") a
         cells = [int(row["frame"])]
         for n in names:
             u, v = float(row[f"{n}_u"]), float(row[f"{n}_v"])
-            cells += [u, v, 1] if 0 <= u <= 639 and 0 <= v <= 479 else ["", "", ""]
+            x = float(row[f"{n}_x"])  # the 12 m picture of a narrower set-up: X -7 .. +5 m
+            cells += [u, v, 1] if -7 <= x <= 5 and row[f"{n}_visible"] == "1" else ["", "", ""]
         w.writerow(cells)
 PY
 

@@ -126,7 +126,7 @@ bad "--origin and --frame-position" "--origin U,V .*--frame-position X,Y" "$TMP/
 bad "--frame-position nan,1" "--frame-position" "$TMP/k/calib.png" --frame-position nan,1
 bad "--frame-position 1" "--frame-position" "$TMP/k/calib.png" --frame-position 1
 bad "--distortion bogus" "--distortion must be auto, none, k1 or k1k2" "$TMP/k/calib.png" --origin "$ORIGIN" --distortion bogus
-bad "--origin outside the image" "--origin (700.0, 100.0) is outside the 640x480" "$TMP/k/calib.png" --origin 700,100
+bad "--origin outside the image" "--origin (5000.0, 100.0) is outside the [0-9]*x[0-9]*" "$TMP/k/calib.png" --origin 5000,100
 bad "--frame-position-tag 5" "--frame-position-tag" "$TMP/k/calib.png" --frame-position=-3,1.2 --frame-position-tag 5
 $PY -c "import json; t = json.load(open('$TMP/k/trial.json')); t['calibration']['origin_px'] = [-20, 100]; json.dump(t, open('$TMP/k/trial_out.json', 'w'))"
 bad "calibration.origin_px outside the image" "calibration.origin_px" --trial "$TMP/k/trial_out.json"

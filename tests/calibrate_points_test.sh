@@ -118,13 +118,23 @@ grep -q "trial video" "$TMP/err" || fail "size mismatch message: $(cat "$TMP/err
 echo "size mismatch: $(cat "$TMP/err")"
 
 # Only one tag visible (the others painted over): exit 2, the tags found listed, the points file suggested.
-/usr/bin/python3 -c "
-import cv2
-im = cv2.imread('$TMP/s0/calib.png')
-im[:, 280:] = 128
-im[:180, :] = 128
-cv2.imwrite('$TMP/onetag.png', im)"
-"$SKJUMP" calibrate "$TMP/onetag.png" --origin 372.7,282.1 --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
+# Tag 0 (bottom-left) is kept: the box half-way to its neighbours around its truth pixel.
+centres=$($PY -c "import json; t = json.load(open('$TMP/s0/trial.json')); print(';'.join('%f,%f' % tuple(c) for c in t['truth']['frame_tag_centres_m']))")
+$PY "$DATA/check_synth.py" pixels "$TMP/s0/truth/camera.json" "$centres" > "$TMP/tag_pixels.txt"
+origin=$($PY - "$TMP/s0/calib.png" "$TMP/tag_pixels.txt" "$TMP/onetag.png" "$TMP/s0/trial.json" <<'PY'
+import cv2, json, math, sys
+im = cv2.imread(sys.argv[1])
+tags = [tuple(map(float, line.split())) for line in open(sys.argv[2])]
+half = math.dist(tags[0], tags[1]) / 2
+u0, v0 = tags[0]
+keep = im[max(0, int(v0 - half)):int(v0 + half), max(0, int(u0 - half)):int(u0 + half)].copy()
+im[:] = 128
+im[max(0, int(v0 - half)):int(v0 + half), max(0, int(u0 - half)):int(u0 + half)] = keep
+cv2.imwrite(sys.argv[3], im)
+print("%.3f,%.3f" % tuple(json.load(open(sys.argv[4]))["calibration"]["origin_px"]))
+PY
+)
+"$SKJUMP" calibrate "$TMP/onetag.png" --origin "$origin" --out "$TMP/c6.json" > /dev/null 2> "$TMP/err"
 code=$?
 [ "$code" -eq 2 ] || fail "one tag: exit $code"
 grep -q "tags found: 0" "$TMP/err" || fail "one tag: message does not list the tag found: $(cat "$TMP/err")"

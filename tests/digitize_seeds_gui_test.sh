@@ -16,6 +16,7 @@ NAMES="shoulder hip knee ankle toe ski_tip ski_tail"
 
 "$SKJUMP" synth --out "$tmp/trial" --markers off >/dev/null 2>&1 || fail "synth --markers off"
 VIDEO="$tmp/trial/video.mp4"
+W=$(jq -r '.image_size[0]' "$tmp/trial/truth/camera.json")  # image width (px): the side panel is right of it
 "$SKJUMP" track --help >"$tmp/help.txt"
 for k in --digitize --seeds-out; do grep -q -- "$k" "$tmp/help.txt" || fail "track --help does not list $k"; done
 
@@ -35,9 +36,9 @@ start_seeds() {
   [[ $LAST_LINE =~ ready\ frame\ ([0-9]+)\ view\ scale\ ([0-9.]+)\ origin\ ([-0-9.]+),([-0-9.]+) ]] || fail "ready line: $LAST_LINE"
   FRAME=${BASH_REMATCH[1]} S=${BASH_REMATCH[2]} OU=${BASH_REMATCH[3]} OV=${BASH_REMATCH[4]}
   grep -q "digitize: seed frame $FRAME (" "$tmp/app.log" || fail "the chosen frame $FRAME was not printed"
-  # The side panel, right of the image (640 px wide at scale S).
+  # The side panel, right of the image ($W px wide at scale S).
   local ready=$LAST_LINE
-  find_window '^skjump digitize seeds$' "$($PY -c "print(round(640 * $S) + 150)")" 900
+  find_window '^skjump digitize seeds$' "$($PY -c "print(round($W * $S) + 150)")" 40
   LAST_LINE=$ready  # the prompt shown (pointer moves do not change it)
 }
 # canvas NAME: the canvas pixel nearest to the landmark's truth pixel in frame FRAME.
@@ -122,13 +123,8 @@ app_wait 2
 grep -q "digitising cancelled, nothing written" "$tmp/app.log" || fail "Esc: no 'digitising cancelled, nothing written'"
 [ ! -e "$tmp/cancel.csv" ] && [ ! -e "$tmp/cancel_seeds.csv" ] || fail "Esc: something was written"
 echo "session 3: skjump analyze --video ... --digitize (the new-recording form): seven clicks, a completed analysis"
-# On a trial with joint markers (the case where the automatic marker search would be the other
-# way): tracked from the clicked seeds, the posture must meet the analysis bounds. (Without
-# markers, the limb-model tracker seeded on the frame chosen here loses the feet before the edge
-# on this trial: its robustness to the seed frame is the tracking issue's, not the digitiser's.)
-"$SKJUMP" synth --out "$tmp/marked" >/dev/null 2>&1 || fail "synth (markers on)"
-rm -rf "$tmp/trial"; mv "$tmp/marked" "$tmp/trial"
-VIDEO="$tmp/trial/video.mp4"
+# On the same trial without joint markers (the case --digitize is for): tracked from the
+# clicked seeds by the limb model, the posture must meet the analysis bounds.
 $PY - "$tmp/trial" <<'PY'
 import json, sys
 t = sys.argv[1]
@@ -144,7 +140,7 @@ wait_ack "event [0-9]+: ready frame [0-9]+ view scale [0-9.]+ origin [-0-9.]+,[-
 [[ $LAST_LINE =~ ready\ frame\ ([0-9]+)\ view\ scale\ ([0-9.]+)\ origin\ ([-0-9.]+),([-0-9.]+) ]] || fail "ready line: $LAST_LINE"
 FRAME=${BASH_REMATCH[1]} S=${BASH_REMATCH[2]} OU=${BASH_REMATCH[3]} OV=${BASH_REMATCH[4]}
 ready=$LAST_LINE
-find_window '^skjump digitize seeds$' "$($PY -c "print(round(640 * $S) + 150)")" 900
+find_window '^skjump digitize seeds$' "$($PY -c "print(round($W * $S) + 150)")" 40
 LAST_LINE=$ready
 for name in $NAMES; do click_landmark "$name"; done
 xdotool key Return

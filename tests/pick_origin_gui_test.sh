@@ -17,6 +17,7 @@ tmp=$(mktemp -d)
 IMAGE="$tmp/trial/calib.png"
 read -r TU TV < <($PY -c "import json, sys; print(*json.load(open(sys.argv[1]))['calibration']['origin_px'])" "$tmp/trial/trial.json")
 echo "true take-off edge pixel: ($TU, $TV)"
+W=$(jq -r '.image_size[0]' "$tmp/trial/truth/camera.json")  # image width (px): the side panel is right of it
 "$SKJUMP" calibrate --help | grep -q -- "--pick-origin" || fail "calibrate --help does not list --pick-origin"
 
 echo "no display, and --origin with --pick-origin: exit 2, nothing written"
@@ -30,14 +31,18 @@ code=0
 [ ! -e "$tmp/none.json" ] || fail "an output was written"
 
 gui_start_display
-# start_pick OUT [INPUT...]: the calibrate command (on IMAGE by default), waiting for its window.
+# open_pick COMMAND...: runs a command with --pick-origin, waiting for its window.
+open_pick() {
+  app_start "$@"
+  wait_ack "event [0-9]+: ready frame 0 view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the take-off edge$"
+  read_view
+  find_window '^skjump pick point$' "$($PY -c "print(round($W * $S) + 150)")" 40
+}
+# start_pick OUT [INPUT...]: the calibrate command (on IMAGE by default).
 start_pick() {
   local out=$1
   shift
-  app_start "$SKJUMP" calibrate "${@:-$IMAGE}" --pick-origin --out "$out"
-  wait_ack "event [0-9]+: ready frame 0 view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the take-off edge$"
-  read_view
-  find_window '^skjump pick point$' "$($PY -c "print(round(640 * $S) + 150)")" 900
+  open_pick "$SKJUMP" calibrate "${@:-$IMAGE}" --pick-origin --out "$out"
 }
 read_view() {  # the view's mapping from the last acknowledgement: S, OU, OV
   [[ $LAST_LINE =~ view\ scale\ ([0-9.]+)\ origin\ ([-0-9.]+),([-0-9.]+) ]] || fail "no view in: $LAST_LINE"
@@ -51,10 +56,11 @@ read -r X Y < <(canvas "$TU + 10" "$TV - 8")
 click "$X" "$Y"; expect_state "-> take-off edge ("
 read -r X Y < <(canvas "$TU" "$TV")
 move "$X" "$Y"
-key equal; expect_state "view scale 4 "
+S0=$S
+key equal; expect_state "view scale $($PY -c "print('%g' % (2 * $S0))") "
 key equal; read_view
 echo "  zoomed: display scale x zoom = $S, view origin ($OU, $OV)"
-[ "$S" = 8 ] || fail "two + should zoom the 2x view to 8, got $S"
+[ "$S" = "$($PY -c "print('%g' % (4 * $S0))")" ] || fail "two + should zoom the ${S0}x view 4 times, got $S"
 read -r X Y < <(canvas "$TU" "$TV")
 click "$X" "$Y"; expect_state "-> take-off edge ("   # moves the point
 xdotool key Return
@@ -74,19 +80,19 @@ PY
 read -r _ rms _ _ < <($PY "$HERE/data/calib/check_synth.py" errors "$tmp/calib.json" "$tmp/trial/truth/camera.json" --points "0,0")
 echo "  world error at the take-off edge: $rms mm"
 
-echo "session 2: --trial: the trial's calibration image, one click at 2x, Enter"
+echo "session 2: --trial: the trial's calibration image, one click at the display scale, Enter"
 start_pick "$tmp/calib_trial.json" --trial "$tmp/trial/trial.json"
 read -r X Y < <(canvas "$TU" "$TV")
 click "$X" "$Y"
 xdotool key Return
 wait_ack "event [0-9]+: accepted frame 0:"
 app_wait 0
-$PY - "$tmp/calib_trial.json" "$TU" "$TV" <<'PY' || fail "origin picked with --trial"
+$PY - "$tmp/calib_trial.json" "$TU" "$TV" "$S" <<'PY' || fail "origin picked with --trial"
 import json, math, sys
 got = json.load(open(sys.argv[1]))["report"]["world_frame"]["origin_px"]
-e = math.dist(got, (float(sys.argv[2]), float(sys.argv[3])))
-print(f"  calib.json origin ({got[0]:.4f}, {got[1]:.4f}) px: {e:.4f} px from the truth (0.25 px quantisation per axis at 2x)")
-sys.exit(0 if e <= 0.5 else 1)
+e, q = math.dist(got, (float(sys.argv[2]), float(sys.argv[3]))), 0.5 / float(sys.argv[4])
+print(f"  calib.json origin ({got[0]:.4f}, {got[1]:.4f}) px: {e:.4f} px from the truth ({q:.3f} px quantisation per axis)")
+sys.exit(0 if e <= q * math.sqrt(2) + 1e-6 else 1)
 PY
 
 echo "session 3: Esc -> exit 2, nothing written"
@@ -96,26 +102,23 @@ wait_ack "event [0-9]+: cancelled \(Esc\)"
 app_wait 2
 grep -q "digitising cancelled, nothing written" "$tmp/app.log" || fail "Esc: no 'digitising cancelled, nothing written'"
 [ ! -e "$tmp/cancel.json" ] || fail "Esc: calib.json was written"
-echo "session 4: skjump analyze --video ... --pick-origin (the new-recording form): one click at 2x, a completed analysis"
+echo "session 4: skjump analyze --video ... --pick-origin (the new-recording form): one click at the display scale, a completed analysis"
 $PY -c "import json, sys; json.dump(json.load(open(sys.argv[1]))['athlete'], open(sys.argv[2], 'w'))" \
   "$tmp/trial/trial.json" "$tmp/trial/athlete.json"
 R="$tmp/results"
-app_start "$SKJUMP" analyze --video "$tmp/trial/video.mp4" --calib-image "$IMAGE" --athlete "$tmp/trial/athlete.json" \
+open_pick "$SKJUMP" analyze --video "$tmp/trial/video.mp4" --calib-image "$IMAGE" --athlete "$tmp/trial/athlete.json" \
   --force-csv "$tmp/trial/force.csv" --pick-origin --no-overlay --out "$R"
-wait_ack "event [0-9]+: ready frame 0 view scale [0-9.]+ origin [-0-9.]+,[-0-9.]+; click the take-off edge$"
-read_view
-find_window '^skjump pick point$' "$($PY -c "print(round(640 * $S) + 150)")" 900
 read -r X Y < <(canvas "$TU" "$TV")
 click "$X" "$Y"
 xdotool key Return
 wait_ack "event [0-9]+: accepted frame 0:"
 app_wait 0
-$PY - "$R/trial.json" "$TU" "$TV" <<'PY' || fail "analyze --pick-origin: trial.json"
+$PY - "$R/trial.json" "$TU" "$TV" "$S" <<'PY' || fail "analyze --pick-origin: trial.json"
 import json, math, sys
 c = json.load(open(sys.argv[1]))["calibration"]
-e = math.dist(c["origin_px"], (float(sys.argv[2]), float(sys.argv[3])))
+e, q = math.dist(c["origin_px"], (float(sys.argv[2]), float(sys.argv[3]))), 0.5 / float(sys.argv[4])
 print(f"  analyze trial.json origin_px {c['origin_px']} ({c.get('origin_source')}): {e:.4f} px from the truth")
-sys.exit(0 if e <= 0.5 and "pick-origin" in c.get("origin_source", "") else 1)
+sys.exit(0 if e <= q * math.sqrt(2) + 1e-3 and "pick-origin" in c.get("origin_source", "") else 1)
 PY
 $PY "$HERE/data/analysis/check_results.py" "$R" "$R/trial.json" "$tmp/trial/truth" || fail "analyze --pick-origin: results off the truth"
 code=0

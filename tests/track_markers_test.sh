@@ -23,7 +23,7 @@ $COMPARE "$tmp/lm.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-fl
 # same bounds.
 "$SKJUMP" track "$tmp/trial/video.mp4" --auto-seed --out "$tmp/auto.csv" --json >"$tmp/auto.json" 2>"$tmp/auto.log"
 echo "markers on, automatic seeds (seed frame $(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['seed_frame'])" "$tmp/auto.json")):"
-$COMPARE "$tmp/auto.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle \
+$COMPARE "$tmp/auto.csv" "$tmp/trial/truth/frames.csv" --rms 0.3 --max 1.0 --no-flag-visible --flag-hidden ankle --hidden-margin 1 \
   --border 1.0 --camera "$tmp/trial/truth/camera.json"
 # Restricted to a frame without the athlete: refused, naming the frame.
 if "$SKJUMP" track "$tmp/trial/video.mp4" --auto-seed --seed-frame 0 --out "$tmp/none.csv" 2>"$tmp/none.log"; then

@@ -93,27 +93,21 @@ SeedFrameChoice ChooseSeedFrame(const FrameSource& frames, int frame_count) {
   }
   // Too small to be an athlete: noise or a flicker.
   if (largest < 1e-4 * samples[0].total()) return choice;
-  int best_first = -1, best_length = 0;
-  for (int i = 0; i < examined;) {
-    if (!(blobs[i].inside && blobs[i].area >= kGoodFraction * largest)) {
-      ++i;
-      continue;
-    }
-    int j = i;
-    while (j < examined && blobs[j].inside && blobs[j].area >= kGoodFraction * largest) ++j;
-    if (j - i > best_length) {
-      best_first = i;
-      best_length = j - i;
-    }
-    i = j;
-  }
-  const int middle = best_first + (best_length - 1) / 2;
+  // The most of the athlete in view: a frame where part of the body is hidden (behind the
+  // in-run's barrier) or cut by the picture's edge shows a smaller region.
+  int best = -1;
+  for (int i = 0; i < examined; ++i)
+    if (blobs[i].inside && (best < 0 || blobs[i].area > blobs[best].area)) best = i;
+  int first = best, last = best;
+  while (first > 0 && blobs[first - 1].inside && blobs[first - 1].area >= kGoodFraction * largest) --first;
+  while (last + 1 < examined && blobs[last + 1].inside && blobs[last + 1].area >= kGoodFraction * largest) ++last;
   choice.found = true;
-  choice.frame = number[middle];
-  choice.first = number[best_first];
-  choice.last = number[best_first + best_length - 1];
-  choice.area_px = blobs[middle].area;
-  choice.reason = "middle of frames " + std::to_string(choice.first) + "-" + std::to_string(choice.last) + " (athlete in view)";
+  choice.frame = number[best];
+  choice.first = number[first];
+  choice.last = number[last];
+  choice.area_px = blobs[best].area;
+  choice.reason = "the athlete's largest region wholly in view (frames " + std::to_string(choice.first) + "-" +
+                  std::to_string(choice.last) + " within 10 % of it)";
   return choice;
 }
 

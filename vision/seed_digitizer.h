@@ -16,18 +16,18 @@ namespace skjump {
 struct SeedFrameChoice {
   int frame = 0;
   bool found = false;       // false: no frame shows the athlete wholly inside; `frame` is the middle
-  int first = 0, last = 0;  // the stretch of good frames the choice is the middle of
+  int first = 0, last = 0;  // the frames around the choice within 10 % of its region
   double area_px = 0;       // the athlete's foreground area on the chosen frame
   std::string reason;       // one line for the user
 };
 
 // The rule: the empty scene is the per-pixel median of frames spread over the clip
 // (vision/background_model.h); on each frame (at most 400, evenly spaced) the athlete is the
-// largest connected region differing from it by more than max(15, 4 x noise) grey levels. Good
-// frames are those where that region keeps 4 px from every edge of the picture and is at least
-// 90 % of the largest such region: the whole body is in view there (parts hidden behind the
-// in-run's barrier, or cut off by the picture's edge, make it smaller). The choice is the middle
-// frame of the longest run of good frames, the athlete well inside the picture.
+// largest connected region differing from it by more than max(15, 4 x noise) grey levels. The
+// choice is the frame where that region keeps 4 px from every edge of the picture and is largest:
+// the whole body and skis are in view there (parts hidden behind the in-run's barrier, or cut off
+// by the picture's edge, make it smaller). `first`..`last` are the frames around it whose region
+// is within 10 % of it.
 SeedFrameChoice ChooseSeedFrame(const FrameSource& frames, int frame_count);
 
 struct SeedDigitizerOptions {

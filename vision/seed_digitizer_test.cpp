@@ -30,7 +30,8 @@ TEST(ChooseSeedFrame, PicksAFrameWithTheWholeAthleteInView) {
   ASSERT_TRUE(choice.found) << choice.reason;
   EXPECT_GE(choice.frame, 60) << choice.reason;
   EXPECT_LE(choice.frame, 91) << choice.reason;
-  EXPECT_EQ(choice.frame, choice.first + (choice.last - choice.first) / 2);
+  EXPECT_LE(choice.first, choice.frame);
+  EXPECT_GE(choice.last, choice.frame);
   const auto pose = testing::ScenePose(scene, choice.frame);
   for (const auto& p : pose) {
     EXPECT_GT(p.x(), 4);
