@@ -56,6 +56,17 @@ std::string MissingRuns(const LandmarkSeries& series, size_t landmark) {
   return text;
 }
 
+// True when a landmark's missing rows are only at the clip's start and end (the athlete entering
+// or leaving the picture, or the track ending there), none between two tracked rows.
+bool MissingOnlyAtEnds(const LandmarkSeries& series, size_t landmark) {
+  size_t first = 0, last = series.rows();
+  while (first < last && !series.points[landmark][first].allFinite()) ++first;
+  while (last > first && !series.points[landmark][last - 1].allFinite()) --last;
+  for (size_t i = first; i < last; ++i)
+    if (!series.points[landmark][i].allFinite()) return false;
+  return true;
+}
+
 void CalibrationItems(const CalibrationReport& report, Collector& out) {
   for (const std::string& warning : report.warnings) out.Add(CalibrationWarningCode(warning), "calibration", "warning", warning);
   if (!report.clip_skipped.empty())
@@ -68,10 +79,14 @@ void TrackingItems(const TrackResult& tracking, Collector& out) {
   for (const PointTrackReport& p : tracking.points) {
     if (!p.seed_problem.empty()) out.Add("tracking_seed", "tracking", "warning", p.name + ": " + p.seed_problem, p.name);
     const int index = tracking.series.IndexOf(p.name);
+    // Losses between tracked frames are warnings; at the clip's ends they are a note (the point
+    // out of the picture, or its track ending there: a missing row or posture then warns itself).
+    const bool at_ends = index >= 0 && MissingOnlyAtEnds(tracking.series, index);
     if (p.frames_lost > 0)
-      out.Add("tracking_lost", "tracking", "warning",
+      out.Add("tracking_lost", "tracking", at_ends ? "note" : "warning",
               StringPrintf("%s lost in %d of %zu frames", p.name.c_str(), p.frames_lost, tracking.series.rows()) +
-                  (index >= 0 ? " (frames " + MissingRuns(tracking.series, index) + ")" : ""),
+                  (index >= 0 ? " (frames " + MissingRuns(tracking.series, index) + ")" : "") +
+                  (at_ends ? ", at the clip's start or end only" : ""),
               p.name, p.frames_lost);
     if (p.frames_flagged > 0)
       out.Add("tracking_flagged", "tracking", "warning",

@@ -90,8 +90,28 @@ TEST(Quality, TrackingLossesAndFlagsPerLandmark) {
   EXPECT_EQ(items[0].landmark, "ski_tip");
   EXPECT_EQ(items[0].frames, 1);
   EXPECT_NE(items[0].message.find("ski_tip lost in 1 of 4 frames (frames 0-3)"), std::string::npos) << items[0].message;
+  EXPECT_EQ(items[0].severity, "note") << "every row missing counts as the clip's ends";
   EXPECT_EQ(items[1].frames, 2);
   EXPECT_EQ(items[2].landmark, "hip");
+}
+
+TEST(Quality, TrackingLossBetweenTrackedFramesIsAWarningAtTheEndsANote) {
+  TrialAnalysis a = CleanAnalysis();
+  TrackResult tracking;
+  tracking.series = LandmarkSeries::Empty({"knee", "toe"}, {0, 1, 2, 3, 4}, LandmarkUnit::kPixels);
+  for (size_t i = 0; i < 5; ++i) tracking.series.points[0][i] = tracking.series.points[1][i] = Eigen::Vector2d(10, 20);
+  tracking.series.points[0][2] = Eigen::Vector2d(NAN, NAN);  // knee: lost between tracked frames
+  tracking.series.points[1][0] = tracking.series.points[1][4] = Eigen::Vector2d(NAN, NAN);  // toe: the ends
+  PointTrackReport knee, toe;
+  knee.name = "knee", toe.name = "toe";
+  knee.frames_lost = 1, toe.frames_lost = 2;
+  tracking.points = {knee, toe};
+  a.tracking = tracking;
+  const auto items = QualityOf(a);
+  ASSERT_EQ(Codes(items), (std::vector<std::string>{"tracking_lost", "tracking_lost"}));
+  EXPECT_EQ(items[0].severity, "warning");
+  EXPECT_EQ(items[1].severity, "note");
+  EXPECT_NE(items[1].message.find("at the clip's start or end only"), std::string::npos) << items[1].message;
 }
 
 TEST(Quality, FramesMissingInALandmarkFile) {
