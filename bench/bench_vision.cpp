@@ -4,7 +4,9 @@
 //                       both decode to grey);
 //  - Ratio/<w>:         the two alternated in every iteration, and their ratio;
 //  - Track/<w>, Csrt/<w>, Kcf/<w>: tracking only, on the same frames already decoded, by our
-//    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed).
+//    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed);
+//  - SeedSearch/<w>: the automatic seed frame search (vision/seed_frame_search.h) on the
+//    decoded frames, per frame it searched for markers (compare with Decode's ms_per_frame).
 // Counters: ms_per_frame (process CPU time: every thread), and rms_px / max_px of the tracked
 // points against the scene's truth.
 // The clip: vision/test_scene.h (moving articulated figure with joint markers, noise 2 grey
@@ -25,6 +27,7 @@
 
 #include "core/landmarks.h"
 #include "vision/landmark_tracker.h"
+#include "vision/seed_frame_search.h"
 #include "vision/test_scene.h"
 #include "vision/video_reader.h"
 
@@ -239,6 +242,23 @@ void Kcf(benchmark::State& state) {
   PeerTracker(state, [] { return cv::TrackerKCF::create(); });
 }
 
+void SeedSearch(benchmark::State& state) {
+  const auto& frames = DecodedFrames(static_cast<int>(state.range(0)));
+  std::vector<cv::Mat> grey(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) cv::cvtColor(frames[i], grey[i], cv::COLOR_BGR2GRAY);
+  const FrameSource source = [&grey](int n) -> const cv::Mat& { return grey.at(n); };
+  int searched = 0;
+  bool found = false;
+  for (auto _ : state) {
+    searched = 0;
+    const auto result = FindSeedFrame(source, static_cast<int>(grey.size()), {}, [&searched](int done, int) { searched = done; });
+    found = result.seeds.has_value();
+  }
+  PerFrame(state, searched);
+  state.counters["frames_searched"] = searched;
+  state.counters["found"] = found;
+}
+
 }  // namespace
 
 // CPU time of the whole process: FFmpeg decodes in worker threads (the calling thread's own CPU
@@ -250,6 +270,7 @@ BENCHMARK(Ratio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(4.
 BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
 BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(SeedSearch)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
