@@ -123,8 +123,7 @@ void AddCalibrateCommand(CLI::App& app) {
     }
     if (out.empty()) out = "calib.json";
     // Refuse before working: nothing is written on error, nothing replaced without --force.
-    CheckWritable(out, o->force);
-    if (!o->debug_image.empty()) CheckWritable(o->debug_image, o->force);
+    CheckOutputs({out, o->debug_image}, o->force);
     if (o->pick_origin && options.frame_position) throw UsageError("give either --frame-position X,Y or --pick-origin, not both");
     if (o->pick_origin) options.origin_px = PickedOrigin(o->origin, o->input, trial);
 

@@ -186,13 +186,12 @@ void Run(const ForceCommandOptions& o) {
   }
 
   // Outputs: checked together first, so an error leaves nothing written.
-  if (!o.out.empty()) CheckWritable(o.out, o.force);
-  if (!o.curve.empty()) CheckWritable(o.curve, o.force);
-  if (!o.out.empty() && o.out == o.curve) throw UsageError("--out and --curve name the same file");
+  CheckOutputs({o.out, o.curve}, o.force);
   const std::string json_text = DumpJson(json);
-  const std::string curve_text = o.curve.empty() ? std::string() : ForceCurveCsv(analysis);
-  if (!o.out.empty()) WriteFileAtomically(o.out, json_text, o.force);
-  if (!o.curve.empty()) WriteFileAtomically(o.curve, curve_text, o.force);
+  OutputFiles outputs(o.force);
+  if (!o.out.empty()) outputs.Add(o.out, json_text);
+  if (!o.curve.empty()) outputs.Add(o.curve, ForceCurveCsv(analysis));
+  outputs.Commit();
 
   for (const auto& warning : analysis.warnings) std::cerr << "skjump: warning: " << warning << "\n";
   if (sync && sync->flagged)

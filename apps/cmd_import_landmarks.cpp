@@ -113,7 +113,8 @@ void AddImportLandmarksCommand(CLI::App& app) {
   cmd->add_option("--individual", o->individual, "Multi-animal DeepLabCut: which individual (default: the first)");
   cmd->add_option("--point", o->points, "Per-point CSV with columns frame,x,y[,likelihood|q]: NAME=FILE, or FILE named by its stem "
                                        "through --map (repeatable)");
-  cmd->add_option("--frame-offset", o->frame_offset, "Added to every frame number (e.g. when the clip was cut)");
+  cmd->add_option("--frame-offset", o->frame_offset, "Added to every frame number (e.g. when the clip was cut)")
+      ->check(CLI::Range(-100000000, 100000000));
   cmd->add_option("--calib", o->calib, "calib.json: also write <name>_x,<name>_y in metres");
   cmd->add_option("--out", o->out, "Output landmark file")->required();
   cmd->add_flag("--json", o->json, "Print the summary as JSON");

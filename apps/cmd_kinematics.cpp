@@ -126,7 +126,8 @@ void Run(const KinematicsCommandOptions& o) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   const fs::path by_distance = dir / "by_distance.csv", posture = dir / "takeoff_posture.csv",
                  summary = dir / "kinematics.json";
-  for (const fs::path& p : {out, by_distance, posture, summary}) CheckWritable(p, o.force);
+  CheckOutputs({out, by_distance, posture, summary}, o.force);
+  if (!o.append_posture.empty()) CheckAppendable(o.append_posture);
 
   const Athlete athlete = LoadAthleteOrTrialAthlete(o.athlete);
 
@@ -145,7 +146,7 @@ void Run(const KinematicsCommandOptions& o) {
     const PlaneCalibration calibration = PlaneCalibration::Load(o.calib);
     if (!o.image_size.empty()) {
       std::smatch m;
-      if (!std::regex_match(o.image_size, m, std::regex(R"((\d+)[xX](\d+))")))
+      if (!std::regex_match(o.image_size, m, std::regex(R"((\d{1,6})[xX](\d{1,6}))")))
         throw UsageError("--image-size must be WIDTHxHEIGHT in pixels, e.g. 1920x1080");
       calibration.CheckImageSize(std::stoi(m[1]), std::stoi(m[2]), "--image-size " + o.image_size);
     }
@@ -181,12 +182,14 @@ void Run(const KinematicsCommandOptions& o) {
   Json json = KinematicsJson(result);
   const CsvDialect dialect = ReadCsvDialect(o.landmarks);
   json["landmarks_file_dialect"] = dialect.Describe();
-  WriteFileAtomically(out, KinematicsCsvText(result), o.force);
-  if (result.ski_trial) WriteFileAtomically(by_distance, ByDistanceCsvText(result), o.force);
-  if (result.takeoff) WriteFileAtomically(posture, TakeoffPostureHeader() + "\n" + posture_row, o.force);
-  WriteFileAtomically(summary, DumpJson(json), o.force);
+  OutputFiles outputs(o.force);
+  outputs.Add(out, KinematicsCsvText(result));
+  if (result.ski_trial) outputs.Add(by_distance, ByDistanceCsvText(result));
+  if (result.takeoff) outputs.Add(posture, TakeoffPostureHeader() + "\n" + posture_row);
+  outputs.Add(summary, DumpJson(json));
   if (!o.append_posture.empty() && result.takeoff)
-    AppendCsvAtomically(o.append_posture, TakeoffPostureHeader(), posture_row);
+    outputs.Add(o.append_posture, AppendedCsvText(o.append_posture, TakeoffPostureHeader(), posture_row), true);
+  outputs.Commit();
 
   for (const auto& g : result.gaps)
     if (!g.filled)

@@ -46,17 +46,11 @@ void AddOverlayCommand(CLI::App& app) {
         o->results.empty() ? AnalyzeTrial(trial, AnalyzeOptions{}, progress) : AnalysisFromResults(trial, o->results, progress);
     overlay.title = trial.athlete.name;
     // Encode next to the output, then move it into place: no half-written video on failure.
-    const fs::path temporary = o->out + ".partial.mp4";
-    try {
-      const int frames = WriteOverlayVideo(*trial.video, trial.fps, analysis.pixels, analysis.kinematics,
-                                           analysis.calibration.calibration, analysis.force, overlay, temporary);
-      fs::rename(temporary, o->out);
-      std::printf("wrote %s (%d frames)\n", o->out.c_str(), frames);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove(temporary, ec);
-      throw;
-    }
+    StagedFile video(o->out, o->force);
+    const int frames = WriteOverlayVideo(*trial.video, trial.fps, analysis.pixels, analysis.kinematics,
+                                         analysis.calibration.calibration, analysis.force, overlay, video.temporary());
+    video.Commit();
+    std::printf("wrote %s (%d frames)\n", o->out.c_str(), frames);
   });
 }
 

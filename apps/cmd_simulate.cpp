@@ -88,8 +88,7 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("--force-model", o->force_model, "Simulate with a posture model that failed its integrity check");
   cmd->callback([o] {
     if (o->model.empty() && o->posture.empty()) throw UsageError("give --model hip_large|hip_small|mh|mh_case_study or --posture FILE");
-    CheckWritable(o->out, o->force);
-    if (!o->report.empty()) CheckWritable(o->report, o->force);
+    CheckOutputs({o->out, o->report}, o->force);
 
     // Flight: initial state and posture series.
     std::optional<FlightModelSpec> spec;
@@ -267,8 +266,10 @@ void AddSimulateCommand(CLI::App& app) {
         for (const auto& line : spec->reconstruction) report.notes.push_back("Posture reconstruction: " + line);
       report_html = SimulationReportHtml(report);
     }
-    WriteFileAtomically(o->out, TrajectoryCsv(tr, drawn), o->force);
-    if (!o->report.empty()) WriteFileAtomically(o->report, report_html, o->force);
+    OutputFiles outputs(o->force);
+    outputs.Add(o->out, TrajectoryCsv(tr, drawn));
+    if (!o->report.empty()) outputs.Add(o->report, report_html);
+    outputs.Commit();
 
     if (o->json) {
       std::cout << DumpJson(summary);

@@ -76,8 +76,7 @@ void Run(const TrackOptions& o) {
   if (!o.seeds_out.empty() && !o.digitize) throw UsageError("--seeds-out writes the clicked seeds: it needs --digitize");
   if (o.digitize) RequireDisplay(kNoDisplayForDigitize);  // before the long decoding
   if (o.length_tolerance <= 0 || o.length_tolerance > 1) throw UsageError("--length-tolerance must be in (0, 1]");
-  CheckWritable(o.out, o.force);  // fail before the long work, and write nothing on error
-  if (!o.seeds_out.empty()) CheckWritable(o.seeds_out, o.force);
+  CheckOutputs({o.out, o.seeds_out}, o.force);  // fail before the long work, and write nothing on error
   std::optional<PlaneCalibration> calibration;
   if (!o.calib.empty()) calibration = PlaneCalibration::Load(o.calib);
 
@@ -133,8 +132,10 @@ void Run(const TrackOptions& o) {
   };
   const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
   const TrackResult result = TrackLandmarks(source, frames, seed_frame, names, seeds, tracker, progress);
-  WriteFileAtomically(o.out, LandmarkFileText(result.series, calibration ? &*calibration : nullptr), o.force);
-  if (!o.seeds_out.empty()) WriteFileAtomically(o.seeds_out, seeds_csv, o.force);
+  OutputFiles outputs(o.force);
+  outputs.Add(o.out, LandmarkFileText(result.series, calibration ? &*calibration : nullptr));
+  if (!o.seeds_out.empty()) outputs.Add(o.seeds_out, seeds_csv);
+  outputs.Commit();
 
   for (const auto& warning : result.warnings)
     if (!o.quiet) std::cerr << "track: warning: " << warning << "\n";

@@ -1,15 +1,34 @@
 // skjump: the single executable; every sub-command is a thin wrapper over library calls.
 // Exit codes (SPEC 11): 0 success, 2 bad usage or bad input, 1 internal error.
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "apps/option_parsing.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "vision/click_points.h"
 
+namespace {
+
+// The video decoders' own diagnostics (FFmpeg's "moov atom not found", GStreamer's assertion text)
+// precede our message naming the file and the fix; SKJUMP_VERBOSE=1 keeps them. Set before
+// OpenCV reads them; a user's own setting wins.
+void QuietVideoDecoders() {
+  const char* verbose = std::getenv("SKJUMP_VERBOSE");
+  if (verbose && *verbose && std::string(verbose) != "0") return;
+  ::setenv("OPENCV_LOG_LEVEL", "SILENT", 0);
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
+  ::setenv("OPENCV_VIDEOIO_PRIORITY_GSTREAMER", "0", 0);  // FFmpeg reads every video skjump takes
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  QuietVideoDecoders();
   CLI::App app{"skjump " + skjump::SoftwareVersion() +
                ": ski-jumping take-off and early-flight analysis from video and force-plate data.\n"
                "Run 'skjump <command> --help' for the options of a command."};
@@ -38,6 +57,7 @@ int main(int argc, char** argv) {
   skjump::apps::AddAnalyzeCommand(app);
   skjump::apps::AddDemoCommand(app);
   skjump::apps::AddOverlayCommand(app);
+  skjump::apps::RequireFiniteNumbers(app);
 
   try {
     app.parse(argc, argv);

@@ -36,4 +36,18 @@ Eigen::Vector2d ParseNumberPair(const std::string& text, char separator, const s
   throw UsageError(usage);
 }
 
+void RequireFiniteNumbers(CLI::App& app) {
+  static const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && !std::isfinite(value)) return "'" + text + "' is not a finite number";
+        return "";
+      },
+      "FINITE", "finite");
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_name().find("FLOAT") != std::string::npos) option->check(finite);
+  for (CLI::App* command : app.get_subcommands({})) RequireFiniteNumbers(*command);
+}
+
 }  // namespace skjump::apps

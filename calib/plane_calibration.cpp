@@ -77,8 +77,11 @@ PlaneCalibration PlaneCalibration::FromJson(const Json& json, const std::string&
     throw InputError(file, "", "is not a calibration (no homography_world_to_pixel / image_size)",
                      "make one with 'skjump calibrate'");
   Eigen::Matrix3d h;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) h(r, c) = json.at("homography_world_to_pixel").at(r).at(c).get<double>();
+  WithJsonFileContext(file, "field 'homography_world_to_pixel'", [&] {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) h(r, c) = json.at("homography_world_to_pixel").at(r).at(c).get<double>();
+  });
+  if (!h.allFinite()) throw InputError(file, "field 'homography_world_to_pixel'", "has a number that is not finite");
   PixelDistortion distortion;
   if (json.contains("distortion")) {
     const Json& d = json.at("distortion");
@@ -94,7 +97,8 @@ PlaneCalibration PlaneCalibration::FromJson(const Json& json, const std::string&
 }
 
 PlaneCalibration PlaneCalibration::Load(const std::filesystem::path& path) {
-  return FromJson(ReadJsonFile(path), path.string());
+  const Json json = ReadJsonFile(path);
+  return WithJsonFileContext(path.string(), "", [&] { return FromJson(json, path.string()); });
 }
 
 void PlaneCalibration::CheckImageSize(int width, int height, const std::string& source) const {

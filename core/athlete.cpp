@@ -12,6 +12,9 @@ double Athlete::EquipmentMass() const {
 }
 
 std::vector<EquipmentItem> ParseEquipment(const Json& json, const std::string& file) {
+  if (!json.is_array() && !json.is_object())
+    throw InputError(file, "field 'equipment'", "must be a list of items (or the name of an equipment file), not " + json.dump(),
+                     "see data/equipment/thesis_table6.json");
   const Json& items = json.is_array() ? json : json.value("items", Json());
   if (!items.is_array()) throw InputError(file, "field 'items'", "is missing or not a list", "see data/equipment/thesis_table6.json");
   std::vector<EquipmentItem> equipment;
@@ -19,13 +22,13 @@ std::vector<EquipmentItem> ParseEquipment(const Json& json, const std::string& f
     const Json& entry = items[i];
     const std::string where = file + " (item " + std::to_string(i + 1) + ")";
     EquipmentItem item;
-    item.name = entry.value("name", "item " + std::to_string(i + 1));
+    item.name = OptionalString(entry, "name", "item " + std::to_string(i + 1), where);
     item.segment = RequireString(entry, "segment", where);
     item.mass = RequireNumber(entry, "mass", where);
     if (item.mass < 0 || item.mass > 30) throw InputError(where, "field 'mass'", "must be between 0 and 30 kg");
     if (entry.contains("length_per_height")) item.length_per_height = RequireNumber(entry, "length_per_height", where);
     if (entry.contains("com_from_proximal")) item.com_from_proximal = RequireNumber(entry, "com_from_proximal", where);
-    item.proximal_end = entry.value("proximal_end", "");
+    item.proximal_end = OptionalString(entry, "proximal_end", "", where);
     equipment.push_back(item);
   }
   return equipment;
@@ -38,7 +41,7 @@ std::vector<EquipmentItem> LoadEquipment(const std::filesystem::path& path) {
 Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, const std::string& file) {
   if (!json.is_object()) throw InputError(file, "athlete", "must be an object with name, height, body_mass");
   Athlete athlete;
-  athlete.name = json.value("name", "unnamed");
+  athlete.name = OptionalString(json, "name", "unnamed", file);
   athlete.height = RequireNumber(json, "height", file);
   athlete.body_mass = RequireNumber(json, "body_mass", file);
   if (athlete.height < kMinAthleteHeight || athlete.height > kMaxAthleteHeight)
@@ -59,7 +62,7 @@ Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, co
                      "no-equipment trial");
   const Json& equipment = json.at("equipment");
   if (equipment.is_string()) {
-    const std::filesystem::path path = base_dir / equipment.get<std::string>();
+    const std::filesystem::path path = base_dir / RequireString(json, "equipment", file);
     athlete.equipment = LoadEquipment(path);
   } else {
     athlete.equipment = ParseEquipment(equipment, file);

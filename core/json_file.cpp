@@ -13,12 +13,36 @@ Json ReadJsonFile(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), "", "cannot open the file", "check the path");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  std::string text = buffer.str();
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
   try {
-    return Json::parse(buffer.str());
+    return Json::parse(text);
   } catch (const Json::parse_error& e) {
-    throw InputError(path.string(), "byte " + std::to_string(e.byte), "is not valid JSON: " + std::string(e.what()),
+    throw InputError(path.string(), "byte " + std::to_string(e.byte), "is not valid JSON: " + JsonErrorText(e),
                      "fix the syntax at that position");
+  } catch (const Json::exception& e) {  // out_of_range 406: a number beyond the range of double
+    throw InputError(path.string(), "", JsonErrorText(e), "write the number within +-1.8e308 (in the unit of the field)");
   }
+}
+
+std::string JsonErrorText(const std::exception& error) {
+  std::string text = error.what();
+  if (text.compare(0, 16, "[json.exception.") == 0 && text.find("] ") != std::string::npos)
+    text.erase(0, text.find("] ") + 2);
+  if (text.compare(0, 20, "parse error at line ") == 0 && text.find(": ") != std::string::npos)
+    text = "at line " + text.substr(20);
+  return text;
+}
+
+InputError InputErrorFromJson(const std::string& file, const std::string& where, const std::exception& error) {
+  return InputError(file, where, (where.empty() ? "a field has" : "has") + std::string(" the wrong type or size: ") + JsonErrorText(error),
+                    "compare the file with the examples in docs/ (numbers unquoted, names in quotes)");
+}
+
+std::string OptionalString(const Json& object, const std::string& field, const std::string& fallback,
+                           const std::string& file) {
+  if (!object.is_object() || !object.contains(field) || object.at(field).is_null()) return fallback;
+  return RequireString(object, field, file);
 }
 
 std::string DumpJson(const Json& value) { return value.dump(2) + "\n"; }

@@ -1,5 +1,7 @@
 #include "core/trial.h"
 
+#include <cmath>
+
 #include "core/data_path.h"
 #include "core/error.h"
 
@@ -53,7 +55,8 @@ Trial LoadTrial(const fs::path& path) {
     calib.intrinsics = OptionalFile(c, "intrinsics", trial.dir, file);
     if (c.contains("origin_px")) {
       const Json& o = c.at("origin_px");
-      if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number())
+      if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number() || !std::isfinite(o[0].get<double>()) ||
+          !std::isfinite(o[1].get<double>()))
         throw InputError(file, "field 'calibration.origin_px'", "must be [u, v] in pixels");
       calib.origin_px = Eigen::Vector2d(o[0].get<double>(), o[1].get<double>());
     }
@@ -69,9 +72,13 @@ Trial LoadTrial(const fs::path& path) {
     force.file = ExistingFile(f, "file", trial.dir, file);
     force.sample_rate = OptionalNumber(f, "sample_rate", 0, file);
     if (force.sample_rate < 0) throw InputError(file, "field 'force.sample_rate'", "must be positive (Hz)");
-    force.protocol = f.value("protocol", force.protocol);
-    if (f.contains("columns")) force.columns = f.at("columns").get<std::map<std::string, std::string>>();
-    if (f.contains("factors")) force.factors = f.at("factors").get<std::map<std::string, double>>();
+    force.protocol = OptionalString(f, "protocol", force.protocol, file);
+    WithJsonFileContext(file, "field 'force.columns' or 'force.factors'", [&] {
+      if (f.contains("columns")) force.columns = f.at("columns").get<std::map<std::string, std::string>>();
+      if (f.contains("factors")) force.factors = f.at("factors").get<std::map<std::string, double>>();
+    });
+    for (const auto& [name, factor] : force.factors)
+      if (!std::isfinite(factor)) throw InputError(file, "field 'force.factors." + name + "'", "is not finite");
     trial.force = force;
   }
 
@@ -83,11 +90,13 @@ Trial LoadTrial(const fs::path& path) {
     trial.athlete = ParseAthlete(json.at("athlete"), trial.dir, file);
   }
 
-  const std::string hill = json.value("hill", "hakuba_k90_takeoff");
+  const std::string hill = OptionalString(json, "hill", "hakuba_k90_takeoff", file);
   const fs::path local = trial.dir / hill;
   trial.hill = fs::is_regular_file(local) ? local : ResolveDataFile(hill, "hills");
   trial.landmarks = OptionalFile(json, "landmarks", trial.dir, file);
   trial.auto_seeds = json.contains("seeds") && json.at("seeds") == "auto";
+  if (json.contains("calibration") && !json.at("calibration").is_object())
+    throw InputError(file, "field 'calibration'", "must be an object", "see docs/ for the trial file");
   if (!trial.auto_seeds) trial.seeds = OptionalFile(json, "seeds", trial.dir, file);
   return trial;
 }

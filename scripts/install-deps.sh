@@ -12,7 +12,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libcli11-dev nlohmann-json3-dev libboost-dev libsqlite3-dev libxlsxwriter-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   ffmpeg python3 python3-numpy python3-scipy python3-jsonschema python3-opencv \
-  xvfb xdotool x11-utils chromium jq >/dev/null
+  xvfb xdotool x11-utils chromium jq \
+  clang libclang-rt-dev >/dev/null  # the sanitizer build and the libFuzzer targets (scripts/sanitize-and-fuzz.sh)
 # The plotting libraries that HTML reports inline (versions pinned in third_party/package-lock.json).
 if ! command -v npm >/dev/null; then
   $SUDO apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null

@@ -1,5 +1,9 @@
 #include "study/database.h"
 
+#include <chrono>
+#include <functional>
+#include <thread>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +19,12 @@ namespace {
 
 // SQLite result codes the user can act on (a file that is not a database, a read-only or
 // missing folder, a full disk, a lock held too long) are InputErrors; anything else is our bug.
+// SQLITE_BUSY / SQLITE_LOCKED: an input error the opening may retry.
+class DatabaseBusy : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 [[noreturn]] void Throw(sqlite3* db, int code, const std::string& db_name, const std::string& what) {
   const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(code);
   switch (code & 0xff) {
@@ -31,7 +41,7 @@ namespace {
       throw InputError(db_name, "", "the disk is full (" + message + ")", "free some space and retry");
     case SQLITE_BUSY:
     case SQLITE_LOCKED:
-      throw InputError(db_name, "", "is locked by another process (" + message + ")",
+      throw DatabaseBusy(db_name, "", "is locked by another process (" + message + ")",
                        "wait for the other skjump command to finish and retry");
     default:
       throw std::runtime_error(db_name + ": SQLite error in " + what + ": " + message);
@@ -177,6 +187,7 @@ Database::Database(const fs::path& path, Mode mode) : path_(path) {
                        "the database has schema version " + std::to_string(version) + ", newer than this skjump (" +
                            std::to_string(CurrentSchemaVersion()) + ")",
                        "use a newer skjump for this database; it was left unchanged");
+    RefuseForeignDatabase(version, name);
     if (mode == Mode::kReadOnly) {
       if (version < CurrentSchemaVersion())
         throw InputError(name, "PRAGMA user_version",
@@ -189,14 +200,41 @@ Database::Database(const fs::path& path, Mode mode) : path_(path) {
     // WAL: readers see the last committed state while one writer works. synchronous=NORMAL in
     // WAL mode keeps the database consistent after any crash (a power cut may lose only the
     // last transactions, never half of one).
-    Execute("PRAGMA journal_mode = WAL");
-    Execute("PRAGMA synchronous = NORMAL");
-    Execute("PRAGMA foreign_keys = ON");
-    Migrate();
+    RetryWhileBusy([this] {
+      Execute("PRAGMA journal_mode = WAL");
+      Execute("PRAGMA synchronous = NORMAL");
+      Execute("PRAGMA foreign_keys = ON");
+      Migrate();
+    });
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
+  }
+}
+
+// A database another program made (tables, no skjump schema version) is refused before anything
+// (the WAL switch, a migration) changes it.
+void Database::RefuseForeignDatabase(int version, const std::string& name) const {
+  if (version != 0) return;
+  const std::vector<std::string> tables = Tables();
+  if (tables.empty()) return;
+  throw InputError(name, "", "is an SQLite database of another program (tables " + tables.front() +
+                                 (tables.size() > 1 ? ", ..." : "") + ", no skjump schema version); it was left unchanged",
+                   "give a skjump study database with --db, or a new file name");
+}
+
+// Two first uses at once: switching to WAL or creating the schema can meet SQLITE_BUSY without
+// the busy handler being asked (a lock upgrade); waiting and trying again then succeeds.
+void Database::RetryWhileBusy(const std::function<void()>& step) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      step();
+      return;
+    } catch (const DatabaseBusy&) {
+      if (attempt >= 200) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20 + (attempt * 7) % 31));
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // with a versioned schema (PRAGMA user_version) brought up to date by migrations when opened
 // for writing. study/SCHEMA.md documents the tables. A database of a newer schema version than
 // this build knows is refused (InputError) without being changed.
+#include <functional>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -98,6 +99,8 @@ class Database {
 
  private:
   void Migrate();
+  void RefuseForeignDatabase(int version, const std::string& name) const;
+  void RetryWhileBusy(const std::function<void()>& step);
   [[noreturn]] void Fail(const std::string& what) const;
 
   std::filesystem::path path_;

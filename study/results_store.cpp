@@ -10,6 +10,7 @@
 #include <set>
 #include <thread>
 
+#include "core/athlete.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "study/quantities.h"
@@ -23,6 +24,20 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A number field: NaN when absent or null; InputError for any other type.
+// The athlete's numbers stored by db add: the human ranges of core/athlete.h, as for analyze.
+template <typename Parsed>
+void CheckAthleteRanges(const Parsed& p, const std::string& source) {
+  auto check = [&](const std::optional<double>& value, const char* field, double low, double high, const char* unit) {
+    if (value && !(*value >= low && *value <= high))
+      throw InputError(source, std::string("trial.athlete.") + field,
+                       "is " + FormatNumber(*value) + ": must be between " + FormatNumber(low) + " and " + FormatNumber(high) + " " + unit,
+                       "fix the results file (or re-run skjump analyze)");
+  };
+  check(p.height, "height", kMinAthleteHeight, kMaxAthleteHeight, "m");
+  check(p.body_mass, "body_mass", kMinAthleteBodyMass, kMaxAthleteBodyMass, "kg");
+  check(p.total_mass, "total_mass", kMinAthleteBodyMass, kMaxAthleteBodyMass + 40, "kg");
+}
+
 double Number(const Json& object, const std::string& field, const std::string& source, const std::string& where) {
   if (!object.is_object()) return kNaN;
   const auto it = object.find(field);
@@ -109,6 +124,7 @@ Parsed Parse(const Json& doc, const std::string& source) {
   p.height = Optional(Number(athlete, "height", source, "trial.athlete"));
   p.body_mass = Optional(Number(athlete, "body_mass", source, "trial.athlete"));
   p.total_mass = Optional(Number(athlete, "total_mass", source, "trial.athlete"));
+  CheckAthleteRanges(p, source);
   const Json& session = Object(trial, "session", source, "trial.");
   if (!session.is_null()) {
     p.date = Text(session, "date", source, "trial.session").value_or("");

@@ -50,6 +50,17 @@ UnitScale ScaleOf(const std::string& channel, const std::string& unit, const Ana
   throw InputError(import.settings_source, where, "unknown photocell unit '" + unit + "'", "use V or mV");
 }
 
+// A take-off force plate measures at most a few kN (thesis: peaks about 2-3 times body weight);
+// a sample beyond 100 kN is a unit or export mistake, not a force.
+void CheckForceMagnitude(const CsvTable& table, const std::vector<double>& force, size_t column) {
+  constexpr double kMaxForce = 1e5;  // N
+  for (size_t r = 0; r < force.size(); ++r)
+    if (!(std::abs(force[r]) <= kMaxForce))
+      throw InputError(table.name(), "line " + std::to_string(table.LineOf(r)) + ", column '" + VisibleText(table.header()[column]) + "'",
+                       "the force " + FormatNumber(force[r]) + " N is beyond 100 kN",
+                       "check the unit of the column (N, kN, V with its factor) and the export");
+}
+
 // Reads one column as SI values; every cell must hold a number.
 std::vector<double> ReadChannel(const CsvTable& table, size_t column, double scale) {
   std::vector<double> values(table.rows());
@@ -218,6 +229,7 @@ AnalogRecording ParseAnalogRecording(const CsvTable& table, const AnalogImport& 
     const UnitScale unit = ScaleOf("Fa", unit_name, import);
     const double factor = factor_of("Fa", unit.needs_factor, unit_name);
     recording.Fa = ReadChannel(table, require_column("Fa"), unit.scale * factor);
+    CheckForceMagnitude(table, recording.Fa, require_column("Fa"));
   }
 
   // Photocells: mapped ones, then every other header column named pc<number>.

@@ -437,7 +437,10 @@ BodyPose SynthMotion::InrunPose(double t, const InrunSolution& x) const {
 
 SynthMotion::InrunSolution SynthMotion::SolveInrun(double t, InrunSolution x) const {
   const Eigen::Vector2d target = InrunTarget(t);
-  auto residual = [&](const InrunSolution& y) { return PoseCentreOfGravity(body_, InrunPose(t, y)) - target; };
+  // Returns a vector, not the Eigen expression: that would refer to the destroyed centre-of-gravity temporary.
+  auto residual = [&](const InrunSolution& y) -> Eigen::Vector2d {
+    return PoseCentreOfGravity(body_, InrunPose(t, y)) - target;
+  };
   for (int i = 0; i < 40; ++i) {
     const Eigen::Vector2d r = residual(x);
     if (r.norm() < 1e-13) return x;

@@ -24,6 +24,9 @@ int FrameOf(const std::string& cell, const std::string& path, size_t line) {
   if (begin == end)
     throw InputError(path, "line " + std::to_string(line), "the first cell '" + cell + "' holds no frame number",
                      "DeepLabCut rows start with the frame index or the image's file name");
+  if (end - begin > 8)  // 10^8 frames: over four days at 240 fps
+    throw InputError(path, "line " + std::to_string(line), "the frame number " + cell.substr(begin, end - begin) + " is too large",
+                     "frame numbers count video frames (at most 99999999)");
   return std::stoi(cell.substr(begin, end - begin));
 }
 

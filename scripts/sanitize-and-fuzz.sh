@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Issue 18's CI step (called by scripts/test.sh): one clang build in build-sanitize/ with
+# AddressSanitizer + UndefinedBehaviorSanitizer (-DSKJUMP_SANITIZE=address,undefined) and the
+# libFuzzer targets (-DSKJUMP_FUZZ=ON); then
+#  1. every unit test (the *_tests executables, not the end-to-end scripts) under the sanitizers;
+#  2. each parser's fuzzer for FUZZ_SECONDS (default 25) on a copy of its committed corpus
+#     tests/fuzz/corpus/<target>/. A sanitizer report, a crash or a non-InputError exception
+#     fails the step; the input that did it is kept in build-sanitize/fuzz-artifacts/.
+# Usage: bash scripts/sanitize-and-fuzz.sh [unit|fuzz|all]   (default all)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+what="${1:-all}"
+fuzz_seconds="${FUZZ_SECONDS:-25}"
+build=build-sanitize
+jobs="$(nproc)"
+
+unit_targets=$(ls ./*/*_test.cpp | cut -d/ -f2 | sort -u | sed 's/$/_tests/' | tr '\n' ' ')
+fuzz_targets=$(ls tests/fuzz/fuzz_*.cpp | xargs -n1 basename | sed 's/\.cpp$//' | tr '\n' ' ')
+
+# -O1 -g1: sanitizer reports with line numbers at a fraction of a debug build's size.
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DSKJUMP_SANITIZE=address,undefined -DSKJUMP_FUZZ=ON -DSKJUMP_BUILD_BENCH=OFF >/dev/null
+
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export SKJUMP_DATA="$PWD/data"
+
+if [[ "$what" == unit || "$what" == all ]]; then
+  start=$SECONDS
+  # shellcheck disable=SC2086
+  cmake --build "$build" --parallel "$jobs" --target $unit_targets
+  echo "sanitize: unit tests built in $((SECONDS - start)) s"
+  start=$SECONDS
+  (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 600 -E '^e2e\.')
+  echo "sanitize: unit tests ran in $((SECONDS - start)) s"
+fi
+
+if [[ "$what" == fuzz || "$what" == all ]]; then
+  start=$SECONDS
+  # shellcheck disable=SC2086
+  cmake --build "$build" --parallel "$jobs" --target $fuzz_targets
+  echo "fuzz: targets built in $((SECONDS - start)) s"
+  mkdir -p "$build/fuzz-artifacts"
+  for target in $fuzz_targets; do
+    corpus="$build/fuzz-corpus/$target"
+    rm -rf "$corpus" && mkdir -p "$corpus"
+    cp tests/fuzz/corpus/"$target"/* "$corpus"/
+    echo "fuzz: $target for $fuzz_seconds s"
+    "$build/tests/fuzz/$target" "$corpus" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=8192 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$target-" 2>"$build/fuzz-$target.log" ||
+      { tail -60 "$build/fuzz-$target.log"; echo "fuzz: $target failed (input in $build/fuzz-artifacts/)"; exit 1; }
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz-$target.log" | tr '\n' ' '; echo
+  done
+fi
