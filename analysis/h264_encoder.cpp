@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/staging_registry.h"
 #include "core/error.h"
 
 extern char** environ;
@@ -63,6 +64,7 @@ H264Encoder::H264Encoder(const std::filesystem::path& out, double fps, cv::Size 
     close(log_fd);
     if (spawned == 0) {
       pid_ = pid;
+      RegisterChildProcess(pid);  // killed on SIGINT/SIGTERM before the temporary video is removed
       socket_ = sockets[0];
       shutdown(socket_, SHUT_RD);
       description_ = "ffmpeg libx264 preset " + preset;
@@ -118,6 +120,7 @@ void H264Encoder::Close() {
   int status = 0;
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
+  UnregisterChildProcess(pid_);
   pid_ = -1;
   const std::string message = ReadText(log_);
   std::remove(log_.c_str());
@@ -134,6 +137,7 @@ H264Encoder::~H264Encoder() {
     kill(pid_, SIGTERM);
     int status = 0;
     waitpid(pid_, &status, 0);
+    UnregisterChildProcess(pid_);
   }
   if (!log_.empty()) std::remove(log_.c_str());
 }

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <mutex>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace skjump {
@@ -17,6 +18,7 @@ struct Slot {
   char path[4096] = {};
 };
 Slot g_slots[kSlots];
+std::atomic<int> g_children[8] = {};  // 0: free
 std::mutex g_slots_mutex;  // between threads that register; the handler only reads `used`
 
 struct LinuxDirent64 {  // the record getdents64 fills (linux/dirent.h)
@@ -55,6 +57,12 @@ void RemoveTreeAt(int parent_fd, const char* name, int depth) {
 }
 
 void OnStopSignal(int signal_number) {
+  for (std::atomic<int>& child : g_children) {
+    const int pid = child.load(std::memory_order_acquire);
+    if (pid <= 0) continue;
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
   for (Slot& slot : g_slots)
     if (slot.used.load(std::memory_order_acquire)) RemoveTreeSignalSafe(slot.path);
   std::signal(signal_number, SIG_DFL);  // then die of the signal as the caller expects
@@ -89,6 +97,20 @@ int RegisterStaging(const std::filesystem::path& path) {
     return i;
   }
   return -1;
+}
+
+void RegisterChildProcess(int pid) {
+  for (std::atomic<int>& child : g_children) {
+    int free = 0;
+    if (child.compare_exchange_strong(free, pid)) return;
+  }
+}
+
+void UnregisterChildProcess(int pid) {
+  for (std::atomic<int>& child : g_children) {
+    int expected = pid;
+    child.compare_exchange_strong(expected, 0);
+  }
 }
 
 void UnregisterStaging(int slot) {

@@ -12,6 +12,11 @@ namespace skjump {
 int RegisterStaging(const std::filesystem::path& path);
 void UnregisterStaging(int slot);
 
+// A child process writing a registered temporary (the ffmpeg encoder): killed by the handler
+// before the temporaries are removed, so that it cannot create them again.
+void RegisterChildProcess(int pid);
+void UnregisterChildProcess(int pid);
+
 // Removes a file or a folder tree with async-signal-safe calls only (also used by the handler).
 void RemoveTreeSignalSafe(const char* path);
 

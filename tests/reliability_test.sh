@@ -23,7 +23,7 @@ expect() {
   local rc=0
   "$@" >"$work/out.txt" 2>"$work/err.txt" || rc=$?
   if [[ $rc != "$code" ]]; then fail "exit $rc (wanted $code): $* :: $(head -c 400 "$work/err.txt")"; return; fi
-  if [[ -n "$pattern" ]] && ! grep -Eq "$pattern" "$work/err.txt"; then
+  if [[ -n "$pattern" ]] && ! grep -Eq -e "$pattern" "$work/err.txt"; then
     fail "message of '$*' lacks /$pattern/: $(head -c 400 "$work/err.txt")"; return
   fi
   if grep -q "json.exception\|terminate called\|internal error" "$work/err.txt"; then
@@ -82,7 +82,7 @@ if [[ $r == 2 && "$(cat o/v.mp4)" == theirs ]]; then pass; else fail "file creat
 no_temporaries o
 
 # --- Interruption ----------------------------------------------------------------------------
-for signal in TERM INT; do  # the staging is removed, the process dies of the signal
+for signal in TERM HUP; do  # (a background job ignores SIGINT) the staging is removed, the process dies of the signal
   "$skjump" analyze t0/trial.json --out k/$signal >/dev/null 2>&1 & p=$!; pids+=($p)
   wait_for "k/$signal.tmp-*" || fail "no staging seen ($signal)"
   sleep 0.3; kill -$signal $p; wait $p; r=$?
@@ -115,7 +115,7 @@ expect 2 "no/such/dir/p.csv.*does not exist" -- "$skjump" kinematics base/r/land
 expect 2 "same.json.*two different outputs" -- "$skjump" force --trial t0/trial.json --out kin/same.json --curve kin/./same.json
 [[ ! -e kin/same.json ]] && pass || fail "force left same.json"
 long=$(printf 'x%.0s' $(seq 300))
-expect 2 "300 characters" -- "$skjump" force --trial t0/trial.json --out "kin/$long.json"
+expect 2 "its name is [0-9]+ characters long" -- "$skjump" force --trial t0/trial.json --out "kin/$long.json"
 expect 2 "already exists.*--force" -- "$skjump" analyze t0/trial.json --out base/r
 
 # --- Hostile input ---------------------------------------------------------------------------
