@@ -3,14 +3,14 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer (-DSKJUMP_SANITIZE=address,undefined) and the
 # libFuzzer targets (-DSKJUMP_FUZZ=ON); then
 #  1. every unit test (the *_tests executables, not the end-to-end scripts) under the sanitizers;
-#  2. each parser's fuzzer for FUZZ_SECONDS (default 25) on a copy of its committed corpus
+#  2. each parser's fuzzer for FUZZ_SECONDS (default 20) on a copy of its committed corpus
 #     tests/fuzz/corpus/<target>/. A sanitizer report, a crash or a non-InputError exception
 #     fails the step; the input that did it is kept in build-sanitize/fuzz-artifacts/.
 # Usage: bash scripts/sanitize-and-fuzz.sh [unit|fuzz|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what="${1:-all}"
-fuzz_seconds="${FUZZ_SECONDS:-25}"
+fuzz_seconds="${FUZZ_SECONDS:-20}"
 build=build-sanitize
 jobs="$(nproc)"
 

@@ -7,6 +7,7 @@
 # lost, changed or left behind (no *.tmp-* temporaries; checksums of the inputs kept).
 set -uo pipefail
 skjump="$1"
+src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
 py=/usr/bin/python3
 work=$(mktemp -d)
 pids=()
@@ -171,6 +172,15 @@ expect 2 "--step.*finite" -- "$skjump" simulate --model hip_large --out h/s.csv 
 expect 2 "--mass.*finite" -- "$skjump" simulate --model hip_large --out h/s.csv --mass nan
 expect 2 "--fps.*finite" -- "$skjump" kinematics base/r/landmarks.csv --calib base/r/calib.json --athlete t0/trial.json \
   --out h/k.csv --fps nan
+expect 2 "--length-tolerance.*finite" -- "$skjump" track t0/trial.json --out h/t.csv --length-tolerance nan
+expect 2 "--origin.*finite" -- "$skjump" calibrate --points "$src/tests/data/calib/points_frame.csv" \
+  --image-size 640x480 --origin nan,nan --out h/c.json
+printf '\xef\xbb\xbf' > t0/bom_points.csv && cat "$src/tests/data/calib/points_world.csv" >> t0/bom_points.csv
+expect 0 "" -- "$skjump" calibrate --points t0/bom_points.csv --image-size 640x480 --out t0/bom_calib.json
+head -c 5000 t0/video.mp4 > t0/broken.mp4
+variant broken_video 't["video"] = "broken.mp4"'
+expect 2 "t0/broken.mp4.*cannot be opened as a video" -- "$skjump" analyze t0/broken_video.json --out h/r
+grep -q "moov atom\|GStreamer\|OpenCV(" "$work/err.txt" && fail "decoder noise before the message" || pass
 [[ -z "$(ls h | grep -v 'calib_abc.json\|dlc\|force_huge')" ]] && pass || fail "hostile inputs left outputs: $(ls h)"
 
 # --- Databases -------------------------------------------------------------------------------
