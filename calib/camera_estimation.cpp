@@ -14,7 +14,14 @@
 namespace skjump {
 namespace {
 
-// Camera pose from K and a homography: [r1 r2 t] ~ K^-1 H, R made orthonormal, the plane in front.
+Eigen::Matrix3d ShiftToCentre(const Eigen::Matrix3d& h, double cx, double cy) {
+  Eigen::Matrix3d t;
+  t << 1, 0, -cx, 0, 1, -cy, 0, 0, 1;
+  return t * h;
+}
+
+}  // namespace
+
 CameraModel PoseFromHomography(CameraModel camera, const Eigen::Matrix3d& h) {
   Eigen::Matrix3d k;
   k << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1;
@@ -33,14 +40,6 @@ CameraModel PoseFromHomography(CameraModel camera, const Eigen::Matrix3d& h) {
   camera.t = m.col(2);
   return camera;
 }
-
-Eigen::Matrix3d ShiftToCentre(const Eigen::Matrix3d& h, double cx, double cy) {
-  Eigen::Matrix3d t;
-  t << 1, 0, -cx, 0, 1, -cy, 0, 0, 1;
-  return t * h;
-}
-
-}  // namespace
 
 CameraModel LoadOpenCvIntrinsics(const std::filesystem::path& path, int width, int height) {
   const std::string file = path.string();

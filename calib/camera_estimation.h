@@ -38,6 +38,10 @@ struct ViewPoints {
 // reprojection RMS of the fit.
 CameraModel EstimateIntrinsicsFromViews(const std::vector<ViewPoints>& views, int width, int height, double* rms_px);
 
+// The camera's pose from its intrinsics (`camera`'s fx, fy, cx, cy) and a homography from the
+// plane Z = 0 to undistorted pixels: [r1 r2 t] ~ K^-1 H, R made orthonormal, the plane in front.
+CameraModel PoseFromHomography(CameraModel camera, const Eigen::Matrix3d& world_to_pixel);
+
 // A camera consistent with a plane homography (plane -> undistorted px), principal point at the
 // image centre and square pixels. The focal length comes from the homography when the view is
 // oblique enough (tilt >= min_tilt_deg) to determine it; otherwise std::nullopt.

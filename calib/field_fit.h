@@ -56,7 +56,7 @@ struct PixelPolyline {
 
 struct FieldFitInput {
   std::vector<FramePose> poses;
-  std::vector<ControlPoint> world_points;  // system kWorld, on the athlete's plane (Z = 0)
+  std::vector<ControlPoint> world_points;  // system kWorld, in the calibration plane Z = 0 (the placed pose's)
   std::vector<PixelPolyline> lines;
   int width = 0, height = 0;  // image size (px)
   // Placement of a placed pose given in the frame system: the take-off edge's pixel (world
@@ -135,6 +135,8 @@ struct FieldFit {
   Eigen::Matrix<double, 11, 1> camera_parameters = Eigen::Matrix<double, 11, 1>::Zero();
   Eigen::Matrix<double, 11, 11> camera_covariance = Eigen::Matrix<double, 11, 11>::Zero();
   bool has_covariance = false;
+  double plane_offset = 0;  // m, signed: the athlete's plane Z (on the camera's side)
+  double side = 1;          // +1 when the camera is on the +Z side of the plane
 };
 
 // The fit. Throws InputError(source, ...) when the inputs cannot place the world (no placed pose

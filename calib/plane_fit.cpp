@@ -327,17 +327,7 @@ Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delt
   return Apply(h.inverse(), distortion.Undistort(pixel));
 }
 
-namespace {
-
-// Plain residual sum of squares and degrees of freedom of a fit (sigma_px is their ratio's root).
-std::pair<double, int> ResidualSum(const PlaneFit& fit, size_t n) {
-  const int dof = static_cast<int>(2 * n) - static_cast<int>(fit.fitted.size());
-  return {dof > 0 ? fit.sigma_px * fit.sigma_px * dof : 0.0, dof};
-}
-
-// Upper-tail p-value of the F-test of `extra` added parameters: the residual sum drops from
-// `reduced` to `full`, which has `dof` degrees of freedom left.
-double FTestP(double reduced, double full, int extra, int dof, double* f_out) {
+double NestedFTestP(double reduced, double full, int extra, int dof, double* f_out) {
   const double gain = reduced - full;
   if (dof <= 0) return *f_out = NAN, NAN;
   if (gain <= 1e-12 * reduced + 1e-18) return *f_out = 0, 1.0;
@@ -346,6 +336,15 @@ double FTestP(double reduced, double full, int extra, int dof, double* f_out) {
   *f_out = f;
   return boost::math::cdf(boost::math::complement(boost::math::fisher_f(extra, dof), f));
 }
+
+namespace {
+
+// Plain residual sum of squares and degrees of freedom of a fit (sigma_px is their ratio's root).
+std::pair<double, int> ResidualSum(const PlaneFit& fit, size_t n) {
+  const int dof = static_cast<int>(2 * n) - static_cast<int>(fit.fitted.size());
+  return {dof > 0 ? fit.sigma_px * fit.sigma_px * dof : 0.0, dof};
+}
+
 
 // Largest distance (m) between two fits' plane points over a 21 x 21 grid of the image.
 double FieldDifference(const PlaneFit& a, const PlaneFit& b, int width, int height) {
@@ -396,7 +395,7 @@ DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, con
   choice.k1 = k1.distortion.k1;
   choice.k1_sigma = ParameterSigma(k1, 8);
   choice.k1_field_difference_m = FieldDifference(none, k1, options.width, options.height);
-  choice.p_k1 = FTestP(ss_none, ss_k1, 1, dof_k1, &choice.f_k1);
+  choice.p_k1 = NestedFTestP(ss_none, ss_k1, 1, dof_k1, &choice.f_k1);
   if (!(choice.p_k1 < kDistortionAlpha)) return choice;
   choice.chosen = DistortionModel::kK1;
   if (dof_k1 < 3) return choice;  // no residual left to judge k2 by
@@ -408,7 +407,7 @@ DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, con
   choice.k2 = k1k2.distortion.k2;
   choice.k2_sigma = ParameterSigma(k1k2, 9);
   choice.k1k2_field_difference_m = FieldDifference(k1, k1k2, options.width, options.height);
-  choice.p_k2 = FTestP(ss_k1, ss_k1k2, 1, dof_k1k2, &choice.f_k2);
+  choice.p_k2 = NestedFTestP(ss_k1, ss_k1k2, 1, dof_k1k2, &choice.f_k2);
   if (choice.p_k2 < kDistortionAlpha) choice.chosen = DistortionModel::kK1K2;
   return choice;
 }

@@ -74,6 +74,11 @@ PlaneFit FitPlaneMapping(const std::vector<Eigen::Vector2d>& plane, const std::v
 // PlaneFit::fitted), used to propagate the covariance to world errors.
 Eigen::Vector2d PlaneFitToWorld(const PlaneFit& fit, const Eigen::VectorXd& delta, const Eigen::Vector2d& pixel);
 
+// Upper-tail p-value of the F-test of `extra` parameters added to a least-squares fit: the
+// residual sum of squares drops from `reduced` to `full`, which has `dof` degrees of freedom left
+// (NaN without any). `f_statistic` receives F.
+double NestedFTestP(double reduced, double full, int extra, int dof, double* f_statistic);
+
 // The evidence of --distortion auto: nested fits none -> k1 -> k1k2 of the same points (the
 // distortion centre fixed at the image centre, the perspective terms as the distortion-free fit
 // chose them), each added term kept only when an F-test of the residuals finds it significant
