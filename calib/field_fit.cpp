@@ -304,11 +304,12 @@ State Initialise(const FieldFitInput& input, const std::vector<PoseKind>& kinds,
 }
 
 
-// Free coordinates of each parameter block (the rest held constant), for the information split.
-using FreeMap = std::map<const double*, std::vector<int>>;
+// Tangent size of each free parameter block (Ceres' jacobians are in tangent coordinates: a
+// block with held coordinates has only its free ones), for the information split.
+using FreeMap = std::map<const double*, int>;
 
 Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, const Model& model, const State& start,
-             const FieldFitOptions& options) {
+             const FieldFitOptions& options, int max_iterations = 100) {
   Solved r;
   r.state = std::make_unique<State>(start);
   r.model = model;
@@ -352,7 +353,7 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   if (model.distortion == 1) problem.SetManifold(s.k, new ceres::SubsetManifold(2, {1}));
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = 100;
+  solver_options.max_num_iterations = max_iterations;
   solver_options.function_tolerance = 1e-12;
   solver_options.parameter_tolerance = 1e-12;
   solver_options.gradient_tolerance = 1e-14;
@@ -373,20 +374,13 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   return r;
 }
 
-// The free coordinates of every parameter block of a solved problem.
-FreeMap FreeCoordinates(const Solved& r, const std::vector<PoseKind>& kinds) {
+// The free parameter blocks of a solved problem and their tangent sizes.
+FreeMap FreeCoordinates(const Solved& r) {
   FreeMap free;
   std::vector<double*> blocks;
   r.problem->GetParameterBlocks(&blocks);
-  for (double* block : blocks) {
-    if (r.problem->IsParameterBlockConstant(block)) continue;
-    std::vector<int> coordinates(r.problem->ParameterBlockSize(block));
-    for (size_t i = 0; i < coordinates.size(); ++i) coordinates[i] = static_cast<int>(i);
-    if (block == r.state->k) coordinates.resize(r.model.distortion);
-    for (size_t i = 0; i < kinds.size(); ++i)
-      if (block == r.state->poses[i].data() && kinds[i] == PoseKind::kInPlane) coordinates = {2, 3, 4};
-    free[block] = coordinates;
-  }
+  for (double* block : blocks)
+    if (!r.problem->IsParameterBlockConstant(block)) free[block] = r.problem->ParameterBlockTangentSize(block);
   return free;
 }
 
@@ -421,7 +415,7 @@ struct InformationMatrix {
 InformationMatrix Information(const Solved& r, const FreeMap& free) {
   InformationMatrix info;
   int columns = 0;
-  for (const auto& [block, coordinates] : free) info.offset[block] = columns, columns += static_cast<int>(coordinates.size());
+  for (const auto& [block, size] : free) info.offset[block] = columns, columns += size;
   info.total = Eigen::MatrixXd::Zero(columns, columns);
   for (const auto& source : r.sources) {
     Eigen::MatrixXd& group = info.by_group.try_emplace(source.group, Eigen::MatrixXd::Zero(columns, columns)).first->second;
@@ -431,16 +425,15 @@ InformationMatrix Information(const Solved& r, const FreeMap& free) {
       std::vector<std::vector<double>> storage(parameters.size());
       std::vector<double*> jacobians(parameters.size(), nullptr);
       for (size_t p = 0; p < parameters.size(); ++p)
-        if (free.count(parameters[p])) storage[p].resize(rows * r.problem->ParameterBlockSize(parameters[p])), jacobians[p] = storage[p].data();
+        if (free.count(parameters[p])) storage[p].resize(rows * free.at(parameters[p])), jacobians[p] = storage[p].data();
       double cost = 0, residual[2];
       r.problem->EvaluateResidualBlock(source.blocks[b], true, &cost, residual, jacobians.data());
       Eigen::MatrixXd j = Eigen::MatrixXd::Zero(rows, columns);
       for (size_t p = 0; p < parameters.size(); ++p) {
         if (!jacobians[p]) continue;
-        const auto& coordinates = free.at(parameters[p]);
-        const int size = r.problem->ParameterBlockSize(parameters[p]);
-        for (size_t c = 0; c < coordinates.size(); ++c)
-          for (int row = 0; row < rows; ++row) j(row, info.offset[parameters[p]] + c) = storage[p][row * size + coordinates[c]];
+        const int size = free.at(parameters[p]);
+        for (int c = 0; c < size; ++c)
+          for (int row = 0; row < rows; ++row) j(row, info.offset[parameters[p]] + c) = storage[p][row * size + c];
       }
       group += j.transpose() * j;
     }
@@ -572,11 +565,18 @@ void PlaceByOrigin(const FieldFitInput& input, const std::vector<PoseKind>& kind
 }
 
 
-// The focal length's relative standard error in a fit with f free (infinite when not determined).
+// The focal length's relative standard error in a fit with f free (infinite when not determined),
+// from the information matrix (a rank-deficient one, poses parallel to the image, gives a huge
+// variance through the ridge).
 double FocalRelativeSigma(const Solved& r) {
-  Eigen::Matrix<double, 11, 11> covariance;
-  if (!CameraCovariance(r, &covariance)) return INFINITY;
-  return std::sqrt(std::max(0.0, covariance(0, 0))) / r.state->focal[0];
+  if (r.dof() <= 0) return INFINITY;
+  const FreeMap free = FreeCoordinates(r);
+  if (!free.count(r.state->focal)) return INFINITY;
+  const InformationMatrix info = Information(r, free);
+  Eigen::VectorXd ridge = info.total.diagonal().cwiseAbs() * 1e-12;
+  for (int i = 0; i < ridge.size(); ++i) ridge(i) = std::max(ridge(i), 1e-300);
+  const double information = MarginalInformation(info.total, ridge, info.offset.at(r.state->focal));
+  return information > 0 ? r.sigma() / std::sqrt(information) / r.state->focal[0] : INFINITY;
 }
 
 // Warnings for inputs that do not show what they are meant to.
@@ -742,10 +742,7 @@ ParameterEstimate Estimate(const std::string& name, double value, double sigma, 
                            const InformationMatrix& info, const double* block, int coordinate, const FreeMap& free) {
   ParameterEstimate e{name, value, determined ? sigma : NAN, determined, note, {}};
   const auto it = free.find(block);
-  if (determined && it != free.end()) {
-    const auto at = std::find(it->second.begin(), it->second.end(), coordinate);
-    if (at != it->second.end()) e.share = Shares(info, info.offset.at(block) + static_cast<int>(at - it->second.begin()));
-  }
+  if (determined && it != free.end() && coordinate < it->second) e.share = Shares(info, info.offset.at(block) + coordinate);
   return e;
 }
 
@@ -796,15 +793,23 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   std::vector<Eigen::Matrix3d> homographies;
   for (const auto& pose : input.poses) homographies.push_back(NormalisedDlt(Positions(pose.corners), Pixels(pose.corners), source));
   const double f_zhang = ZhangFocal(homographies, input.width, input.height);
-  const bool zhang = std::isfinite(f_zhang) && f_zhang > 0.2 * f_assumed && f_zhang < 5 * f_assumed;
+  // Determinability is judged at the assumed focal length (a fit with f free drifts where it is
+  // not determined, and its covariance there means nothing), then again after fitting it.
   Model probe_model;
+  probe_model.focal = false;
   probe_model.distortion = options.distortion == DistortionModel::kNone ? 0 : 1;
-  Solved probe = Solve(input, kinds, probe_model, Initialise(input, kinds, zhang ? f_zhang : f_assumed, source), options);
-  const double focal_sigma = probe.dof() > 0 ? FocalRelativeSigma(probe) : INFINITY;
+  const Solved fixed = Solve(input, kinds, probe_model, Initialise(input, kinds, f_assumed, source), options);
+  probe_model.focal = true;
+  double focal_sigma = FocalRelativeSigma(Solve(input, kinds, probe_model, *fixed.state, options, 0));
+  std::optional<Solved> probe;
+  if (focal_sigma < kMaxFocalRelativeSigma) {
+    probe = Solve(input, kinds, probe_model, *fixed.state, options);
+    focal_sigma = std::max(focal_sigma, FocalRelativeSigma(*probe));
+  }
   out.focal_determined = focal_sigma < kMaxFocalRelativeSigma;
   Model model;
   model.focal = out.focal_determined;
-  State start = out.focal_determined ? *probe.state : Initialise(input, kinds, f_assumed, source);
+  State start = out.focal_determined ? *probe->state : *fixed.state;
   Selection selection = SelectModel(input, kinds, options, model, start);
   selection.evidence["focal"] = {{"relative_sigma", std::isfinite(focal_sigma) ? Json(focal_sigma) : Json()},
                                  {"limit", kMaxFocalRelativeSigma}, {"zhang_px", std::isfinite(f_zhang) ? Json(f_zhang) : Json()},
@@ -828,7 +833,7 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   out.sigma_px = fit.sigma();
   out.iterations = static_cast<int>(fit.summary.iterations.size());
   out.evidence = selection.evidence;
-  out.parameters = ParameterTable(fit, selection, out, FreeCoordinates(fit, kinds), distance);
+  out.parameters = ParameterTable(fit, selection, out, FreeCoordinates(fit), distance);
   if (!out.focal_determined)
     out.warnings.push_back(StringPrintf("the focal length is not determined by the poses (relative standard error %s, the limit %.0f %%): "
                                         "fixed for a camera %.1f m from the plane%s; the poses' offsets from the plane scale with it; "

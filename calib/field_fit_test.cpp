@@ -1,0 +1,200 @@
+#include "calib/field_fit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "calib/test_scene.h"
+#include "core/error.h"
+
+namespace skjump {
+namespace {
+
+// The study's camera (640x480, 10 m from the plane, looking along -Z at X = -1, Y = 1): it sees
+// X from about -7 to +5 m, the analysed run of the athlete.
+CameraModel Truth(double k1, double k2 = 0) {
+  CameraModel camera = testing::StudyCamera(k1);
+  camera.k2 = k2;
+  return camera;
+}
+
+// A pose of the 2 m frame: tag 0's centre at `origin` (world X, Y), `dz` in front of the plane,
+// tilted by `tilt_deg` about its vertical axis and `roll_deg` about its horizontal one.
+struct PoseSpec {
+  Eigen::Vector2d origin;
+  double dz = 0, tilt_deg = 0, roll_deg = 0, rotation_deg = 0;
+};
+
+Eigen::Isometry3d FrameToWorld(const PoseSpec& spec) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(Eigen::Vector3d(spec.origin.x(), spec.origin.y(), spec.dz));
+  pose.rotate(Eigen::AngleAxisd(spec.rotation_deg * M_PI / 180, Eigen::Vector3d::UnitZ()));
+  pose.rotate(Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()));
+  pose.rotate(Eigen::AngleAxisd(spec.roll_deg * M_PI / 180, Eigen::Vector3d::UnitX()));
+  return pose;
+}
+
+// The 16 tag corners of the frame (frame system), pixels through the truth with noise.
+FramePose MakePose(const CameraModel& truth, const PoseSpec& spec, bool placed, double noise_px, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0, noise_px);
+  FramePose pose;
+  pose.placed = placed;
+  const Eigen::Isometry3d to_world = FrameToWorld(spec);
+  for (int tag = 0; tag < 4; ++tag)
+    for (int corner = 0; corner < 4; ++corner) {
+      const Eigen::Vector2d centre = Eigen::Vector2d(tag == 1 || tag == 2 ? 2 : 0, tag >= 2 ? 2 : 0);
+      const Eigen::Vector2d offset(corner == 1 || corner == 2 ? 0.25 : -0.25, corner >= 2 ? 0.25 : -0.25);
+      ControlPoint point;
+      point.label = "tag" + std::to_string(tag) + "_" + std::to_string(corner);
+      point.position = centre + offset;
+      point.system = PointSystem::kFrame;
+      const Eigen::Vector3d world = to_world * Eigen::Vector3d(point.position.x(), point.position.y(), 0);
+      point.pixel = truth.Project(world) + Eigen::Vector2d(noise(rng), noise(rng));
+      if (placed) point.position = world.head<2>(), point.system = PointSystem::kWorld;
+      pose.corners.push_back(point);
+    }
+  return pose;
+}
+
+// The placed pose stands in the plane at the take-off edge (test_scene.h's frame: X -1..+1 m); the others are carried
+// up the in-run (rising to the left) and down the landing past the edge, roughly in the plane:
+// a little nearer or farther, turned a few degrees, or (`tilted`) tilted by 15-30 degrees.
+std::vector<PoseSpec> FieldPoses(bool tilted) {
+  const double t = tilted ? 1 : 0;
+  return {{{-1.0, 0.0}},
+          {{-6.5, 1.9}, 0.15, 25 * t + 2, -3, 4},
+          {{-5.0, 1.2}, -0.1, -20 * t - 1, 15 * t, -2},
+          {{1.0, -1.0}, 0.2, 30 * t + 1, -20 * t + 2, 3},
+          {{3.0, -2.2}, -0.15, -25 * t - 2, 25 * t, -5}};
+}
+
+FieldFitInput PosesInput(const CameraModel& truth, const std::vector<PoseSpec>& specs, double noise_px, unsigned seed) {
+  std::mt19937 rng(seed);
+  FieldFitInput input;
+  input.width = truth.width;
+  input.height = truth.height;
+  for (size_t i = 0; i < specs.size(); ++i) input.poses.push_back(MakePose(truth, specs[i], i == 0, noise_px, rng));
+  return input;
+}
+
+// Straight lines of the scene (in-run edges, the landing's edge, posts, the horizon), pixels
+// along them through the truth with noise; only those inside the image.
+std::vector<PixelPolyline> SceneLines(const CameraModel& truth, double noise_px, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0, noise_px);
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments = {
+      {{-7.5, 3.0, 0}, {0, 0, 0}},        {{-7.5, 2.2, -1}, {0, -0.6, -1}},  {{0, -0.3, 0}, {5.5, -3.0, 0}},
+      {{-7.5, 5.0, -30}, {5.5, 5.0, -30}}, {{-6.6, -3.5, 0}, {-6.6, 5.5, 0}}, {{4.6, -3.5, 0}, {4.6, 5.5, 0}},
+      {{-7.5, -3.2, 0}, {5.5, -3.2, 0}}};
+  std::vector<PixelPolyline> lines;
+  for (size_t s = 0; s < segments.size(); ++s) {
+    PixelPolyline line;
+    line.label = "line " + std::to_string(s + 1);
+    line.source = "test";
+    for (int i = 0; i <= 40; ++i) {
+      const Eigen::Vector3d w = segments[s].first + (segments[s].second - segments[s].first) * (i / 40.0);
+      const Eigen::Vector2d p = truth.Project(w) + Eigen::Vector2d(noise(rng), noise(rng));
+      if (p.x() > 2 && p.y() > 2 && p.x() < truth.width - 3 && p.y() < truth.height - 3) line.pixels.push_back(p);
+    }
+    if (line.pixels.size() >= 10) lines.push_back(line);
+  }
+  return lines;
+}
+
+struct FieldError {
+  double rms_mm = 0, max_mm = 0;
+};
+
+// World error over a grid of the athlete's plane (Z = offset), X within +-5 m, Y -2..2.5 m (the
+// athlete's path from the in-run over the edge to the landing, and the body above it).
+FieldError MeasureField(const FieldFit& fit, const CameraModel& truth, double offset) {
+  FieldError e;
+  double sum = 0;
+  int n = 0;
+  for (double x = -5; x <= 5.001; x += 0.5)
+    for (double y = -2; y <= 2.501; y += 0.5) {
+      const Eigen::Vector2d pixel = truth.Project({x, y, offset});
+      const double d = (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, y)).norm() * 1000;
+      sum += d * d;
+      e.max_mm = std::max(e.max_mm, d);
+      ++n;
+    }
+  e.rms_mm = std::sqrt(sum / n);
+  return e;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5))];
+}
+
+void PrintStats(const char* what, const std::vector<double>& values) {
+  std::printf("%-52s median %7.2f  95th %7.2f  worst %7.2f\n", what, Quantile(values, 0.5), Quantile(values, 0.95),
+              *std::max_element(values.begin(), values.end()));
+}
+
+const std::vector<std::pair<double, double>> kLenses = {{-0.1, 0}, {-0.05, 0}, {-0.03, 0}, {0, 0}, {0.03, 0}, {-0.08, 0.05}};
+constexpr int kDraws = 5;
+constexpr double kCornerNoisePx = 0.05;  // twice the refined tag corners' error in a noisy image (tag_detection_test)
+
+TEST(FieldFit, PosesAlongTheFieldCalibrateTheWholeField) {
+  for (const auto& [k1, k2] : kLenses) {
+    std::vector<double> rms, worst;
+    for (int draw = 0; draw < kDraws; ++draw) {
+      const CameraModel truth = Truth(k1, k2);
+      const FieldFit fit = FitField(PosesInput(truth, FieldPoses(false), kCornerNoisePx, 100 + draw), FieldFitOptions(), "test");
+      const FieldError e = MeasureField(fit, truth, 0);
+      rms.push_back(e.rms_mm);
+      worst.push_back(e.max_mm);
+      EXPECT_LE(e.rms_mm, 10) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
+      EXPECT_LE(e.max_mm, 25) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "5 poses, k1 %+.2f k2 %+.2f: RMS (mm)", k1, k2);
+    PrintStats(label, rms);
+    std::snprintf(label, sizeof label, "5 poses, k1 %+.2f k2 %+.2f: max (mm)", k1, k2);
+    PrintStats(label, worst);
+  }
+}
+
+}  // namespace
+}  // namespace skjump
+
+namespace skjump {
+namespace {
+TEST(FieldFitDebug, Print) {
+  const char* env = std::getenv("FIELDFIT_DEBUG");
+  if (!env) GTEST_SKIP();
+  double k1 = -0.08, k2 = 0.05;
+  std::sscanf(env, "%lf,%lf", &k1, &k2);
+  const CameraModel truth = Truth(k1, k2);
+  for (int draw = 0; draw < 5; ++draw) {
+    const FieldFit fit = FitField(PosesInput(truth, FieldPoses(false), kCornerNoisePx, 100 + draw), FieldFitOptions(), "test");
+    const FieldError e = MeasureField(fit, truth, 0);
+    std::printf("draw %d rms %.2f max %.2f k1 %.4f k2 %.4f f %.1f\n", draw, e.rms_mm, e.max_mm, fit.camera.k1, fit.camera.k2, fit.camera.fx);
+    for (double y = -2; y <= 2.6; y += 1.5) {
+      for (double x = -5; x <= 5.01; x += 1) {
+        const Eigen::Vector2d pixel = truth.Project({x, y, 0});
+        std::printf(" %5.1f", (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, y)).norm() * 1000);
+      }
+      std::printf("   y=%.1f\n", y);
+    }
+    // The same camera with the truth's distortion: what the pose alone costs.
+    CameraModel c = fit.camera;
+    c.k1 = truth.k1, c.k2 = truth.k2, c.fx = c.fy = truth.fx;
+    {
+      double worst = 0;
+      for (double x = -5; x <= 5.01; x += 0.5)
+        for (double y = -2; y <= 2.51; y += 0.5)
+          worst = std::max(worst, (c.BackProjectToPlane(truth.Project({x, y, 0}), 0).head<2>() - Eigen::Vector2d(x, y)).norm() * 1000);
+      std::printf(" truth intrinsics, fitted pose: max %.1f mm\n", worst);
+    }
+    std::printf(" camera R err (deg) %.4f t err %.4f\n", Eigen::AngleAxisd(c.R * truth.R.transpose()).angle() * 180 / M_PI, (c.Centre() - truth.Centre()).norm());
+  }
+}
+}  // namespace
+}  // namespace skjump
