@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <boost/math/distributions/fisher_f.hpp>
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
@@ -85,6 +86,7 @@ struct Model {
   bool focal = true;
   int distortion = 0;  // 0 none, 1 k1, 2 k1 k2
   bool centre = false;
+  double held_k1 = 0;  // k1's value when not fitted (0, or a limit for the error bound)
 };
 
 struct State {
@@ -317,7 +319,7 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   State& s = *r.state;
   ceres::Problem& problem = *r.problem;
   if (model.distortion < 2) s.k[1] = 0;
-  if (model.distortion < 1) s.k[0] = 0;
+  if (model.distortion < 1) s.k[0] = model.held_k1;
   auto add_points = [&](Source source, const std::vector<ControlPoint>& points, double* pose) {
     for (const auto& p : points) {
       auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 1, 2, 2, 6, 6>(new CornerResidual{p.position, p.pixel});
@@ -478,6 +480,9 @@ struct Selection {
   Solved fit;
   Json evidence = Json::object();
   std::string k1_note, k2_note, centre_note;
+  // k1 not significant: the smallest |k1| the F-test would have found in 95 % of fits, for the
+  // bound on the undetermined distortion's error.
+  double k1_limit = 0;
 };
 
 Json FitSummary(const Solved& r) {
@@ -496,6 +501,20 @@ bool Significant(const Solved& reduced, const Solved& full, int extra, Json& evi
   note = std::isfinite(p) ? StringPrintf("F-test p = %.2g (%s at p < %g)", p, keep ? "significant" : "not significant", kDistortionAlpha)
                           : "no residual degrees of freedom to test it";
   return keep;
+}
+
+// The smallest |k1| the F-test finds in 95 % of fits (the minimum detectable effect: the test's
+// critical value plus 1.645 standard errors): a larger k1 would have been found.
+double DetectionLimit(const Solved& k1_fit, int coordinate) {
+  if (k1_fit.dof() <= 0) return 0;
+  const FreeMap free = FreeCoordinates(k1_fit);
+  if (!free.count(k1_fit.state->k)) return 0;
+  const InformationMatrix info = Information(k1_fit, free);
+  Eigen::VectorXd ridge = info.total.diagonal().cwiseAbs() * 1e-12;
+  for (int i = 0; i < ridge.size(); ++i) ridge(i) = std::max(ridge(i), 1e-300);
+  const double information = MarginalInformation(info.total, ridge, info.offset.at(k1_fit.state->k) + coordinate);
+  const double critical = boost::math::quantile(boost::math::complement(boost::math::fisher_f(1, k1_fit.dof()), kDistortionAlpha));
+  return information > 0 ? (std::sqrt(critical) + 1.645) * k1_fit.sigma() / std::sqrt(information) : 0;
 }
 
 Selection SelectModel(const FieldFitInput& input, const std::vector<PoseKind>& kinds, const FieldFitOptions& options,
@@ -521,6 +540,7 @@ Selection SelectModel(const FieldFitInput& input, const std::vector<PoseKind>& k
       else if (out.fit.dof() < 3) out.k2_note = "too few residuals left to test it";
     } else {
       out.k2_note = "not tested (k1 not significant)";
+      out.k1_limit = DetectionLimit(k1, 0);
     }
   }
   model = out.fit.model;
@@ -827,6 +847,14 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   out.calibration = PlaneMapping(out.camera);
   if (out.focal_determined || options.camera_distance) out.calibration.SetCamera(out.camera, out.side * options.plane_offset);
   out.plane_offset = out.side * options.plane_offset;
+  // The undetermined k1's bound: the fit with k1 held at +- its detection limit.
+  for (const double sign : {1.0, -1.0}) {
+    if (!(selection.k1_limit > 0)) break;
+    Model held = fit.model;
+    held.held_k1 = sign * selection.k1_limit;
+    out.bound_cameras.push_back(CameraOf(*Solve(input, kinds, held, *fit.state, options).state, input.width, input.height));
+  }
+  out.k1_limit = selection.k1_limit;
   out.residuals = Residuals(fit);
   out.poses = Poses(input, *fit.state, out.residuals, out.side);
   out.rms_px = fit.residuals > 0 ? std::sqrt(fit.sum_squares / (fit.residuals)) : 0;
@@ -868,6 +896,16 @@ double FieldFit::WorldSigmaAt(const Eigen::Vector2d& pixel) const {
   const Eigen::Matrix2d world_covariance = j * camera_covariance * j.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(world_covariance);
   return std::sqrt(std::max(0.0, solver.eigenvalues()(1)));
+}
+
+double FieldFit::UndeterminedErrorAt(const Eigen::Vector2d& pixel) const {
+  double worst = 0;
+  const Eigen::Vector2d fitted = camera.BackProjectToPlane(pixel, plane_offset).head<2>();
+  for (const auto& bound : bound_cameras) {
+    const double d = (bound.BackProjectToPlane(pixel, plane_offset).head<2>() - fitted).norm();
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  return worst;
 }
 
 namespace {

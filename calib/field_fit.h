@@ -124,10 +124,15 @@ struct FieldFit {
   Json evidence = Json::object();     // the model choice: F statistics, p-values, fits' RMS
 
   // Predicted 1-sigma world position error (m, major semi-axis) on the athlete's plane of the
-  // point seen at `pixel`, from the covariance of the camera parameters (and, for distortion
-  // terms the data could not determine, their plausible size: see field_fit.cpp). NaN when
-  // there is no covariance (no degrees of freedom).
+  // point seen at `pixel`, from the covariance of the fitted camera parameters (the model as
+  // chosen: a term fixed because it is not determined does not count; see UndeterminedErrorAt).
+  // NaN when there is no covariance (no degrees of freedom).
   double WorldSigmaAt(const Eigen::Vector2d& pixel) const;
+  // The error a distortion the data could not determine may add (m): when k1 is not significant,
+  // how far the world point moves if the lens had the smallest k1 the F-test finds in 95 % of
+  // fits (k1_limit, either sign, the other parameters refitted). 0 when k1 was fitted. The map
+  // should show sqrt(WorldSigmaAt^2 + UndeterminedErrorAt^2) as the bound beside the 1-sigma.
+  double UndeterminedErrorAt(const Eigen::Vector2d& pixel) const;
   Json ToJson() const;
 
   // The propagation's inputs: camera parameters [f, cx, cy, k1, k2, rx, ry, rz, tx, ty, tz]
@@ -135,6 +140,8 @@ struct FieldFit {
   Eigen::Matrix<double, 11, 1> camera_parameters = Eigen::Matrix<double, 11, 1>::Zero();
   Eigen::Matrix<double, 11, 11> camera_covariance = Eigen::Matrix<double, 11, 11>::Zero();
   bool has_covariance = false;
+  double k1_limit = 0;                    // the undetermined k1's minimum detectable size (0: k1 fitted)
+  std::vector<CameraModel> bound_cameras;  // the fits with k1 held at +- k1_limit
   double plane_offset = 0;  // m, signed: the athlete's plane Z (on the camera's side)
   double side = 1;          // +1 when the camera is on the +Z side of the plane
 };

@@ -161,6 +161,197 @@ TEST(FieldFit, PosesAlongTheFieldCalibrateTheWholeField) {
   }
 }
 
+
+// One image of the frame at the edge plus the scene's straight lines (in-run edges, the landing,
+// posts, the horizon; 0.2 px noise along them): the lines determine the distortion.
+TEST(FieldFit, OnePosePlusLinesCalibrateTheWholeField) {
+  for (const auto& [k1, k2] : kLenses) {
+    std::vector<double> rms, worst;
+    for (int draw = 0; draw < kDraws; ++draw) {
+      const CameraModel truth = Truth(k1, k2);
+      FieldFitInput input = PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 200 + draw);
+      std::mt19937 rng(300 + draw);
+      input.lines = SceneLines(truth, 0.2, rng);
+      const FieldFit fit = FitField(input, FieldFitOptions(), "test");
+      const FieldError e = MeasureField(fit, truth, 0);
+      rms.push_back(e.rms_mm);
+      worst.push_back(e.max_mm);
+      EXPECT_LE(e.rms_mm, 10) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
+      EXPECT_LE(e.max_mm, 25) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
+      // The report's sources: k1 comes from the lines.
+      const ParameterEstimate& k1_estimate = fit.parameters[3];
+      ASSERT_EQ(k1_estimate.name, "k1");
+      if (k1_estimate.determined) {
+        ASSERT_FALSE(k1_estimate.share.empty());
+        EXPECT_EQ(k1_estimate.share.front().first, "lines");
+        EXPECT_GT(k1_estimate.share.front().second, 0.5);
+      }
+      if (k1 != 0) EXPECT_TRUE(k1_estimate.determined) << "k1 " << k1 << " draw " << draw;
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "1 pose + lines, k1 %+.2f k2 %+.2f: RMS (mm)", k1, k2);
+    PrintStats(label, rms);
+    std::snprintf(label, sizeof label, "1 pose + lines, k1 %+.2f k2 %+.2f: max (mm)", k1, k2);
+    PrintStats(label, worst);
+  }
+}
+
+// The prediction is honest: from a single image, WorldSigmaAt at -5, 0 and +5 m agrees with the
+// RMS of the measured error over many noise draws within a factor of 2 when the model is right
+// (k1 = 0, or k1 found). Where k1 is not found the 1-sigma cannot see it; the bound
+// (hypot(2 sigma, UndeterminedErrorAt)) then covers the measured error in most draws (measured:
+// 100 % at k1 = -0.03, 90 % at -0.1, which lies just beyond the minimum detectable k1).
+TEST(FieldFit, OnePosePredictedErrorMatchesTheMeasuredError) {
+  for (const double k1 : {0.0, -0.03, -0.1}) {
+    const CameraModel truth = Truth(k1);
+    const double xs[3] = {-5, 0, 5};
+    double sum2[3] = {0, 0, 0};
+    std::vector<double> predicted[3];
+    int fitted = 0, unfitted = 0, covered = 0;
+    const int draws = 200;
+    for (int draw = 0; draw < draws; ++draw) {
+      const FieldFit fit = FitField(PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 1000 + draw), FieldFitOptions(), "test");
+      const bool found = fit.distortion != DistortionModel::kNone;
+      (found ? fitted : unfitted) += 1;
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector2d pixel = truth.Project({xs[i], 0.5, 0});
+        const double error = (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(xs[i], 0.5)).norm();
+        if (found || k1 == 0) {
+          sum2[i] += error * error;
+          predicted[i].push_back(fit.WorldSigmaAt(pixel));
+        } else {
+          covered += error <= std::hypot(2 * fit.WorldSigmaAt(pixel), fit.UndeterminedErrorAt(pixel));
+        }
+      }
+    }
+    std::printf("1 pose, k1 %+.2f: k1 found in %d of %d draws\n", k1, fitted, draws);
+    if (unfitted > 0 && k1 != 0) {
+      std::printf("  k1 not found: the bound covers the error in %.0f %% of the draws' points\n", 100.0 * covered / (3 * unfitted));
+      EXPECT_GE(covered, 0.8 * 3 * unfitted) << "k1 " << k1;
+    }
+    if (predicted[0].size() < 20) continue;
+    for (int i = 0; i < 3; ++i) {
+      const double measured = std::sqrt(sum2[i] / predicted[i].size()) * 1000, median = Quantile(predicted[i], 0.5) * 1000;
+      std::printf("  X %+.0f m: measured RMS %.2f mm, predicted 1-sigma median %.2f mm (ratio %.2f)\n", xs[i], measured, median,
+                  median / measured);
+      EXPECT_GT(median, measured / 2) << "k1 " << k1 << " X " << xs[i];
+      EXPECT_LT(median, measured * 2) << "k1 " << k1 << " X " << xs[i];
+    }
+  }
+}
+
+// The study's own check: with tilted poses the focal length (and so the camera distance) is
+// measured, and the athlete 0.5 m in front of the frame's plane is mapped by the camera; the
+// camera here stands 12 m away (f 630 px), not the assumed 10 m.
+TEST(FieldFit, TiltedPosesMeasureTheCameraAndMapThePlaneOffset) {
+  CameraModel truth = CameraModel::LookingAlongMinusZ(630, 630, 640, 480, {-1.0, 1.0, 12.0});
+  std::vector<double> worst_pct, distance_error;
+  for (const double k1 : {-0.05, 0.0}) {
+    truth.k1 = k1;
+    for (int draw = 0; draw < kDraws; ++draw) {
+      FieldFitOptions options;
+      options.plane_offset = 0.5;
+      const FieldFit fit = FitField(PosesInput(truth, FieldPoses(true), kCornerNoisePx, 400 + draw), options, "test");
+      EXPECT_TRUE(fit.focal_determined);
+      ASSERT_TRUE(fit.calibration.camera().has_value());
+      double worst = 0;
+      for (double x = -5; x <= 5.001; x += 0.5)
+        for (double y = -2; y <= 2.501; y += 0.5) {
+          const double distance = Eigen::Vector2d(x, y).norm();
+          if (distance < 1) continue;
+          const Eigen::Vector2d pixel = truth.Project({x, y, 0.5});
+          worst = std::max(worst, (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, y)).norm() / distance * 100);
+        }
+      worst_pct.push_back(worst);
+      distance_error.push_back(std::abs(fit.parameters[5].value - 12.0));
+      EXPECT_LT(worst, 0.3) << "k1 " << k1 << " draw " << draw;
+    }
+  }
+  PrintStats("tilted poses, 0.5 m off the plane: worst error (% of distance)", worst_pct);
+  PrintStats("tilted poses: camera distance error (m, truth 12 m)", distance_error);
+}
+
+bool HasWarning(const FieldFit& fit, const std::string& text) {
+  for (const auto& w : fit.warnings)
+    if (w.find(text) != std::string::npos) return true;
+  return false;
+}
+
+// Degenerate inputs: the documented fallback and a warning.
+TEST(FieldFit, OnePoseOnlyFallsBackToTheSingleImageCalibration) {
+  const CameraModel truth = Truth(-0.03);
+  const FieldFit fit = FitField(PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 7), FieldFitOptions(), "test");
+  EXPECT_TRUE(HasWarning(fit, "one pose of the frame only")) << ::testing::PrintToString(fit.warnings);
+  EXPECT_TRUE(HasWarning(fit, "focal length is not determined"));
+  EXPECT_FALSE(fit.focal_determined);
+  EXPECT_FALSE(fit.calibration.camera().has_value());  // no camera distance: the plane mapping only
+  EXPECT_NEAR(fit.parameters[0].value, 525, 5);        // f for the assumed 10 m
+  // Near the frame the mapping is right.
+  const Eigen::Vector2d pixel = truth.Project({0, 1, 0});
+  EXPECT_LT((fit.calibration.ToWorld(pixel) - Eigen::Vector2d(0, 1)).norm(), 0.005);
+}
+
+TEST(FieldFit, PosesAtOnePlaceAreWarned) {
+  const CameraModel truth = Truth(-0.05);
+  std::vector<PoseSpec> specs = {{{-1.0, 0.0}}, {{-1.1, 0.05}, 0.1, 3, 2, 1}, {{-0.9, -0.05}, -0.1, -2, 1, -2}, {{-1.0, 0.1}, 0.05, 1, -3, 0}};
+  const FieldFit fit = FitField(PosesInput(truth, specs, kCornerNoisePx, 8), FieldFitOptions(), "test");
+  EXPECT_TRUE(HasWarning(fit, "poses all stand at one place")) << ::testing::PrintToString(fit.warnings);
+}
+
+TEST(FieldFit, LinesThroughTheCentreAreWarnedAndDoNotDetermineK1) {
+  const CameraModel truth = Truth(0);
+  FieldFitInput input = PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 9);
+  std::mt19937 rng(10);
+  std::normal_distribution<double> noise(0, 0.2);
+  const Eigen::Vector2d centre(319.5, 239.5);
+  for (int l = 0; l < 3; ++l) {
+    PixelPolyline line;
+    line.label = "radial " + std::to_string(l);
+    line.source = "test";
+    const Eigen::Vector2d direction(std::cos(l * 1.0), std::sin(l * 1.0));
+    for (int i = -20; i <= 20; ++i) line.pixels.push_back(centre + direction * (i * 10.0) + Eigen::Vector2d(noise(rng), noise(rng)));
+    input.lines.push_back(line);
+  }
+  const FieldFit fit = FitField(input, FieldFitOptions(), "test");
+  EXPECT_TRUE(HasWarning(fit, "line 'radial 0' (test) does not show the distortion")) << ::testing::PrintToString(fit.warnings);
+  if (fit.parameters[3].determined)
+    for (const auto& [source, share] : fit.parameters[3].share)
+      if (source == "lines") EXPECT_LT(share, 0.1);
+}
+
+TEST(FieldFit, InputsThatCannotPlaceTheWorldAreRefused) {
+  const CameraModel truth = Truth(0);
+  FieldFitInput input = PosesInput(truth, FieldPoses(false), kCornerNoisePx, 11);
+  FieldFitInput unplaced = input;
+  unplaced.poses.erase(unplaced.poses.begin());
+  EXPECT_THROW(FitField(unplaced, FieldFitOptions(), "test"), InputError);
+  FieldFitInput short_line = input;
+  short_line.lines.push_back({"stub", "lines.csv:3", {{10, 10}, {20, 20}}});
+  try {
+    FitField(short_line, FieldFitOptions(), "test");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stub"), std::string::npos) << e.what();
+  }
+}
+
+// A clip with the frame stopped at 10 places: the speed of the fit.
+TEST(FieldFit, TenPosesFitQuickly) {
+  const CameraModel truth = Truth(-0.05);
+  std::vector<PoseSpec> specs = FieldPoses(true);
+  for (int i = 0; i < 5; ++i) specs.push_back({{-6.0 + 2.2 * i, 1.5 - 0.8 * i}, 0.1 * (i % 3 - 1), 10.0 * (i % 2 ? 1 : -1), 5.0 * i - 10, i});
+  const FieldFitInput input = PosesInput(truth, specs, kCornerNoisePx, 12);
+  const auto start = std::chrono::steady_clock::now();
+  const int runs = 3;
+  FieldFit fit;
+  for (int i = 0; i < runs; ++i) fit = FitField(input, FieldFitOptions(), "test");
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / runs;
+  std::printf("FitField, 10 poses (160 corners): %.1f ms\n", ms);
+  const FieldError e = MeasureField(fit, truth, 0);
+  EXPECT_LE(e.max_mm, 25);
+  EXPECT_LT(ms, 5000);
+}
+
 }  // namespace
 }  // namespace skjump
 
@@ -172,6 +363,19 @@ TEST(FieldFitDebug, Print) {
   double k1 = -0.08, k2 = 0.05;
   std::sscanf(env, "%lf,%lf", &k1, &k2);
   const CameraModel truth = Truth(k1, k2);
+  if (std::getenv("FIELDFIT_ONE")) {
+    for (int draw = 0; draw < 5; ++draw) {
+      const FieldFit fit = FitField(PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 1000 + draw), FieldFitOptions(), "test");
+      for (double x : {-5.0, 5.0}) {
+        const Eigen::Vector2d pixel = truth.Project({x, 0.5, 0});
+        std::printf("draw %d X %+.0f: err %.1f mm sigma %.1f bound %.1f k1 %.4f limit %.4f cams %zu\n", draw, x,
+                    (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, 0.5)).norm() * 1000, fit.WorldSigmaAt(pixel) * 1000,
+                    fit.UndeterminedErrorAt(pixel) * 1000, fit.camera.k1, fit.k1_limit, fit.bound_cameras.size());
+      }
+      std::printf("%s\n", fit.evidence.dump().c_str());
+    }
+    return;
+  }
   for (int draw = 0; draw < 5; ++draw) {
     const FieldFit fit = FitField(PosesInput(truth, FieldPoses(false), kCornerNoisePx, 100 + draw), FieldFitOptions(), "test");
     const FieldError e = MeasureField(fit, truth, 0);
