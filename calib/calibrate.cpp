@@ -429,6 +429,13 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& po
 CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& input_tags, const std::vector<ControlPoint>& extra_points,
                                     int width, int height, const CalibrateOptions& options, const std::string& source,
                                     const std::optional<CameraModel>& intrinsics, const std::string& intrinsics_source) {
+  if (!options.lines.empty()) {
+    if (intrinsics) throw UsageError("--lines and --intrinsics cannot be combined: the lines fit the lens the intrinsics already give");
+    TagPose pose;
+    pose.tags = input_tags;
+    return CalibrateField(input_tags.empty() ? std::vector<TagPose>() : std::vector<TagPose>{pose}, 0, extra_points, options.lines,
+                          width, height, options, source);
+  }
   const double tag_size = options.tag_size.value_or(0.5), frame_size = options.frame_size.value_or(2.0);
   const double rotation = options.rotation_deg.value_or(0);
   std::vector<TagDetection> tags = input_tags;
@@ -462,6 +469,162 @@ CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& input_tags,
   result.report.distortion_requested = requested;
   result.report.distortion_test = evidence;
   result.tags = tags;
+  return result;
+}
+
+namespace {
+
+Eigen::Vector2d PixelCentre(const std::vector<TagDetection>& tags) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const auto& tag : tags)
+    for (const auto& c : tag.corners) sum += c, ++n;
+  return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d::Zero();
+}
+
+// The pose the origin / frame position place: given, or the one nearest the origin pixel.
+int PlacedPose(const std::vector<TagPose>& poses, int placed, const CalibrateOptions& options) {
+  if (placed >= 0 && placed < static_cast<int>(poses.size())) return placed;
+  if (!options.origin_px) return 0;
+  int best = 0;
+  for (size_t i = 0; i < poses.size(); ++i)
+    if ((PixelCentre(poses[i].tags) - *options.origin_px).norm() < (PixelCentre(poses[best].tags) - *options.origin_px).norm())
+      best = static_cast<int>(i);
+  return best;
+}
+
+FieldFitInput FieldInput(const std::vector<TagPose>& poses, int placed, const std::vector<ControlPoint>& extra_points,
+                         const std::vector<PixelPolyline>& lines, int width, int height, const CalibrateOptions& options) {
+  const double tag_size = options.tag_size.value_or(0.5), frame_size = options.frame_size.value_or(2.0);
+  const double rotation = options.rotation_deg.value_or(0);
+  FieldFitInput input;
+  input.width = width;
+  input.height = height;
+  input.lines = lines;
+  input.rotation_deg = rotation;
+  input.origin_px = options.origin_px;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    FramePose pose;
+    pose.corners = FrameTagControlPoints(poses[i].tags, tag_size, frame_size, rotation);
+    pose.first_frame = poses[i].first_frame;
+    pose.last_frame = poses[i].last_frame;
+    pose.placed = static_cast<int>(i) == placed;
+    pose.label = "pose " + std::to_string(i + 1) +
+                 (pose.first_frame >= 0 ? " (frames " + std::to_string(pose.first_frame) + "-" + std::to_string(pose.last_frame) + ")" : "");
+    input.poses.push_back(pose);
+  }
+  for (const auto& p : extra_points) {
+    if (p.system == PointSystem::kWorld) input.world_points.push_back(p);
+    else if (placed >= 0) input.poses[placed].corners.push_back(p);  // clicked frame corners belong to the placed pose
+  }
+  // A frame position places the frame system directly: world = R frame + T.
+  if (options.frame_position && placed >= 0) {
+    const Eigen::Matrix2d rot = Rotation(rotation);
+    const Eigen::Vector2d t = *options.frame_position - rot * FrameTagCentre(options.frame_position_tag, frame_size);
+    for (auto& c : input.poses[placed].corners) c.position = rot * c.position + t, c.system = PointSystem::kWorld;
+  }
+  return input;
+}
+
+// The report of a field fit, in the single-image report's terms plus the parameter table.
+void FillFieldReport(const FieldFit& fit, const FieldFitInput& input, const CalibrateOptions& options, CalibrationReport& report) {
+  std::vector<ControlPoint> world_points = input.world_points, covered;
+  for (size_t i = 0; i < input.poses.size(); ++i)
+    for (auto c : input.poses[i].corners) {
+      const Eigen::Vector3d w = fit.pose_to_world[i] * Eigen::Vector4d(c.position.x(), c.position.y(), 0, 1);
+      c.position = w.head<2>();
+      c.system = PointSystem::kWorld;
+      (input.poses[i].placed ? world_points : covered).push_back(c);
+    }
+  FillResiduals(fit.calibration, world_points, report);
+  covered.insert(covered.end(), world_points.begin(), world_points.end());
+  FillCoverage(fit.calibration, PlaneFit(), covered, report);
+  double worst = 0;
+  for (int i = 0; i <= 16; ++i)
+    for (const Eigen::Vector2d pixel : {Eigen::Vector2d(i * (input.width - 1) / 16.0, 0), Eigen::Vector2d(i * (input.width - 1) / 16.0, input.height - 1),
+                                        Eigen::Vector2d(0, i * (input.height - 1) / 16.0), Eigen::Vector2d(input.width - 1, i * (input.height - 1) / 16.0)}) {
+      const double sigma = std::hypot(fit.WorldSigmaAt(pixel), fit.UndeterminedErrorAt(pixel));
+      if (std::isfinite(sigma)) worst = std::max(worst, sigma);
+    }
+  report.coverage.predicted_edge_error_mm = fit.has_covariance ? worst * 1000 : NAN;
+  report.distortion = DistortionModelName(fit.distortion);
+  report.distortion_requested = DistortionModelName(options.distortion.value_or(DistortionModel::kAuto));
+  report.k1 = fit.calibration.distortion().k1;
+  report.k2 = fit.calibration.distortion().k2;
+  report.centre_fitted = fit.centre_fitted;
+  report.sigma_px = fit.sigma_px;
+  report.plane_offset_m = options.plane_offset.value_or(0);
+  report.camera_model = fit.calibration.camera().has_value();
+  report.camera_source = report.camera_model ? "field fit" : "";
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < fit.poses.size(); ++i)
+    if (input.poses[i].placed) centre = {fit.poses[i].dx, fit.poses[i].dy};
+  report.scale_error = ComputeScaleError(fit.camera, centre, options.frame_size.value_or(2.0), options.scale_error_offset,
+                                         fit.focal_determined ? "field fit (tilted poses)" : options.camera_distance ? "assumed (--camera-distance)"
+                                                                                                                     : "assumed (10 m, the study's set-up; give --camera-distance)");
+  report.parameters = fit.parameters;
+  report.poses = fit.poses;
+  report.warnings.insert(report.warnings.end(), fit.warnings.begin(), fit.warnings.end());
+  Json details = fit.ToJson();
+  details.erase("parameters");
+  details.erase("poses");
+  report.extra["field_fit"] = details;
+}
+
+}  // namespace
+
+CalibrationResult CalibrateField(const std::vector<TagPose>& input_poses, int placed_index, const std::vector<ControlPoint>& extra_points,
+                                 const std::vector<PixelPolyline>& lines, int width, int height, const CalibrateOptions& options,
+                                 const std::string& source) {
+  if (width <= 0 || height <= 0) throw UsageError("the image size is unknown");
+  CheckPlacement(options, width, height);
+  FieldFitOptions fit_options;
+  fit_options.distortion = options.distortion.value_or(DistortionModel::kAuto);
+  fit_options.centre = options.centre;
+  fit_options.plane_offset = options.plane_offset.value_or(0);
+  fit_options.camera_distance = options.camera_distance;
+  fit_options.robust_px = options.robust_px;
+  const int placed = input_poses.empty() ? -1 : PlacedPose(input_poses, placed_index, options);
+  std::vector<TagPose> poses = input_poses;
+  FieldFitInput input = FieldInput(poses, placed, extra_points, lines, width, height, options);
+  FieldFit fit = FitField(input, fit_options, source);
+  // Lens distortion bends the tags' edges: recompute the corners with the fitted distortion.
+  fit_options.distortion = fit.distortion;
+  for (int iteration = 0; fit.distortion != DistortionModel::kNone && iteration < 3; ++iteration) {
+    const PixelDistortion d = fit.calibration.distortion();
+    double change = 0;
+    std::vector<TagPose> next = input_poses;
+    for (size_t p = 0; p < next.size(); ++p)
+      for (size_t i = 0; i < next[p].tags.size(); ++i) {
+        if (!next[p].tags[i].refined) continue;
+        RecomputeCorners(next[p].tags[i], [&](const Eigen::Vector2d& q) { return d.Undistort(q); },
+                         [&](const Eigen::Vector2d& q) { return d.Distort(q); });
+        for (int c = 0; c < 4; ++c) change = std::max(change, (next[p].tags[i].corners[c] - poses[p].tags[i].corners[c]).norm());
+      }
+    poses = next;
+    input = FieldInput(poses, placed, extra_points, lines, width, height, options);
+    const Json evidence = fit.evidence;
+    fit = FitField(input, fit_options, source);
+    fit.evidence = evidence;  // the model choice was made on the first fit
+    if (change < 1e-4) break;
+  }
+  CalibrationResult result;
+  result.calibration = fit.calibration;
+  FillFieldReport(fit, input, options, result.report);
+  Json placement = {{"placed_by", options.frame_position ? "frame position" : options.origin_px ? "origin" : "world points"},
+                    {"placed_pose", placed + 1}, {"rotation_deg", options.rotation_deg.value_or(0)},
+                    {"tag_size_m", options.tag_size.value_or(0.5)}, {"frame_size_m", options.frame_size.value_or(2.0)}};
+  result.report.extra["world_frame"] = placement;
+  result.report.extra["source"] = source;
+  if (placed >= 0) result.tags = poses[placed].tags;
+  for (const auto& r : result.report.residuals) {
+    ControlPoint point;
+    point.label = r.label;
+    point.pixel = r.pixel;
+    point.position = r.world;
+    result.points.push_back(point);
+  }
+  result.origin_px = options.origin_px ? options.origin_px : std::optional<Eigen::Vector2d>(fit.calibration.ToPixel({0, 0}));
   return result;
 }
 

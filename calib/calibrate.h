@@ -22,6 +22,7 @@
 
 #include "calib/calibration_report.h"
 #include "calib/control_points.h"
+#include "calib/field_fit.h"
 #include "calib/plane_calibration.h"
 #include "calib/plane_fit.h"
 #include "calib/tag_detection.h"
@@ -53,6 +54,8 @@ struct CalibrateOptions {
   double scale_error_offset = 0.5;  // m, "0.5 m in front of the plane" of the study
   double robust_px = 1.0;
   int max_clip_frames = 120;        // frames of a clip examined (evenly spaced)
+  // Lines straight in the world (--lines): with them CalibrateFromTags runs the joint field fit.
+  std::vector<PixelPolyline> lines;
   TagDetectorOptions detector;
 };
 
@@ -92,11 +95,28 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& po
 // Tags (and extra points) -> calibration. With distortion fitted, lens distortion bends the tags'
 // edges, so the corners (intersections of lines fitted to straight edges) are recomputed with
 // the edge points straightened by the fitted distortion, and the fit repeated until the corners
-// settle. Returns the tags with their final corners in `result.tags`.
+// settle. Returns the tags with their final corners in `result.tags`. With options.lines the
+// joint field fit runs instead (CalibrateField with the one pose).
 CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& tags, const std::vector<ControlPoint>& extra_points,
                                     int width, int height, const CalibrateOptions& options, const std::string& source,
                                     const std::optional<CameraModel>& intrinsics = std::nullopt,
                                     const std::string& intrinsics_source = "");
+
+// One still pose of the frame in a calibration clip: its averaged tags and the frames averaged.
+struct TagPose {
+  std::vector<TagDetection> tags;
+  int first_frame = -1, last_frame = -1;
+};
+
+// The whole field (field_fit.h): several still poses of the frame, straight lines and control
+// points fitted jointly (one camera with distortion, each pose's offset from the plane). `placed`
+// is the pose standing in the athlete's plane that --origin / --frame-position place (-1: the
+// pose nearest the origin pixel, else the first); without either, world-coordinate points in
+// `extra_points` place it. Tag corners are recomputed with the fitted distortion and the fit
+// repeated, as CalibrateFromTags does. The report carries the parameter table and the poses.
+CalibrationResult CalibrateField(const std::vector<TagPose>& poses, int placed, const std::vector<ControlPoint>& extra_points,
+                                 const std::vector<PixelPolyline>& lines, int width, int height, const CalibrateOptions& options,
+                                 const std::string& source);
 
 // Files in, calibration out: detects the tags, reads the points file, loads intrinsics.
 CalibrationResult Calibrate(const CalibrationSources& sources, const CalibrateOptions& options);

@@ -3,6 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <tuple>
+
+#include <Eigen/Geometry>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -482,6 +486,101 @@ TEST(Calibrate, CornerErrorsDoNotFakeAnObliqueView) {
   EXPECT_EQ(result.report.scale_error.distance_source.rfind("assumed", 0), 0u) << result.report.scale_error.distance_source;
   EXPECT_NEAR(result.report.scale_error.horizontal_mm, 2000 * 0.5 / 9.5, 3);
   EXPECT_LT(result.report.extra["perspective_variation"].get<double>(), 0.01);
+}
+
+}  // namespace
+}  // namespace skjump
+
+namespace skjump {
+namespace {
+
+// Tags of a frame pose as a camera sees them (projected corners with noise, no rendering), the
+// frame placed by tag 0's centre at `origin` (world X, Y), `dz` in front of the plane, tilted
+// about its vertical axis by `tilt_deg`.
+std::vector<TagDetection> ProjectedTags(const CameraModel& camera, const Eigen::Vector2d& origin, double dz, double tilt_deg,
+                                        std::mt19937& rng) {
+  std::normal_distribution<double> noise(0, 0.05);
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  std::vector<TagDetection> tags;
+  for (int id = 0; id < 4; ++id) {
+    TagDetection tag;
+    tag.id = id;
+    const Eigen::Vector2d centre(id == 1 || id == 2 ? 2 : 0, id >= 2 ? 2 : 0);
+    const Eigen::Vector2d offsets[4] = {{-0.25, -0.25}, {0.25, -0.25}, {0.25, 0.25}, {-0.25, 0.25}};
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2d local = centre + offsets[c];
+      const Eigen::Vector3d world = r * Eigen::Vector3d(local.x(), local.y(), 0) + Eigen::Vector3d(origin.x(), origin.y(), dz);
+      tag.corners[c] = camera.Project(world) + Eigen::Vector2d(noise(rng), noise(rng));
+    }
+    tag.centre = (tag.corners[0] + tag.corners[2]) / 2;
+    tags.push_back(tag);
+  }
+  return tags;
+}
+
+// The field calibration from a clip's still poses, placed by the origin pixel: the whole field
+// within +-5 m is right to 25 mm, and the report carries the parameter table with sources.
+TEST(CalibrateField, PosesAlongTheFieldPlacedByTheOrigin) {
+  CameraModel truth = testing::StudyCamera(-0.05);
+  std::mt19937 rng(5);
+  const std::vector<std::tuple<double, double, double, double>> places = {
+      {-1.0, 0.0, 0, 0}, {-6.5, 1.9, 0.15, 25}, {-5.0, 1.2, -0.1, -20}, {1.0, -1.0, 0.2, 30}, {3.0, -2.2, -0.15, -25}};
+  std::vector<TagPose> poses;
+  for (const auto& [x, y, dz, tilt] : places) poses.push_back({ProjectedTags(truth, {x, y}, dz, tilt, rng), 10, 20});
+  CalibrateOptions options;
+  options.origin_px = truth.Project({0, 0, 0});
+  const CalibrationResult result = CalibrateField(poses, -1, {}, {}, 640, 480, options, "clip.mp4");
+  double worst = 0;
+  for (double x = -5; x <= 5.01; x += 1)
+    for (double y = -2; y <= 2.51; y += 0.5)
+      worst = std::max(worst, (result.calibration.ToWorld(truth.Project({x, y, 0})) - Eigen::Vector2d(x, y)).norm());
+  EXPECT_LT(worst, 0.025);
+  EXPECT_EQ(result.report.distortion, "k1");
+  ASSERT_EQ(result.report.parameters.size(), 6u);
+  EXPECT_TRUE(result.report.parameters[0].determined);  // f from the tilted poses
+  EXPECT_NEAR(result.report.parameters[5].value, 10.0, 0.3);
+  EXPECT_EQ(result.report.poses.size(), 5u);
+  EXPECT_NEAR(result.report.poses[3].dz, 0.2 - std::sin(30 * M_PI / 180), 0.05);  // the centre of the frame turned about tag 0
+  const std::string text = result.report.ToText();
+  EXPECT_NE(text.find("parameters (joint fit):"), std::string::npos) << text;
+  EXPECT_NE(text.find("tags pose"), std::string::npos) << text;
+  const Json json = result.ToJson();
+  EXPECT_TRUE(json["report"].contains("parameters"));
+  EXPECT_EQ(json["report"]["parameters"][3]["name"], "k1");
+  // The calibration file reloads to the same mapping.
+  const PlaneCalibration reloaded = PlaneCalibration::FromJson(json, "calib.json");
+  const Eigen::Vector2d pixel = truth.Project({4, -1, 0});
+  EXPECT_LT((reloaded.ToWorld(pixel) - result.calibration.ToWorld(pixel)).norm(), 1e-6);
+}
+
+// One image plus straight lines (--lines): the joint fit through CalibrateFromTags.
+TEST(CalibrateField, OneImagePlusLinesThroughCalibrateFromTags) {
+  CameraModel truth = testing::StudyCamera(-0.05);
+  std::mt19937 rng(6);
+  const auto tags = ProjectedTags(truth, {-1, 0}, 0, 0, rng);
+  CalibrateOptions options;
+  options.origin_px = truth.Project({0, 0, 0});
+  std::normal_distribution<double> noise(0, 0.2);
+  for (const auto& [a, b] : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+           {{-7.5, 3.0, 0}, {0, 0, 0}}, {{0, -0.3, 0}, {5.5, -3.0, 0}}, {{-6.6, -3.5, 0}, {-6.6, 5.5, 0}}, {{4.6, -3.5, 0}, {4.6, 5.5, 0}},
+           {{-7.5, -3.2, 0}, {5.5, -3.2, 0}}, {{-7.5, 5.0, -30}, {5.5, 5.0, -30}}}) {
+    PixelPolyline line{"line", "test", {}};
+    for (int i = 0; i <= 40; ++i) {
+      const Eigen::Vector2d p = truth.Project(a + (b - a) * (i / 40.0)) + Eigen::Vector2d(noise(rng), noise(rng));
+      if (p.x() > 2 && p.y() > 2 && p.x() < 637 && p.y() < 477) line.pixels.push_back(p);
+    }
+    options.lines.push_back(line);
+  }
+  const CalibrationResult result = CalibrateFromTags(tags, {}, 640, 480, options, "frame.png");
+  double worst = 0;
+  for (double x = -5; x <= 5.01; x += 1)
+    for (double y = -2; y <= 2.51; y += 0.5)
+      worst = std::max(worst, (result.calibration.ToWorld(truth.Project({x, y, 0})) - Eigen::Vector2d(x, y)).norm());
+  EXPECT_LT(worst, 0.025);
+  ASSERT_FALSE(result.report.parameters.empty());
+  EXPECT_EQ(result.report.parameters[3].share.front().first, "lines");
+  EXPECT_EQ(result.report.control_points, 16);
+  EXPECT_LT(result.report.rms_px, 0.2);
 }
 
 }  // namespace

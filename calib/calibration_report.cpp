@@ -65,6 +65,25 @@ std::string DistortionTestText(const DistortionChoice& c, const std::string& req
   return text + "\n";
 }
 
+// The field fit's parameters: value +- standard error, or why fixed, and the sources that
+// determined each (largest share first); then the poses' places.
+std::string ParameterTableText(const std::vector<ParameterEstimate>& parameters, const std::vector<PoseEstimate>& poses) {
+  std::string text = "parameters (joint fit):\n";
+  for (const auto& p : parameters) {
+    text += StringPrintf("  %-18s %12.5g", p.name.c_str(), p.value);
+    text += p.determined && std::isfinite(p.sigma) ? StringPrintf(" +- %-10.3g", p.sigma) : std::string(" (fixed)     ");
+    std::string sources;
+    for (const auto& [source, share] : p.share)
+      if (share >= 0.01) sources += (sources.empty() ? "" : ", ") + source + StringPrintf(" %.0f %%", share * 100);
+    text += p.determined ? (sources.empty() ? "" : " from " + sources) + (p.note.empty() ? "" : "; " + p.note) : " " + p.note;
+    text += "\n";
+  }
+  for (const auto& p : poses)
+    text += StringPrintf("  %-24s X %6.2f m, Y %6.2f m, %+.3f m off the plane, tilted %.1f deg, RMS %.3f px\n", p.label.c_str(), p.dx, p.dy,
+                         p.dz, p.tilt_deg, p.rms_px);
+  return text;
+}
+
 }  // namespace
 
 ScaleErrorReport ComputeScaleError(const CameraModel& camera, const Eigen::Vector2d& centre, double length, double offset,
@@ -215,6 +234,22 @@ Json CalibrationReport::ToJson() const {
                     {"control_area_fraction", coverage.control_area_fraction},
                     {"predicted_edge_error_mm", std::isfinite(coverage.predicted_edge_error_mm) ? Json(coverage.predicted_edge_error_mm) : Json()}}},
       {"warnings", warnings}};
+  if (!parameters.empty()) {
+    Json rows = Json::array();
+    for (const auto& p : parameters) {
+      Json sources = Json::object();
+      for (const auto& [source, share] : p.share) sources[source] = share;
+      rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
+                      {"note", p.note}, {"sources", sources}});
+    }
+    json["parameters"] = rows;
+    Json pose_rows = Json::array();
+    for (const auto& p : poses)
+      pose_rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
+                           {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"first_frame", p.first_frame},
+                           {"last_frame", p.last_frame}});
+    json["poses"] = pose_rows;
+  }
   if (clip_frames_read > 0)
     json["clip"] = {{"frames_read", clip_frames_read}, {"frames_used", clip_frames_used}, {"skipped", clip_skipped}};
   for (auto it = extra.begin(); it != extra.end(); ++it) json[it.key()] = it.value();
@@ -263,6 +298,7 @@ std::string CalibrationReport::ToText() const {
                  coverage.field_world(2), coverage.field_world(3));
   text += StringPrintf("control points: X %.2f..%.2f m, Y %.2f..%.2f m\n", coverage.control_world(0), coverage.control_world(1),
                  coverage.control_world(2), coverage.control_world(3));
+  if (!parameters.empty()) text += ParameterTableText(parameters, poses);
   for (const auto& s : clip_skipped) text += "skipped " + s + "\n";
   for (const auto& w : warnings) text += "warning: " + w + "\n";
   return text;

@@ -10,6 +10,7 @@
 
 #include "calib/camera_model.h"
 #include "calib/control_points.h"
+#include "calib/field_fit.h"
 #include "calib/plane_calibration.h"
 #include "calib/plane_fit.h"
 #include "core/json_file.h"
@@ -69,6 +70,10 @@ struct CalibrationReport {
   int clip_frames_read = 0, clip_frames_used = 0;
   std::vector<std::string> clip_skipped;  // "frame N: reason"
   std::vector<std::string> warnings;
+  // The joint field fit's parameter table (value, standard error, determined, sources) and poses;
+  // empty for the single-image calibration.
+  std::vector<ParameterEstimate> parameters;
+  std::vector<PoseEstimate> poses;
   Json extra = Json::object();             // more details (origin, rotation, sources)
 
   Json ToJson() const;

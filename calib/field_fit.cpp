@@ -857,6 +857,11 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   out.k1_limit = selection.k1_limit;
   out.residuals = Residuals(fit);
   out.poses = Poses(input, *fit.state, out.residuals, out.side);
+  for (const auto& pose : fit.state->poses) {
+    Eigen::Matrix<double, 3, 4> m;
+    m << Rotation(pose.data()), Translation(pose.data());
+    out.pose_to_world.push_back(m);
+  }
   out.rms_px = fit.residuals > 0 ? std::sqrt(fit.sum_squares / (fit.residuals)) : 0;
   out.sigma_px = fit.sigma();
   out.iterations = static_cast<int>(fit.summary.iterations.size());

@@ -116,6 +116,7 @@ struct FieldFit {
   bool focal_determined = false, centre_fitted = false;
   std::vector<ParameterEstimate> parameters;
   std::vector<PoseEstimate> poses;
+  std::vector<Eigen::Matrix<double, 3, 4>> pose_to_world;  // each pose's frame system (x, y, 0) -> world (m)
   std::vector<SourceResidual> residuals;
   double rms_px = 0;     // all residuals
   double sigma_px = 0;   // residual standard deviation from the degrees of freedom
