@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <iostream>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -352,53 +351,5 @@ TEST(FieldFit, TenPosesFitQuickly) {
   EXPECT_LT(ms, 5000);
 }
 
-}  // namespace
-}  // namespace skjump
-
-namespace skjump {
-namespace {
-TEST(FieldFitDebug, Print) {
-  const char* env = std::getenv("FIELDFIT_DEBUG");
-  if (!env) GTEST_SKIP();
-  double k1 = -0.08, k2 = 0.05;
-  std::sscanf(env, "%lf,%lf", &k1, &k2);
-  const CameraModel truth = Truth(k1, k2);
-  if (std::getenv("FIELDFIT_ONE")) {
-    for (int draw = 0; draw < 5; ++draw) {
-      const FieldFit fit = FitField(PosesInput(truth, {FieldPoses(false).front()}, kCornerNoisePx, 1000 + draw), FieldFitOptions(), "test");
-      for (double x : {-5.0, 5.0}) {
-        const Eigen::Vector2d pixel = truth.Project({x, 0.5, 0});
-        std::printf("draw %d X %+.0f: err %.1f mm sigma %.1f bound %.1f k1 %.4f limit %.4f cams %zu\n", draw, x,
-                    (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, 0.5)).norm() * 1000, fit.WorldSigmaAt(pixel) * 1000,
-                    fit.UndeterminedErrorAt(pixel) * 1000, fit.camera.k1, fit.k1_limit, fit.bound_cameras.size());
-      }
-      std::printf("%s\n", fit.evidence.dump().c_str());
-    }
-    return;
-  }
-  for (int draw = 0; draw < 5; ++draw) {
-    const FieldFit fit = FitField(PosesInput(truth, FieldPoses(false), kCornerNoisePx, 100 + draw), FieldFitOptions(), "test");
-    const FieldError e = MeasureField(fit, truth, 0);
-    std::printf("draw %d rms %.2f max %.2f k1 %.4f k2 %.4f f %.1f\n", draw, e.rms_mm, e.max_mm, fit.camera.k1, fit.camera.k2, fit.camera.fx);
-    for (double y = -2; y <= 2.6; y += 1.5) {
-      for (double x = -5; x <= 5.01; x += 1) {
-        const Eigen::Vector2d pixel = truth.Project({x, y, 0});
-        std::printf(" %5.1f", (fit.calibration.ToWorld(pixel) - Eigen::Vector2d(x, y)).norm() * 1000);
-      }
-      std::printf("   y=%.1f\n", y);
-    }
-    // The same camera with the truth's distortion: what the pose alone costs.
-    CameraModel c = fit.camera;
-    c.k1 = truth.k1, c.k2 = truth.k2, c.fx = c.fy = truth.fx;
-    {
-      double worst = 0;
-      for (double x = -5; x <= 5.01; x += 0.5)
-        for (double y = -2; y <= 2.51; y += 0.5)
-          worst = std::max(worst, (c.BackProjectToPlane(truth.Project({x, y, 0}), 0).head<2>() - Eigen::Vector2d(x, y)).norm() * 1000);
-      std::printf(" truth intrinsics, fitted pose: max %.1f mm\n", worst);
-    }
-    std::printf(" camera R err (deg) %.4f t err %.4f\n", Eigen::AngleAxisd(c.R * truth.R.transpose()).angle() * 180 / M_PI, (c.Centre() - truth.Centre()).norm());
-  }
-}
 }  // namespace
 }  // namespace skjump
