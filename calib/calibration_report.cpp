@@ -235,20 +235,8 @@ Json CalibrationReport::ToJson() const {
                     {"predicted_edge_error_mm", std::isfinite(coverage.predicted_edge_error_mm) ? Json(coverage.predicted_edge_error_mm) : Json()}}},
       {"warnings", warnings}};
   if (!parameters.empty()) {
-    Json rows = Json::array();
-    for (const auto& p : parameters) {
-      Json sources = Json::object();
-      for (const auto& [source, share] : p.share) sources[source] = share;
-      rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
-                      {"note", p.note}, {"sources", sources}});
-    }
-    json["parameters"] = rows;
-    Json pose_rows = Json::array();
-    for (const auto& p : poses)
-      pose_rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
-                           {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"first_frame", p.first_frame},
-                           {"last_frame", p.last_frame}});
-    json["poses"] = pose_rows;
+    json["parameters"] = ParameterTableJson(parameters);
+    json["poses"] = PoseTableJson(poses);
   }
   if (clip_frames_read > 0)
     json["clip"] = {{"frames_read", clip_frames_read}, {"frames_used", clip_frames_used}, {"skipped", clip_skipped}};

@@ -729,18 +729,27 @@ CameraModel CameraFromParameters(const Eigen::Matrix<double, 11, 1>& p, int widt
   return camera;
 }
 
-// 1-sigma of a scalar function of the camera parameters, by central differences.
-template <typename F>
-double PropagatedSigma(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance, F function) {
-  Eigen::Matrix<double, 1, 11> j = Eigen::Matrix<double, 1, 11>::Zero();
+// Jacobian of a function of the camera parameters (R values) by central differences, steps a
+// thousandth of each parameter's standard error (0 for fixed ones).
+template <int R, typename F>
+Eigen::Matrix<double, R, 11> NumericJacobian(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance,
+                                            F function) {
+  Eigen::Matrix<double, R, 11> j = Eigen::Matrix<double, R, 11>::Zero();
   for (int i = 0; i < 11; ++i) {
     const double step = 1e-3 * std::sqrt(std::max(0.0, covariance(i, i)));
     if (!(step > 0)) continue;
     Eigen::Matrix<double, 11, 1> plus = p, minus = p;
     plus(i) += step;
     minus(i) -= step;
-    j(i) = (function(plus) - function(minus)) / (2 * step);
+    j.col(i) = (function(plus) - function(minus)) / (2 * step);
   }
+  return j;
+}
+
+// 1-sigma of a scalar function of the camera parameters.
+template <typename F>
+double PropagatedSigma(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance, F function) {
+  const auto j = NumericJacobian<1>(p, covariance, [&](const Eigen::Matrix<double, 11, 1>& q) { return Eigen::Matrix<double, 1, 1>(function(q)); });
   return std::sqrt(std::max(0.0, (j * covariance * j.transpose())(0, 0)));
 }
 
@@ -886,18 +895,10 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
 
 double FieldFit::WorldSigmaAt(const Eigen::Vector2d& pixel) const {
   if (!has_covariance) return NAN;
-  Eigen::Matrix<double, 2, 11> j = Eigen::Matrix<double, 2, 11>::Zero();
   auto world = [&](const Eigen::Matrix<double, 11, 1>& p) -> Eigen::Vector2d {
     return CameraFromParameters(p, camera.width, camera.height).BackProjectToPlane(pixel, plane_offset).head<2>();
   };
-  for (int i = 0; i < 11; ++i) {
-    const double step = 1e-3 * std::sqrt(std::max(0.0, camera_covariance(i, i)));
-    if (!(step > 0)) continue;
-    Eigen::Matrix<double, 11, 1> plus = camera_parameters, minus = camera_parameters;
-    plus(i) += step;
-    minus(i) -= step;
-    j.col(i) = (world(plus) - world(minus)) / (2 * step);
-  }
+  const Eigen::Matrix<double, 2, 11> j = NumericJacobian<2>(camera_parameters, camera_covariance, world);
   const Eigen::Matrix2d world_covariance = j * camera_covariance * j.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(world_covariance);
   return std::sqrt(std::max(0.0, solver.eigenvalues()(1)));
@@ -919,25 +920,33 @@ Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Js
 
 }  // namespace
 
-Json FieldFit::ToJson() const {
-  Json parameter_rows = Json::array();
+Json ParameterTableJson(const std::vector<ParameterEstimate>& parameters) {
+  Json rows = Json::array();
   for (const auto& p : parameters) {
     Json share = Json::object();
     for (const auto& [source, fraction] : p.share) share[source] = fraction;
-    parameter_rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
-                              {"note", p.note}, {"sources", share}});
+    rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
+                    {"note", p.note}, {"sources", share}});
   }
-  Json pose_rows = Json::array();
+  return rows;
+}
+
+Json PoseTableJson(const std::vector<PoseEstimate>& poses) {
+  Json rows = Json::array();
   for (const auto& p : poses)
-    pose_rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
-                         {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"corners", p.corners},
-                         {"first_frame", p.first_frame}, {"last_frame", p.last_frame}});
+    rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
+                    {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"corners", p.corners},
+                    {"first_frame", p.first_frame}, {"last_frame", p.last_frame}});
+  return rows;
+}
+
+Json FieldFit::ToJson() const {
   Json residual_rows = Json::array();
   for (const auto& r : residuals)
     residual_rows.push_back({{"source", r.source}, {"count", r.count}, {"rms_px", r.rms_px}, {"max_px", r.max_px}});
   return {{"model", {{"distortion", DistortionModelName(distortion)}, {"focal_determined", focal_determined},
                      {"centre_fitted", centre_fitted}}},
-          {"parameters", parameter_rows}, {"poses", pose_rows}, {"sources", residual_rows},
+          {"parameters", ParameterTableJson(parameters)}, {"poses", PoseTableJson(poses)}, {"sources", residual_rows},
           {"rms_px", rms_px}, {"sigma_px", sigma_px}, {"iterations", iterations}, {"camera", camera.ToJson()},
           {"evidence", evidence}, {"warnings", warnings}};
 }

@@ -147,6 +147,11 @@ struct FieldFit {
   double side = 1;          // +1 when the camera is on the +Z side of the plane
 };
 
+// calib.json's rows of the parameter table ({name, value, sigma, determined, note, sources}) and
+// of the poses ({label, x_m, y_m, offset_m, tilt_deg, rotation_deg, rms_px, ...}).
+Json ParameterTableJson(const std::vector<ParameterEstimate>& parameters);
+Json PoseTableJson(const std::vector<PoseEstimate>& poses);
+
 // The fit. Throws InputError(source, ...) when the inputs cannot place the world (no placed pose
 // and fewer than 4 world points), a pose has fewer than 4 corners, or a line fewer than 3 pixels.
 // Degenerate inputs (one pose, poses all at one place, collinear lines) fall back to the

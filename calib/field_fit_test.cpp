@@ -136,6 +136,15 @@ void PrintStats(const char* what, const std::vector<double>& values) {
               *std::max_element(values.begin(), values.end()));
 }
 
+// The field error's statistics over the draws of one lens.
+void PrintFieldStats(const char* inputs, double k1, double k2, const std::vector<double>& rms, const std::vector<double>& worst) {
+  char label[96];
+  std::snprintf(label, sizeof label, "%s, k1 %+.2f k2 %+.2f: RMS (mm)", inputs, k1, k2);
+  PrintStats(label, rms);
+  std::snprintf(label, sizeof label, "%s, k1 %+.2f k2 %+.2f: max (mm)", inputs, k1, k2);
+  PrintStats(label, worst);
+}
+
 const std::vector<std::pair<double, double>> kLenses = {{-0.1, 0}, {-0.05, 0}, {-0.03, 0}, {0, 0}, {0.03, 0}, {-0.08, 0.05}};
 constexpr int kDraws = 5;
 constexpr double kCornerNoisePx = 0.05;  // twice the refined tag corners' error in a noisy image (tag_detection_test)
@@ -152,11 +161,7 @@ TEST(FieldFit, PosesAlongTheFieldCalibrateTheWholeField) {
       EXPECT_LE(e.rms_mm, 10) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
       EXPECT_LE(e.max_mm, 25) << "k1 " << k1 << " k2 " << k2 << " draw " << draw;
     }
-    char label[96];
-    std::snprintf(label, sizeof label, "5 poses, k1 %+.2f k2 %+.2f: RMS (mm)", k1, k2);
-    PrintStats(label, rms);
-    std::snprintf(label, sizeof label, "5 poses, k1 %+.2f k2 %+.2f: max (mm)", k1, k2);
-    PrintStats(label, worst);
+    PrintFieldStats("5 poses", k1, k2, rms, worst);
   }
 }
 
@@ -187,11 +192,7 @@ TEST(FieldFit, OnePosePlusLinesCalibrateTheWholeField) {
       }
       if (k1 != 0) EXPECT_TRUE(k1_estimate.determined) << "k1 " << k1 << " draw " << draw;
     }
-    char label[96];
-    std::snprintf(label, sizeof label, "1 pose + lines, k1 %+.2f k2 %+.2f: RMS (mm)", k1, k2);
-    PrintStats(label, rms);
-    std::snprintf(label, sizeof label, "1 pose + lines, k1 %+.2f k2 %+.2f: max (mm)", k1, k2);
-    PrintStats(label, worst);
+    PrintFieldStats("1 pose + lines", k1, k2, rms, worst);
   }
 }
 
