@@ -611,6 +611,7 @@ CalibrationResult CalibrateField(const std::vector<TagPose>& input_poses, int pl
   CalibrationResult result;
   result.calibration = fit.calibration;
   FillFieldReport(fit, input, options, result.report);
+  result.field = fit;
   Json placement = {{"placed_by", options.frame_position ? "frame position" : options.origin_px ? "origin" : "world points"},
                     {"placed_pose", placed + 1}, {"rotation_deg", options.rotation_deg.value_or(0)},
                     {"tag_size_m", options.tag_size.value_or(0.5)}, {"frame_size_m", options.frame_size.value_or(2.0)}};

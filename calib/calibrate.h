@@ -76,6 +76,9 @@ struct CalibrationResult {
   std::vector<ControlPoint> points;     // every control point, positions in the world frame
   std::optional<Eigen::Vector2d> origin_px;  // given, or where the frame position puts the origin
   cv::Mat image;                        // the (first used) calibration frame, empty without image
+  // The joint field fit (CalibrateField): WorldSigmaAt / UndeterminedErrorAt for the error map;
+  // empty for the single-image calibration.
+  std::optional<FieldFit> field;
   // calib.json: PlaneCalibration::ToJson() plus "report".
   Json ToJson() const;
 };

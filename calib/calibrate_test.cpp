@@ -540,6 +540,8 @@ TEST(CalibrateField, PosesAlongTheFieldPlacedByTheOrigin) {
   EXPECT_TRUE(result.report.parameters[0].determined);  // f from the tilted poses
   EXPECT_NEAR(result.report.parameters[5].value, 10.0, 0.3);
   EXPECT_EQ(result.report.poses.size(), 5u);
+  ASSERT_TRUE(result.field.has_value());
+  EXPECT_GT(result.field->WorldSigmaAt(truth.Project({5, 0, 0})), 0);
   EXPECT_NEAR(result.report.poses[3].dz, 0.2 - std::sin(30 * M_PI / 180), 0.05);  // the centre of the frame turned about tag 0
   const std::string text = result.report.ToText();
   EXPECT_NE(text.find("parameters (joint fit):"), std::string::npos) << text;
