@@ -100,14 +100,31 @@ class Tracker {
       index[k] = static_cast<int>(at - names_.begin());
       seeds[k] = seeds_[index[k]];
     }
-    for (const PointTrackReport& report : result_.points)
-      if (report.seed_quality < 1) return false;
     const auto step_done = [this] {
       ++done_;
       if (progress_) progress_(done_, total_);
     };
-    return TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
-                              step_done);
+    if (!TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
+                            step_done))
+      return false;
+    // The fit moved the seeds onto the limbs' centre lines: reported like a seed snapped to its
+    // marker. A thin part (the ski) may have looked like the empty scene to the patch test; the
+    // model's own look at the seed frame judges it now.
+    const int row = seed_frame_ - first_;
+    for (PointTrackReport& report : result_.points) {
+      const int i = result_.series.IndexOf(report.name);
+      report.used = result_.series.points[i][row];
+      if (!report.seed_problem.empty() && result_.series.quality[i][row] >= kFlaggedQuality) {
+        const std::string old_warning = "seed of " + report.name + ": " + report.seed_problem;
+        std::erase(result_.warnings, old_warning);
+        report.seed_problem.clear();
+        report.seed_quality = 1;
+      }
+      if ((report.used - report.seed).norm() > 1.5)
+        result_.warnings.push_back("seed of " + report.name + " moved " + Fixed((report.used - report.seed).norm()) +
+                                   " px onto the limb's centre line");
+    }
+    return true;
   }
 
   void BuildBackground() {

@@ -90,6 +90,25 @@ cv::Rect LimbModel::Extent(const LimbPose& pose, double margin, const cv::Size& 
   return {left, top, right - left, bottom - top};
 }
 
+SceneDifference DifferenceFromScene(const cv::Mat& frame, const cv::Mat& background) {
+  // Colour distance from the empty scene; its median over the frame (mostly scene) gives the
+  // noise (the distance of three channels of Gaussian noise has its median at 1.54 sigma).
+  SceneDifference out;
+  cv::Mat frame_f, scene_f, diff;
+  frame.convertTo(frame_f, CV_32FC3);
+  background.convertTo(scene_f, CV_32FC3);
+  cv::subtract(frame_f, scene_f, diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  cv::magnitude(channels[0], channels[1], out.distance);
+  cv::magnitude(out.distance, channels[2], out.distance);
+  std::vector<float> values(out.distance.begin<float>(), out.distance.end<float>());
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  out.noise = std::max(0.5, values[values.size() / 2] / 1.54);
+  out.foreground = std::max(12.0, 6 * out.noise);
+  return out;
+}
+
 std::optional<LimbModel> BuildLimbModel(const cv::Mat& seed_frame, const cv::Mat& background,
                                         const LimbLandmarks& seeds) {
   LimbModel model;
@@ -105,22 +124,13 @@ std::optional<LimbModel> BuildLimbModel(const cv::Mat& seed_frame, const cv::Mat
   model.seed_pose.hip = seeds[1];
   for (int s = 0; s < kLimbSegments; ++s) model.seed_pose.angle[s] = AngleOf(seeds[kAxis[s][1]] - seeds[kAxis[s][0]]);
 
-  // Colour distance from the empty scene; its median over the frame (mostly scene) gives the
-  // noise (the distance of three channels of Gaussian noise has its median at 1.54 sigma).
-  cv::Mat frame_f, scene_f, diff, distance;
+  const SceneDifference difference = DifferenceFromScene(seed_frame, background);
+  const cv::Mat& distance = difference.distance;
+  model.noise = difference.noise;
+  model.foreground = difference.foreground;
+  cv::Mat frame_f, scene_f;
   seed_frame.convertTo(frame_f, CV_32FC3);
   background.convertTo(scene_f, CV_32FC3);
-  cv::subtract(frame_f, scene_f, diff);
-  {
-    std::vector<cv::Mat> channels;
-    cv::split(diff, channels);
-    cv::magnitude(channels[0], channels[1], distance);
-    cv::magnitude(distance, channels[2], distance);
-  }
-  std::vector<float> values(distance.begin<float>(), distance.end<float>());
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  model.noise = std::max(0.5, values[values.size() / 2] / 1.54);
-  model.foreground = std::max(12.0, 6 * model.noise);
 
   // The athlete's region: the seeds' box grown by the trunk length (the head, the arms).
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;

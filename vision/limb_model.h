@@ -61,6 +61,15 @@ struct LimbModel {
   cv::Rect Extent(const LimbPose& pose, double margin, const cv::Size& size) const;
 };
 
+// How far each pixel's colour is from the empty scene (CV_32F, the frame's size), and what that
+// says of the sensor noise (grey levels) and of the distance above which a pixel shows the athlete.
+struct SceneDifference {
+  cv::Mat distance;
+  double noise = 2;
+  double foreground = 12;
+};
+SceneDifference DifferenceFromScene(const cv::Mat& frame, const cv::Mat& background);
+
 // The model from the seed frame (BGR), the empty scene (BGR, same size) and the seven seed
 // points. Empty when the seeds do not describe a body there (a segment without any pixel
 // differing from the scene, or degenerate lengths).

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/background_model.h"
+#include "vision/limb_seeds.h"
 
 namespace skjump {
 namespace {
@@ -280,10 +281,20 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
   std::vector<cv::Mat> samples;
   for (int f : BackgroundSampleFrames(first, last)) samples.push_back(colour(frames(f)));
   const cv::Mat background = MedianBackgroundColour(samples);
-  const std::optional<LimbModel> built = BuildLimbModel(colour(frames(seed_frame)), background, seeds);
+  const cv::Mat seed_image = colour(frames(seed_frame));
+  // The model keeps each joint where its seed lies in the limb: seeds moved onto the limbs'
+  // centre lines first (vision/limb_seeds.h).
+  const RefinedSeeds refined = RefineLimbSeeds(seed_image, background, seeds);
+  const std::optional<LimbModel> built = BuildLimbModel(seed_image, background, refined.points);
   if (!built) return false;
   const LimbFitter fitter(*built, background);
   const LimbModel& model = fitter.model();
+  // The seed frame's row: the refined seeds, with what the model's look there says of them.
+  const LimbFit at_seed = fitter.Fit(seed_image, model.seed_pose, model.seed_pose);
+  for (int k = 0; k < 7; ++k) {
+    series.points[landmark_index[k]][seed_frame - first] = refined.points[k];
+    series.quality[landmark_index[k]][seed_frame - first] = at_seed.quality[k];
+  }
   for (int step : {+1, -1}) {
     if ((step > 0 && direction == TrackDirection::kBackward) || (step < 0 && direction == TrackDirection::kForward))
       continue;

@@ -66,9 +66,10 @@ class LimbFitter {
 
 // Tracks the seven landmarks (kLandmarkNames order; landmark k is column landmark_index[k] of
 // `series`) through frames [first, last] from `seeds` on `seed_frame`, forward and/or
-// backward: the empty scene from frames spread over the clip, the model from the seed frame,
-// then a fit per frame from the previous one. Rows of `series` are frames first..last; the
-// seed frame's row is left as the caller wrote it; a landmark outside the image is missing.
+// backward: the empty scene from frames spread over the clip, the seeds refined on the seed
+// frame (vision/limb_seeds.h), the model from the seed frame, then a fit per frame from the
+// previous one. Rows of `series` are frames first..last; the seed frame's row gets the refined
+// seeds and the model's quality there; a landmark outside the image is missing.
 // `step_done` is called after every frame. Returns false, writing nothing, when the clip is
 // too short for an empty scene (under 9 frames) or the seeds do not make a model there.
 bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed_frame, TrackDirection direction,
