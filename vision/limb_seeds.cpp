@@ -5,6 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 namespace skjump {
 namespace {
 
@@ -55,20 +57,20 @@ std::optional<Crossing> CrossLimb(const cv::Mat& distance, double foreground, co
   }
   // None, or one that reaches the slice's end (wider than a limb, or another part joined to it).
   if (best_b <= 0 || best_e >= n - 1) return std::nullopt;
-  // Its anti-aliased edges too (up to 1.5 px, not into another run).
-  int b = best_b, e = best_e;
-  for (int k = 0; k < 3 && b > 0 && v[b - 1] <= foreground; ++k) --b;
-  for (int k = 0; k < 3 && e < n - 1 && v[e + 1] <= foreground; ++k) ++e;
-  double peak = 0, sum = 0, moment = 0;
-  for (int i = b; i <= e; ++i) {
-    peak = std::max(peak, v[i]);
-    sum += v[i];
-    moment += v[i] * (i - m) * kStep;
-  }
+  // The outline's two edges where the crossing is at half its peak (linear between samples):
+  // a colour that changes across the limb (an arm over a thigh) does not move its middle.
+  double peak = 0;
+  for (int i = best_b; i <= best_e; ++i) peak = std::max(peak, v[i]);
+  const double level = 0.5 * peak;
+  int l = best_b, r = best_e;
+  while (v[l] < level) ++l;
+  while (v[r] < level) --r;
+  const double left = (l - (v[l] - level) / std::max(1e-9, v[l] - v[l - 1]) - m) * kStep;
+  const double right = (r + (v[r] - level) / std::max(1e-9, v[r] - v[r + 1]) - m) * kStep;
   Crossing c;
-  c.centre = moment / sum;
+  c.centre = 0.5 * (left + right);
   c.width = (best_e - best_b + 1) * kStep;
-  for (int i = b; i <= e; ++i) c.width_half += v[i] >= 0.5 * peak ? kStep : 0;
+  c.width_half = right - left;
   return c;
 }
 
@@ -91,12 +93,16 @@ std::optional<Line> FitAxis(const SceneDifference& diff, const Eigen::Vector2d& 
       c->t = t;
       crossings.push_back(*c);
     }
+  // Another part over the limb (an arm, the trunk's end) only widens it: the limb's own width
+  // is that of its narrower slices.
   std::vector<double> widths;
   for (const Crossing& c : crossings) widths.push_back(c.width);
-  const double typical = Median(widths);
+  if (widths.size() < 5) return std::nullopt;
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 4, widths.end());
+  const double typical = widths[widths.size() / 4];
   std::vector<Crossing> kept;
   for (const Crossing& c : crossings)
-    if (std::abs(c.width - typical) <= 0.3 * typical + 1) kept.push_back(c);
+    if (c.width <= 1.2 * typical + 1 && c.width >= 0.8 * typical - 1) kept.push_back(c);
   double alpha = 0, beta = 0;
   for (int pass = 0; pass < 3; ++pass) {
     if (kept.size() < 5) return std::nullopt;
@@ -147,24 +153,25 @@ std::optional<Eigen::Vector2d> Joint(const std::optional<Line>& first, const std
 }
 
 // The ski's end beyond `seed` in direction `outward` along its centre line: where the line's
-// contrast falls to half its value on the ski, less half the ski's thickness (the end is round).
-std::optional<Eigen::Vector2d> SkiEnd(const SceneDifference& diff, const Line& ski, const Eigen::Vector2d& seed,
-                                      const Eigen::Vector2d& outward, double search) {
+// contrast falls to half of what it was just before, less half the ski's thickness (the end is
+// round). None where the empty scene itself has an edge there (a static object, the barrier,
+// that the ski passes behind).
+std::optional<Eigen::Vector2d> SkiEnd(const SceneDifference& diff, const cv::Mat& scene_grey, const Line& ski,
+                                      const Eigen::Vector2d& seed, const Eigen::Vector2d& outward, double search) {
   const Eigen::Vector2d base = OnLine(ski, seed);
-  std::vector<double> on_ski;
-  for (double t = search; t <= 3 * search; t += 1) on_ski.push_back(Sample(diff.distance, base - t * outward));
-  const double plateau = Median(on_ski);
-  if (!(plateau > diff.foreground)) return std::nullopt;
   constexpr double kAlong = 0.25;
-  double previous = Sample(diff.distance, base - search * outward);
-  if (previous < 0.5 * plateau) return std::nullopt;
-  for (double t = -search + kAlong; t <= search; t += kAlong) {
-    const double value = Sample(diff.distance, base + t * outward);
-    if (value < 0.5 * plateau) {
-      const double edge = t - kAlong + kAlong * (previous - 0.5 * plateau) / std::max(1e-9, previous - value);
-      return base + (edge - 0.5 * ski.width_half) * outward;
-    }
-    previous = value;
+  const int window = int(std::ceil(std::max(2.0, ski.width_half) / kAlong));
+  std::vector<double> values;
+  for (double t = -search; t <= search; t += kAlong) values.push_back(Sample(diff.distance, base + t * outward));
+  for (size_t i = window; i < values.size(); ++i) {
+    const double before = *std::max_element(values.begin() + (i - window), values.begin() + i);
+    if (before <= diff.foreground || values[i] >= 0.5 * before) continue;
+    const double level = 0.5 * before;
+    const double edge = -search + kAlong * (double(i) - (level - values[i]) / std::max(1e-9, values[i - 1] - values[i]));
+    const Eigen::Vector2d at = base + edge * outward;
+    const double step = Sample(scene_grey, at + 1.5 * outward) - Sample(scene_grey, at - 1.5 * outward);
+    if (std::abs(step) > diff.foreground) return std::nullopt;
+    return base + (edge - 0.5 * ski.width_half) * outward;
   }
   return std::nullopt;
 }
@@ -175,12 +182,16 @@ RefinedSeeds RefineLimbSeeds(const cv::Mat& frame, const cv::Mat& background, co
   RefinedSeeds out;
   out.points = seeds;
   const SceneDifference diff = DifferenceFromScene(frame, background);
+  cv::Mat scene_grey;
+  cv::cvtColor(background, scene_grey, cv::COLOR_BGR2GRAY);
+  scene_grey.convertTo(scene_grey, CV_32F);
   const double thigh_length = (seeds[2] - seeds[1]).norm();
   // Slices reach past any limb's half width plus a seed's error; a seed further off than a
   // fifth of the thigh is not corrected by this (another part would be as near).
   const double reach = 0.5 * thigh_length + 4, limit = std::max(5.0, 0.2 * thigh_length);
   const auto trunk = FitAxis(diff, seeds[1], seeds[0], 0.25, 0.75, reach);
-  const auto thigh = FitAxis(diff, seeds[1], seeds[2], 0.25, 0.75, reach);
+  // The thigh's lower part: the trunk's round end and the hand cover its upper end.
+  const auto thigh = FitAxis(diff, seeds[1], seeds[2], 0.4, 0.8, reach);
   // The shank's upper part: the boot's cuff covers its lower end.
   const auto shank = FitAxis(diff, seeds[2], seeds[3], 0.2, 0.6, reach);
   const auto ski = FitAxis(diff, seeds[6], seeds[5], 0.03, 0.97, reach);
@@ -195,8 +206,8 @@ RefinedSeeds RefineLimbSeeds(const cv::Mat& frame, const cv::Mat& background, co
   if (shank) place(3, OnLine(*shank, seeds[3]));
   if (ski) {
     const double search = std::max(8.0, 0.05 * (seeds[5] - seeds[6]).norm());
-    place(5, SkiEnd(diff, *ski, seeds[5], ski->direction, search));
-    place(6, SkiEnd(diff, *ski, seeds[6], -ski->direction, search));
+    place(5, SkiEnd(diff, scene_grey, *ski, seeds[5], ski->direction, search));
+    place(6, SkiEnd(diff, scene_grey, *ski, seeds[6], -ski->direction, search));
   }
   for (int k = 0; k < 7; ++k) out.moved[k] = (out.points[k] - seeds[k]).norm();
   return out;
