@@ -3,7 +3,7 @@
 #include <cmath>
 
 
-#include "analysis/h264_encoder.h"
+#include "vision/h264_encoder.h"
 #include "core/error.h"
 #include "vision/video_reader.h"
 

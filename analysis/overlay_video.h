@@ -18,7 +18,7 @@ struct OverlayVideoOptions {
   int slow_motion = 1;             // written at fps / slow_motion (every frame kept)
   std::optional<cv::Size> crop;    // a window of this size following the athlete's CoG
   std::string title;
-  // x264 preset (analysis/h264_encoder.h). "veryfast" takes about half the CPU time of x264's
+  // x264 preset (vision/h264_encoder.h). "veryfast" takes about half the CPU time of x264's
   // default "medium" on a 200-frame 640x480 clip; still H.264 High, yuv420p, which browsers play.
   std::string encoder_preset = "veryfast";
 };

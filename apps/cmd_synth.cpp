@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include "apps/commands.h"
 #include "core/error.h"
@@ -26,7 +27,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on";
+  std::string blur = "on", barrier = "on", markers = "on", scene = "plain";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -73,6 +74,10 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_flag("--force", o->force, "Replace an existing output folder");
   cmd->add_option("--seed", s.seed, "Random seed (noise, vibration, recorder start); same seed, same trial")
       ->capture_default_str();
+  cmd->add_option("--scene", o->scene,
+                  "Scene looks: plain (the original), cluttered, dark_suit, light_suit, flicker, cloud, shake, h264, "
+                  "far, hard, or random (every aspect drawn from --seed; the options given override the draw)")
+      ->capture_default_str();
   cmd->add_option("--posture", s.posture, "Take-off and flight posture: hip_large, hip_small or mh")
       ->capture_default_str();
   cmd->add_option("--fps", s.fps, "Video frame rate")->capture_default_str();
@@ -80,10 +85,16 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--height", s.height, "Image height in pixels")->capture_default_str();
   cmd->add_option("--k1", s.k1, "Radial lens distortion k1 (normalised coordinates)")->capture_default_str();
   cmd->add_option("--noise", s.noise, "Video sensor noise sigma in grey levels")->capture_default_str();
-  cmd->add_option("--blur", o->blur, "Motion blur over a 1/1000 s exposure: on|off")->capture_default_str();
+  cmd->add_option("--blur", o->blur, "Motion blur over the exposure: on|off")->capture_default_str();
+  cmd->add_option("--exposure", s.exposure, "Exposure (shutter) time in s, e.g. 0.004 to 0.0005")->capture_default_str();
+  cmd->add_option("--codec", s.codec, "Video codec: mjpeg (default) or h264 (libx264 at --crf)");
+  cmd->add_option("--crf", s.crf, "x264 constant rate factor of --codec h264 (23 x264's default, 28-32 low bitrate)")
+      ->capture_default_str();
   cmd->add_option("--barrier", o->barrier, "The 20 cm side barrier that hides the feet on the in-run: on|off")
       ->capture_default_str();
-  cmd->add_option("--markers", o->markers, "High-contrast joint markers at the seven landmarks: on|off")
+  cmd->add_option("--markers", o->markers,
+                  "Joint markers at the seven landmarks: on|off, or a style: none, disc (bright disc in a dark ring, "
+                  "on), white (white disc), rings (black-white rings), tape (bright band across the limb)")
       ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
@@ -121,7 +132,17 @@ void AddSynthCommand(CLI::App& app) {
     SynthOptions options = o->synth;
     options.blur = OnOff(o->blur, "--blur");
     options.barrier = OnOff(o->barrier, "--barrier");
-    options.markers = OnOff(o->markers, "--markers");
+    options.scene = SceneStyleFor(o->scene, options.seed);
+    if (o->markers == "on" || o->markers == "off") {
+      options.markers = OnOff(o->markers, "--markers");
+    } else {
+      options.scene.markers = MarkerStyleByName(o->markers);
+      options.markers = options.scene.markers != MarkerStyle::kNone;
+    }
+    std::set<std::string> given;
+    for (const char* name : {"--noise", "--exposure", "--blur", "--codec", "--crf", "--fps", "--width", "--height", "--markers"})
+      if (cmd->count(name)) given.insert(name);
+    ApplySceneStyle(options, given);
     if (cmd->count("--speed")) options.speed = o->speed;
     if (cmd->count("--vmax")) options.vmax = o->vmax;
     if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;
@@ -148,7 +169,9 @@ void AddSynthCommand(CLI::App& app) {
     std::printf("synthetic trial in %s (%d frames, %s) in %.1f s (video %.1f s)\n", report.out.string().c_str(),
                 report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
     std::printf("  trial.json, video.mp4, calib.png, force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
-                "truth/camera.json\n");
+                "truth/camera.json%s\n", options.scene.name == "plain" ? "" : ", truth/scene.json");
+    if (options.scene.name != "plain")
+      std::printf("  scene %s: %s\n", options.scene.name.c_str(), SceneStyleJson(options.scene)["family"].dump().c_str());
   });
 }
 

@@ -131,6 +131,7 @@ cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hi
   scene.barrier = render.barrier;
   scene.barrier_height = render.barrier_height;
   scene.barrier_z = render.barrier_z;
+  scene.style = render.style;
   scene.extra_supersampling = 16;
   SceneLayers layers = RenderScene(camera, hill, scene,
                                    [&](SampleCanvas& canvas) { DrawTarget(canvas, camera, hill, target, layout); });

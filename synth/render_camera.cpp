@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "core/error.h"
 
 namespace skjump {
@@ -23,6 +25,22 @@ CameraModel DefaultSyntheticCamera(int width, int height, double k1) {
                      std::to_string(width) + "x" + std::to_string(height) + "); use k1 >= " +
                      std::to_string(-std::pow(2.0 / 3.0 / (1.02 * corner), 2) / 3));
   return camera;
+}
+
+CameraModel SceneCamera(int width, int height, double k1, double distance, double zoom, double roll_deg) {
+  CameraModel camera = DefaultSyntheticCamera(width, height, k1);
+  if (distance == kSyntheticCameraDistance && zoom == 1 && roll_deg == 0) return camera;
+  const double f = zoom * width * distance / (kSyntheticViewRight - kSyntheticViewLeft);
+  const Eigen::Vector3d centre(0.5 * (kSyntheticViewLeft + kSyntheticViewRight), kSyntheticViewCentreY, distance);
+  CameraModel scene = CameraModel::LookingAlongMinusZ(f, f, width, height, centre);
+  scene.k1 = k1;
+  // Image y points down: a counter-clockwise roll in the image turns the camera frame about z by -roll.
+  const double r = -roll_deg * M_PI / 180;
+  Eigen::Matrix3d roll;
+  roll << std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1;
+  scene.R = roll * scene.R;
+  scene.t = -scene.R * centre;
+  return scene;
 }
 
 Eigen::Vector2d ProjectAthletePoint(const CameraModel& camera, const Eigen::Vector2d& world, double plane_offset) {

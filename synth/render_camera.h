@@ -29,6 +29,10 @@ inline constexpr double kSyntheticViewCentreY = 0.8;      // m, world Y on the o
 // so k1 = +-0.1 moves them by about 9 % of r). Throws UsageError when k1 is so negative (about
 // below -0.13 at 4:3, -0.16 at 16:9) that the distortion folds over inside the image.
 CameraModel DefaultSyntheticCamera(int width, int height, double k1 = 0);
+// The same camera at `distance` m from the plane Z = 0 with a focal length `zoom` times the one
+// that frames the study's view from there, rolled by roll_deg about its optical axis
+// (counter-clockwise in the image). distance 10, zoom 1, roll 0 is DefaultSyntheticCamera.
+CameraModel SceneCamera(int width, int height, double k1, double distance, double zoom, double roll_deg);
 
 // Pixel of an athlete landmark: world (x, y) in metres in the athlete's plane, which lies
 // plane_offset metres nearer the camera than the calibration plane (Z = plane_offset).

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "synth/render_clutter.h"
+
 namespace skjump {
 namespace {
 
@@ -71,7 +73,8 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
   const cv::Mat clouds = SmoothNoise({w, h}, std::max(8, w / 12), 7);
   for (int y = 0; y < h; ++y) {
     const float f = static_cast<float>(y) / h;
-    const cv::Vec3f sky = cv::Vec3f(205, 150, 95) * (1 - f) + cv::Vec3f(240, 222, 200) * f;
+    const cv::Vec3f sky = options.style.custom_sky ? options.style.sky_top * (1 - f) + options.style.sky_bottom * f
+                                                   : cv::Vec3f(205, 150, 95) * (1 - f) + cv::Vec3f(240, 222, 200) * f;
     auto* row = layers.background.ptr<cv::Vec3f>(y);
     const auto* c = clouds.ptr<float>(y);
     for (int x = 0; x < w; ++x) {
@@ -95,6 +98,7 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
     trees.push_back({60, -80});
     trees.push_back({-60, -80});
     fill_world(canvas, trees, kTreeDepth, kTrees);
+    DrawFarClutter(canvas, camera, options.style);
 
     // Landing slope after the edge, continued flat under the table.
     Polygon landing;
@@ -123,11 +127,13 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
     fill_world(canvas, band, 0, kInrunSnow);
     // The edge marker: a red stripe down the front face starting just under the edge.
     fill_world(canvas, {{-0.06, -0.15}, {0, -0.15}, {0, -0.65}, {-0.06, -0.65}}, 0, kEdgeMarker);
+    DrawInrunClutter(canvas, camera, hill, options.style);
 
     cv::Mat premultiplied, alpha;
     canvas.Accumulate(premultiplied, alpha, 1.0f);
     CompositeOver(layers.background, premultiplied, alpha);
   }
+  ApplyShadows(layers.background, camera, hill, options.style);
 
   // Texture: low-frequency shading and fine grain, strongest on the snow.
   const cv::Mat shading = SmoothNoise({w, h}, std::max(4, w / 40), 21);

@@ -12,6 +12,7 @@
 #include "calib/camera_model.h"
 #include "core/inrun_profile.h"
 #include "synth/render_raster.h"
+#include "synth/scene_style.h"
 
 namespace skjump {
 
@@ -37,6 +38,7 @@ struct SceneOptions {
   // than the video: 4x4 puts its tag edges on a quarter-pixel grid, which biases detected corners
   // by up to 0.1 px.
   int extra_supersampling = kSupersampling;
+  SceneStyle style;  // sky and clutter (synth/render_clutter.h); the default is the plain scene
 };
 // Draws the static scene. `extra` is called with an empty full-image canvas after the textured
 // scene is composed, to add objects standing in front of it and behind the barrier (the

@@ -16,6 +16,7 @@
 #include "synth/render_noise.h"
 #include "synth/render_raster.h"
 #include "synth/render_scene.h"
+#include "vision/h264_encoder.h"
 
 namespace skjump {
 namespace {
@@ -51,7 +52,8 @@ struct FrameRenderer::Impl {
   cv::Mat with_barrier;  // CV_32FC3: the background with the barrier already over it
 
   std::vector<Polygon> ProjectedShapes(const BodyPose& pose, std::vector<cv::Vec3b>* colours) const {
-    const std::vector<AthleteShape> shapes = AthleteShapes(pose, options.markers ? options.marker_radius : 0);
+    const std::vector<AthleteShape> shapes =
+        AthleteShapes(pose, options.markers ? options.marker_radius : 0, options.style.look, options.style.markers);
     std::vector<Polygon> out;
     out.reserve(shapes.size());
     if (colours) colours->clear();
@@ -63,7 +65,7 @@ struct FrameRenderer::Impl {
   }
 
   // The athlete averaged over the given instants, composited into a float image.
-  cv::Mat Render(const std::vector<BodyPose>& poses, uint64_t noise_stream, bool noise) const {
+  cv::Mat Render(const std::vector<BodyPose>& poses, uint64_t noise_stream, bool noise, int frame_index = -1) const {
     std::vector<std::vector<Polygon>> projected;
     std::vector<cv::Vec3b> colours;
     std::vector<Polygon> all;
@@ -86,9 +88,25 @@ struct FrameRenderer::Impl {
       CompositeOver(region, layers.barrier_colour(roi), layers.barrier_alpha(roi));
       region.copyTo(image(roi));
     }
+    if (frame_index >= 0) ApplyLightAndShake(image, frame_index);
     if (noise && options.noise_sigma > 0)
       AddGaussianNoise(image, options.noise_sigma, SplitMix64(options.seed ^ SplitMix64(noise_stream)));
     return image;
+  }
+
+  void ApplyLightAndShake(cv::Mat& image, int frame_index) const {
+    const double fps = options.fps > 0 ? options.fps : 240;
+    const double duration = options.clip_frames > 0 ? options.clip_frames / fps : 1.0;
+    const double gain = options.style.LightGain(frame_index / fps, duration, options.exposure_s);
+    if (gain != 1.0) image *= gain;
+    const Eigen::Vector2d d = options.style.Shake(frame_index, fps);
+    if (d.isZero()) return;
+    // Output pixel p shows the scene at p - d: a point's pixel moves by +d. Bilinear
+    // interpolation keeps a blob's centroid moved by exactly d.
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, d.x(), 0, 1, d.y());
+    cv::Mat moved;
+    cv::warpAffine(image, moved, shift, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    image = moved;
   }
 
   float BarrierAlpha(const Eigen::Vector2d& pixel) const {
@@ -111,6 +129,7 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const InrunProfile& hill
   scene.barrier = options.barrier;
   scene.barrier_height = options.barrier_height;
   scene.barrier_z = options.barrier_z;
+  scene.style = options.style;
   impl_->layers = RenderScene(camera, hill, scene);
   impl_->with_barrier = impl_->layers.background.clone();
   CompositeOver(impl_->with_barrier, impl_->layers.barrier_colour, impl_->layers.barrier_alpha);
@@ -142,7 +161,7 @@ cv::Mat FrameRenderer::RenderFrame(const PoseFunction& pose, double t, int frame
     poses.push_back(pose(t));
   }
   cv::Mat out;
-  impl_->Render(poses, static_cast<uint64_t>(frame_index) + 1, true).convertTo(out, CV_8UC3);
+  impl_->Render(poses, static_cast<uint64_t>(frame_index) + 1, true, frame_index).convertTo(out, CV_8UC3);
   return out;
 }
 
@@ -177,6 +196,10 @@ std::array<bool, 7> FrameRenderer::VisibleLandmarks(const BodyPose& pose, double
   return visible;
 }
 
+Eigen::Vector2d FrameRenderer::ShakeOffset(int frame_index) const {
+  return impl_->options.style.Shake(frame_index, impl_->options.fps > 0 ? impl_->options.fps : 240);
+}
+
 Eigen::Vector2d FrameRenderer::Project(const Eigen::Vector2d& world) const {
   return ProjectAthletePoint(impl_->camera, world, impl_->options.plane_offset);
 }
@@ -208,27 +231,37 @@ VideoReport RenderVideo(const FrameRenderer& renderer, const PoseFunction& pose,
       out.parent_path() / ("." + out.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".mp4");
   VideoReport report;
   cv::VideoWriter writer;
-  const std::vector<std::string> codecs =
-      options.fourcc.empty() ? std::vector<std::string>{"MJPG", "avc1", "mp4v"} : std::vector<std::string>{options.fourcc};
-  for (const std::string& codec : codecs) {
-    if (codec.size() != 4) throw std::invalid_argument("RenderVideo: a fourcc has 4 characters, not '" + codec + "'");
-    if (OpenWriter(writer, tmp, codec, options.fps, cv::Size(camera.width, camera.height))) {
-      report.codec = codec;
-      break;
+  std::unique_ptr<H264Encoder> h264;
+  const cv::Size size(camera.width, camera.height);
+  if (options.fourcc == "h264") {
+    h264 = std::make_unique<H264Encoder>(tmp, options.fps, size, "veryfast", options.crf);
+    report.codec = "h264 crf " + std::to_string(options.crf);
+  } else {
+    const std::vector<std::string> codecs = options.fourcc.empty() ? std::vector<std::string>{"MJPG", "avc1", "mp4v"}
+                                                                   : std::vector<std::string>{options.fourcc};
+    for (const std::string& codec : codecs) {
+      if (codec.size() != 4) throw std::invalid_argument("RenderVideo: a fourcc has 4 characters, not '" + codec + "'");
+      if (OpenWriter(writer, tmp, codec, options.fps, size)) {
+        report.codec = codec;
+        break;
+      }
     }
+    if (!writer.isOpened())
+      throw std::runtime_error("RenderVideo: OpenCV's FFmpeg backend cannot encode " +
+                               (options.fourcc.empty() ? std::string("MJPEG, H.264 or MPEG-4") : options.fourcc) + " here");
   }
-  if (!writer.isOpened()) throw std::runtime_error("RenderVideo: OpenCV's FFmpeg backend cannot encode " +
-                             (options.fourcc.empty() ? std::string("MJPEG, H.264 or MPEG-4") : options.fourcc) + " here");
   try {
     const int n = static_cast<int>(frame_times.size());
     for (int i = 0; i < n; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       const cv::Mat frame = renderer.RenderFrame(pose, frame_times[i], i);
       report.render_seconds += Seconds(t0);
-      writer.write(frame);
+      if (h264) h264->Write(frame);
+      else writer.write(frame);
       if (progress) progress(i + 1, n);
     }
-    writer.release();
+    if (h264) h264->Close();
+    else writer.release();
     cv::VideoCapture check(tmp.string(), cv::CAP_FFMPEG);
     const double frames = check.get(cv::CAP_PROP_FRAME_COUNT), fps = check.get(cv::CAP_PROP_FPS);
     if (!check.isOpened() || std::lround(frames) != n || std::abs(fps - options.fps) > 1e-3 * options.fps)

@@ -21,6 +21,7 @@
 #include "calib/camera_model.h"
 #include "core/inrun_profile.h"
 #include "synth/body_pose.h"
+#include "synth/scene_style.h"
 
 namespace skjump {
 
@@ -38,7 +39,13 @@ struct RenderOptions {
   double marker_radius = 0.065;   // m, bright disc; the dark ring around it reaches 1.8x this
   double plane_offset = 0;        // m, the athlete's landmarks lie at Z = plane_offset
   uint64_t seed = 1;              // noise seed; frame n uses a stream derived from (seed, n)
-  // Video codec (fourcc); empty = automatic: 'MJPG' (MJPEG), else 'avc1' (H.264), else 'mp4v'.
+  // Looks of the scene: clutter, light over the clip, camera shake, athlete colours, marker style
+  // (style.markers, drawn when `markers`). Its noise/exposure/fps/size fields are not read (the
+  // fields above are).
+  SceneStyle style;
+  int clip_frames = 0;            // frames of the clip (the light's time scale); 0 = 1 s
+  int crf = 28;                   // x264 constant rate factor for fourcc "h264"
+  // Video codec (fourcc); "h264" = libx264 at `crf` through vision/h264_encoder.h; empty = automatic: 'MJPG' (MJPEG), else 'avc1' (H.264), else 'mp4v'.
   // MJPEG is the default because it keeps the markers: over 170 frames at 640x480 the decoded
   // marker centroids stayed within 0.22 px of the truth (raw frames 0.20 px, mp4v 0.23 px)
   // against 0.37 px for OpenCV's H.264 (its FFmpeg writer fixes libx264 at crf 23), at about
@@ -68,8 +75,9 @@ class FrameRenderer {
 
   // The athlete at one instant: no motion blur, no noise (CV_8UC3, BGR). For tests.
   cv::Mat RenderSharp(const BodyPose& pose) const;
-  // Frame `frame_index` at time t: the pose averaged over the exposure [t - e/2, t + e/2], plus
-  // the noise stream of (seed, frame_index). CV_8UC3, BGR.
+  // Frame `frame_index` at time t: the pose averaged over the exposure [t - e/2, t + e/2], the
+  // style's light gain and camera shake of that frame (the whole picture moved by
+  // ShakeOffset(frame_index), bilinear), plus the noise stream of (seed, frame_index). CV_8UC3, BGR.
   cv::Mat RenderFrame(const PoseFunction& pose, double t, int frame_index) const;
   // The static scene without the athlete (CV_8UC3, no noise).
   cv::Mat Background() const;
@@ -81,7 +89,9 @@ class FrameRenderer {
   // margin_px = 0 tests the point alone.
   bool LandmarkVisible(const Eigen::Vector2d& world, double margin_px = -1) const;
   std::array<bool, 7> VisibleLandmarks(const BodyPose& pose, double margin_px = -1) const;
-  // Pixel of an athlete point (ProjectAthletePoint with the options' plane_offset).
+  // The camera shake of a frame (px): truth pixels of that frame are Project(...) + this.
+  Eigen::Vector2d ShakeOffset(int frame_index) const;
+  // Pixel of an athlete point (ProjectAthletePoint with the options' plane_offset), without shake.
   Eigen::Vector2d Project(const Eigen::Vector2d& world) const;
   // Marker disc radius in px at a landmark (the dark ring reaches kMarkerRingFactor times it).
   double MarkerRadiusPx(const Eigen::Vector2d& world) const;

@@ -27,7 +27,11 @@ RenderOptions RenderOptionsFor(const SynthOptions& o) {
   r.height = o.height;
   r.fps = o.fps;
   r.noise_sigma = o.noise;
-  r.exposure_s = o.blur ? 1.0 / 1000 : 0.0;
+  r.exposure_s = o.blur ? o.exposure : 0.0;
+  r.style = o.scene;
+  r.style.markers = o.markers ? o.scene.markers : MarkerStyle::kNone;
+  if (o.codec == "h264") r.fourcc = "h264";
+  r.crf = o.crf;
   r.barrier = o.barrier;
   r.markers = o.markers;
   r.plane_offset = o.plane_offset;
@@ -47,6 +51,32 @@ Json OptionsJson(const SynthOptions& o) {
 
 }  // namespace
 
+void ApplySceneStyle(SynthOptions& o, const std::set<std::string>& given) {
+  SceneStyle& s = o.scene;
+  auto take = [&](const char* option) { return given.count(option) == 0; };
+  if (take("--noise")) o.noise = s.noise;
+  if (take("--exposure")) o.exposure = s.exposure_s;
+  if (take("--blur") && take("--exposure")) o.blur = s.exposure_s > 0;
+  if (take("--codec")) o.codec = s.codec;
+  if (take("--crf") && s.crf > 0) o.crf = s.crf;
+  if (take("--fps")) o.fps = s.fps;
+  if (take("--width")) o.width = s.width;
+  if (take("--height")) o.height = s.height;
+  if (take("--markers")) {
+    o.markers = s.markers != MarkerStyle::kNone;
+  } else if (o.markers && s.markers == MarkerStyle::kNone) {
+    s.markers = MarkerStyle::kDisc;
+  }
+  if (!o.markers) s.markers = MarkerStyle::kNone;
+  s.noise = o.noise;
+  s.exposure_s = o.blur ? o.exposure : 0.0;
+  s.codec = o.codec == "mjpeg" ? "" : o.codec;
+  s.crf = s.codec.empty() ? 0 : o.crf;
+  s.fps = o.fps;
+  s.width = o.width;
+  s.height = o.height;
+}
+
 void ValidateSynthOptions(const SynthOptions& o) {
   if (!o.individual) PosturePresetByName(o.posture);  // UsageError for an unknown name
   Require(std::isfinite(o.fps) && o.fps >= 1 && o.fps <= 10000, "--fps", "between 1 and 10000 frames per second");
@@ -54,6 +84,10 @@ void ValidateSynthOptions(const SynthOptions& o) {
           "between 64 and 8192 pixels");
   Require(std::isfinite(o.k1) && std::abs(o.k1) <= 0.5, "--k1", "between -0.5 and 0.5");
   Require(std::isfinite(o.noise) && o.noise >= 0 && o.noise <= 50, "--noise", "between 0 and 50 grey levels");
+  Require(std::isfinite(o.exposure) && o.exposure > 0 && o.exposure <= 0.01, "--exposure",
+          "between 0 and 0.01 s (e.g. 0.001 for 1/1000 s)");
+  Require(o.codec.empty() || o.codec == "mjpeg" || o.codec == "h264", "--codec", "mjpeg or h264");
+  Require(o.crf >= 0 && o.crf <= 51, "--crf", "between 0 and 51");
   Require(std::isfinite(o.plane_offset) && std::abs(o.plane_offset) <= 1, "--plane-offset", "between -1 and 1 m");
   Require(std::isfinite(o.force_rate) && o.force_rate >= 500 && o.force_rate <= 20000, "--force-rate",
           "between 500 and 20000 Hz");
@@ -107,7 +141,8 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   data.trigger_photocell = force.trigger_photocell;
   data.force = RecordForce(*data.motion, force);
 
-  data.camera = DefaultSyntheticCamera(options.width, options.height, options.k1);
+  data.camera = SceneCamera(options.width, options.height, options.k1, options.scene.distance_m, options.scene.zoom,
+                            options.scene.roll_deg);
   data.video.fps = options.fps;
   data.video.latency = options.trigger_latency;
   data.video.frame0_time = data.force.trigger_time + options.trigger_latency;
@@ -135,6 +170,7 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   data.generator["knot_times"] = m.KnotTimes();
   data.generator["motion_window"] = {m.t_begin(), m.t_end()};
   data.generator["mass"] = m.mass();
+  if (options.scene.name != "plain") data.generator["scene"] = SceneStyleJson(options.scene);
   return data;
 }
 
@@ -157,11 +193,13 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   say("motion and force plate");
   const SyntheticTrialData data = PrepareSyntheticTrial(options);
   const SynthMotion& motion = *data.motion;
-  const RenderOptions render = RenderOptionsFor(options);
-  const TruthCamera truth_camera{data.camera, options.plane_offset};
+  RenderOptions render = RenderOptionsFor(options);
+  render.clip_frames = data.video.frames;
+  TruthCamera truth_camera{data.camera, options.plane_offset, {}};
 
   say("calibration image");
   const FrameRenderer renderer(data.camera, *data.hill, render);
+  if (options.scene.shake_px > 0) truth_camera.shake = [&renderer](int n) { return renderer.ShakeOffset(n); };
   const CalibrationTargetOptions target;
   const CalibrationTargetLayout layout =
       RenderCalibrationImage(data.camera, *data.hill, target, render, dir.File("calib.png"));
@@ -208,6 +246,10 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
                                           {layout.corners_world[2].x(), layout.corners_world[2].y()},
                                           {layout.corners_world[3].x(), layout.corners_world[3].y()}}}}},
       {"synthetic", {{"seed", options.seed}, {"posture", options.individual ? options.individual->name : options.posture}}}};
+  if (options.scene.name != "plain") {
+    trial["truth"]["scene"] = "truth/scene.json";
+    dir.Write("truth/scene.json", DumpJson(SceneStyleJson(options.scene)));
+  }
   for (const auto& [key, value] : options.trial_fields.items()) trial[key] = value;
   dir.Write("trial.json", DumpJson(trial));
 

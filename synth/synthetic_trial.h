@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "calib/camera_model.h"
@@ -17,6 +18,7 @@
 #include "synth/force_recording.h"
 #include "synth/motion_model.h"
 #include "synth/posture_presets.h"
+#include "synth/scene_style.h"
 #include "synth/truth_files.h"
 
 namespace skjump {
@@ -29,7 +31,13 @@ struct SynthOptions {
   int width = 1280, height = 720;  // px: 77.6 px per metre in the study's view (render_camera.h)
   double k1 = 0;             // radial distortion
   double noise = 2.0;        // grey levels, sensor noise
-  bool blur = true;          // motion blur over a 1/1000 s exposure
+  bool blur = true;          // motion blur over the exposure
+  double exposure = 1.0 / 1000;  // s, shutter time (with blur)
+  std::string codec;         // video codec: "" or "mjpeg" (default), "h264" (libx264 at crf)
+  int crf = 28;              // x264 constant rate factor of "h264" (higher = lower bitrate)
+  // The scene's looks (--scene; synth/scene_style.h): clutter, light, shake, camera distance and
+  // roll, athlete colours, marker style (drawn when `markers`). Default: the plain scene.
+  SceneStyle scene;
   bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
   bool markers = true;       // joint markers at the seven landmarks
   double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
@@ -51,6 +59,12 @@ struct SynthOptions {
   std::string athlete_name = "synthetic athlete";
   Json trial_fields = Json::object();
 };
+
+// Takes the scene's drawn noise, exposure, codec, frame rate, size and marker style into
+// `options`, except for the options the user gave (CLI names: "--noise", "--exposure", "--blur",
+// "--codec", "--crf", "--fps", "--width", "--height", "--markers"); then the scene records the
+// values finally used. `--markers on` keeps a drawn style other than none (else disc).
+void ApplySceneStyle(SynthOptions& options, const std::set<std::string>& given);
 
 // Throws UsageError naming the option for anything out of range (before any work is done).
 void ValidateSynthOptions(const SynthOptions& options);

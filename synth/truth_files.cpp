@@ -34,6 +34,11 @@ Json PostureJson(const TruthSample& s) {
 
 }  // namespace
 
+Eigen::Vector2d TruthCamera::Pixel(const Eigen::Vector2d& world, int frame) const {
+  const Eigen::Vector2d px = ProjectAthletePoint(camera, world, plane_offset);
+  return shake ? Eigen::Vector2d(px + shake(frame)) : px;
+}
+
 TruthSample SampleTruth(const SynthMotion& motion, double t) {
   TruthSample s;
   s.t = t;
@@ -64,7 +69,7 @@ std::string TruthFramesCsv(const SynthMotion& motion, const VideoTiming& video, 
     const std::array<bool, 7> seen = visible(s.pose);
     std::vector<double> row = {static_cast<double>(n), s.t};
     for (size_t i = 0; i < kLandmarkNames.size(); ++i) {
-      const Eigen::Vector2d px = ProjectAthletePoint(camera.camera, s.pose.landmarks[i], camera.plane_offset);
+      const Eigen::Vector2d px = camera.Pixel(s.pose.landmarks[i], n);
       row.insert(row.end(), {px.x(), px.y(), s.pose.landmarks[i].x(), s.pose.landmarks[i].y(), seen[i] ? 1.0 : 0.0});
     }
     row.insert(row.end(), {s.cog.x(), s.cog.y(), s.velocity.x(), s.velocity.y(), s.velocity.norm()});
@@ -91,7 +96,7 @@ std::string SeedsCsv(const SynthMotion& motion, const VideoTiming& video, const 
   LandmarkSeries series = LandmarkSeries::Empty(names, {frame}, LandmarkUnit::kPixels);
   const BodyPose pose = motion.Pose(video.FrameTime(frame));
   for (size_t i = 0; i < names.size(); ++i) {
-    series.points[i][0] = ProjectAthletePoint(camera.camera, pose.landmarks[i], camera.plane_offset);
+    series.points[i][0] = camera.Pixel(pose.landmarks[i], frame);
     series.quality[i][0] = 1.0;
   }
   return LandmarkCsvText(series);

@@ -37,6 +37,9 @@ using VisibilityFunction = std::function<std::array<bool, 7>(const BodyPose&)>;
 struct TruthCamera {
   CameraModel camera;
   double plane_offset = 0;  // m, athlete's landmarks at Z = plane_offset
+  // Camera shake of frame n (px, added to every projected pixel of that frame); empty = none.
+  std::function<Eigen::Vector2d(int)> shake;
+  Eigen::Vector2d Pixel(const Eigen::Vector2d& world, int frame) const;
 };
 
 // All section-7 quantities of the motion at time t, with the angle rates.

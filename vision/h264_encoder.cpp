@@ -1,4 +1,4 @@
-#include "analysis/h264_encoder.h"
+#include "vision/h264_encoder.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -36,18 +36,19 @@ std::string ReadText(const std::string& path) {
 
 }  // namespace
 
-H264Encoder::H264Encoder(const std::filesystem::path& out, double fps, cv::Size size, const std::string& preset)
+H264Encoder::H264Encoder(const std::filesystem::path& out, double fps, cv::Size size, const std::string& preset, int crf)
     : out_(out), size_(size) {
   int sockets[2];
   char log_template[] = "/tmp/skjump-ffmpeg-XXXXXX";
   const int log_fd = mkstemp(log_template);
   if (log_fd >= 0 && socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) == 0) {
     log_ = log_template;
-    const std::vector<std::string> args = {
+    std::vector<std::string> args = {
         "ffmpeg", "-nostdin", "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24",
         "-s", std::to_string(size.width) + "x" + std::to_string(size.height), "-r", Number(fps), "-i", "pipe:0",
         "-an", "-c:v", "libx264", "-preset", preset, "-pix_fmt", "yuv420p", "-movflags", "+faststart",
         "-f", "mp4", out.string()};
+    if (crf >= 0) args.insert(args.end() - 3, {"-crf", std::to_string(crf)});
     std::vector<char*> argv;
     for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
@@ -65,7 +66,7 @@ H264Encoder::H264Encoder(const std::filesystem::path& out, double fps, cv::Size 
       pid_ = pid;
       socket_ = sockets[0];
       shutdown(socket_, SHUT_RD);
-      description_ = "ffmpeg libx264 preset " + preset;
+      description_ = "ffmpeg libx264 preset " + preset + (crf >= 0 ? " crf " + std::to_string(crf) : "");
       return;
     }
     close(sockets[0]);

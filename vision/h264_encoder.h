@@ -1,5 +1,5 @@
 #pragma once
-// H.264 writer for overlay.mp4: BGR frames piped to the `ffmpeg` program (libx264, yuv420p,
+// H.264 writer (overlay.mp4, synthetic videos at a low bitrate): BGR frames piped to the `ffmpeg` program (libx264, yuv420p,
 // moov atom first), which lets us choose the x264 preset (OpenCV 4.6's VideoWriter always uses
 // x264's slow default "medium" and ignores encoder options). Without an ffmpeg program it falls
 // back to OpenCV's VideoWriter ('avc1'). Either way the file is H.264 High, yuv420p, at `fps`:
@@ -16,7 +16,10 @@ namespace skjump {
 class H264Encoder {
  public:
   // Throws InputError naming `out` when neither ffmpeg nor OpenCV can write it.
-  H264Encoder(const std::filesystem::path& out, double fps, cv::Size size, const std::string& preset = "veryfast");
+  // crf >= 0: x264's constant rate factor (23 is its default; 28-32 a low bitrate); ignored by
+  // the OpenCV fallback.
+  H264Encoder(const std::filesystem::path& out, double fps, cv::Size size, const std::string& preset = "veryfast",
+              int crf = -1);
   ~H264Encoder();  // kills an unfinished ffmpeg (an error on the way); the partial file is the caller's
   H264Encoder(const H264Encoder&) = delete;
   H264Encoder& operator=(const H264Encoder&) = delete;
