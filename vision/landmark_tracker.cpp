@@ -104,17 +104,23 @@ class Tracker {
       ++done_;
       if (progress_) progress_(done_, total_);
     };
+    RefinedSeeds refined;
     if (!TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
-                            step_done))
+                            step_done, &refined))
       return false;
     // The fit moved the seeds onto the limbs' centre lines: reported like a seed snapped to its
-    // marker. A thin part (the ski) may have looked like the empty scene to the patch test; the
-    // model's own look at the seed frame judges it now.
+    // marker. A thin part (the ski) may have looked like the empty scene to the patch test: when
+    // the outline placed it and the model's look at the seed frame shows it, it is on the body;
+    // else every frame of it is capped, as a bad seed is.
     const int row = seed_frame_ - first_;
     for (PointTrackReport& report : result_.points) {
       const int i = result_.series.IndexOf(report.name);
+      const int k = int(std::find(index.begin(), index.end(), i) - index.begin());
       report.used = result_.series.points[i][row];
-      if (!report.seed_problem.empty() && result_.series.quality[i][row] >= kFlaggedQuality) {
+      const bool confirmed = k < 7 && refined.measured[k] && result_.series.quality[i][row] >= kFlaggedQuality;
+      if (!report.seed_problem.empty() && !confirmed)
+        for (double& q : result_.series.quality[i]) q = std::min(q, report.seed_quality);
+      if (!report.seed_problem.empty() && confirmed) {
         const std::string old_warning = "seed of " + report.name + ": " + report.seed_problem;
         std::erase(result_.warnings, old_warning);
         report.seed_problem.clear();

@@ -269,7 +269,7 @@ LimbPose LimbFitter::SearchTranslation(const cv::Mat& frame, const LimbPose& pos
 
 bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed_frame, TrackDirection direction,
                         const std::array<int, 7>& landmark_index, const LimbLandmarks& seeds, LandmarkSeries& series,
-                        const std::function<void()>& step_done) {
+                        const std::function<void()>& step_done, RefinedSeeds* refined_seeds) {
   if (last - first + 1 < 9) return false;
   // Colour frames are shared as they are (a source does not write into a frame it returned).
   auto colour = [](const cv::Mat& frame) {
@@ -287,6 +287,7 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
   const RefinedSeeds refined = RefineLimbSeeds(seed_image, background, seeds);
   const std::optional<LimbModel> built = BuildLimbModel(seed_image, background, refined.points);
   if (!built) return false;
+  if (refined_seeds) *refined_seeds = refined;
   const LimbFitter fitter(*built, background);
   const LimbModel& model = fitter.model();
   // The seed frame's row: the refined seeds, with what the model's look there says of them.

@@ -21,6 +21,7 @@
 #include "core/landmarks.h"
 #include "vision/landmark_tracker.h"
 #include "vision/limb_model.h"
+#include "vision/limb_seeds.h"
 
 namespace skjump {
 
@@ -70,10 +71,10 @@ class LimbFitter {
 // frame (vision/limb_seeds.h), the model from the seed frame, then a fit per frame from the
 // previous one. Rows of `series` are frames first..last; the seed frame's row gets the refined
 // seeds and the model's quality there; a landmark outside the image is missing.
-// `step_done` is called after every frame. Returns false, writing nothing, when the clip is
+// `step_done` is called after every frame; `refined_seeds`, when given, receives the refinement. Returns false, writing nothing, when the clip is
 // too short for an empty scene (under 9 frames) or the seeds do not make a model there.
 bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed_frame, TrackDirection direction,
                         const std::array<int, 7>& landmark_index, const LimbLandmarks& seeds, LandmarkSeries& series,
-                        const std::function<void()>& step_done = {});
+                        const std::function<void()>& step_done = {}, RefinedSeeds* refined_seeds = nullptr);
 
 }  // namespace skjump

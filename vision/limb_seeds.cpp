@@ -196,7 +196,9 @@ RefinedSeeds RefineLimbSeeds(const cv::Mat& frame, const cv::Mat& background, co
   const auto shank = FitAxis(diff, seeds[2], seeds[3], 0.2, 0.6, reach);
   const auto ski = FitAxis(diff, seeds[6], seeds[5], 0.03, 0.97, reach);
   auto place = [&](int k, const std::optional<Eigen::Vector2d>& p) {
-    if (!p || !p->allFinite() || (*p - seeds[k]).norm() > limit) return;
+    // On the athlete (not beyond a limb's end, along which the outline says nothing).
+    if (!p || !p->allFinite() || (*p - seeds[k]).norm() > limit || Sample(diff.distance, *p) <= diff.foreground)
+      return;
     out.points[k] = *p;
     out.measured[k] = true;
   };
@@ -206,8 +208,9 @@ RefinedSeeds RefineLimbSeeds(const cv::Mat& frame, const cv::Mat& background, co
   if (shank) place(3, OnLine(*shank, seeds[3]));
   if (ski) {
     const double search = std::max(8.0, 0.05 * (seeds[5] - seeds[6]).norm());
-    place(5, SkiEnd(diff, scene_grey, *ski, seeds[5], ski->direction, search));
-    place(6, SkiEnd(diff, scene_grey, *ski, seeds[6], -ski->direction, search));
+    // An end the outline does not show (at the barrier's edge): onto the centre line at least.
+    place(5, SkiEnd(diff, scene_grey, *ski, seeds[5], ski->direction, search).value_or(OnLine(*ski, seeds[5])));
+    place(6, SkiEnd(diff, scene_grey, *ski, seeds[6], -ski->direction, search).value_or(OnLine(*ski, seeds[6])));
   }
   for (int k = 0; k < 7; ++k) out.moved[k] = (out.points[k] - seeds[k]).norm();
   return out;

@@ -9,7 +9,8 @@
 // and each seed moves onto it. A joint where two tubes meet at an angle (hip, knee) is their
 // centre lines' crossing; the ski's ends are where its outline ends, less its half thickness.
 // Along a straight limb (the shoulder on the trunk, the ankle on the shank) the outline says
-// nothing, and that coordinate of the seed is kept; so is the toe.
+// nothing, and that coordinate of the seed is kept (so is a ski end at an edge of the empty
+// scene, e.g. the barrier's); the toe is kept.
 #include <array>
 
 #include <opencv2/core.hpp>
