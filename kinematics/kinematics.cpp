@@ -219,7 +219,14 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
     try {
       return WinterResidualAnalysis(pieces, result.sample_rate, ro);
     } catch (const std::invalid_argument& e) {
-      throw InputError(source, what, std::string("residual analysis failed: ") + e.what(), "give a fixed --cutoff");
+      // Mostly a landmark the tracker lost or flagged (q < 0.5) nearly everywhere: say so.
+      size_t trusted = 0, longest = 0;
+      for (const auto& piece : pieces) trusted += piece.size(), longest = std::max(longest, piece.size());
+      throw InputError(source, what,
+                       std::string("residual analysis failed: ") + e.what() + "; " + std::to_string(trusted) + " of " +
+                           std::to_string(n) + " frames trusted (tracked, quality >= 0.5), the longest run " +
+                           std::to_string(longest),
+                       "check the tracking of " + what + " (its seed point, the tracking report) or give a fixed --cutoff");
     }
   };
   if (options.cutoff_mode == CutoffMode::kAutoPooled) {
