@@ -88,7 +88,8 @@ std::optional<Line> FitAxis(const SceneDifference& diff, const Eigen::Vector2d& 
   if (length < 6) return std::nullopt;
   const Eigen::Vector2d u = (b - a) / length, n(-u.y(), u.x());
   std::vector<Crossing> crossings;
-  for (double t = t0 * length; t <= t1 * length; t += 1.0)
+  int slices = 0;
+  for (double t = t0 * length; t <= t1 * length; t += 1.0, ++slices)
     if (auto c = CrossLimb(diff.distance, diff.foreground, a + t * u, n, reach)) {
       c->t = t;
       crossings.push_back(*c);
@@ -121,7 +122,11 @@ std::optional<Line> FitAxis(const SceneDifference& diff, const Eigen::Vector2d& 
       if (std::abs(c.centre - alpha - beta * c.t) <= limit) next.push_back(c);
     kept.swap(next);
   }
-  if (kept.size() < 5) return std::nullopt;
+  // A limb seen clearly along most of the measured part, and straight: else (clutter crossing
+  // it, a background of its colour) the seed is trusted more than the outline.
+  double squares = 0;
+  for (const Crossing& c : kept) squares += std::pow(c.centre - alpha - beta * c.t, 2);
+  if (kept.size() < 5 || 2 * kept.size() < size_t(slices) || squares > 0.36 * kept.size()) return std::nullopt;
   Line line;
   line.point = a + alpha * n;
   line.direction = (u + beta * n).normalized();
