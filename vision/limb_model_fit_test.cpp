@@ -140,6 +140,10 @@ TEST(LimbModelFit, TracksAClipAndFlagsTheFeetBehindTheBarrier) {
     if (truth[3].x() > options.barrier_start_u + 1) {  // the ankle behind the barrier
       ++hidden;
       EXPECT_LT(series.quality[3][f], kFlaggedQuality) << "frame " << f;
+      // Still placed where the chain from the seen knee puts it (what the take-off's ankle
+      // crossing needs when the barrier ends at the edge).
+      ASSERT_TRUE(series.points[3][f].allFinite()) << "frame " << f;
+      EXPECT_LT((series.points[3][f] - truth[3]).norm(), 3.0) << "frame " << f;
     }
   }
   EXPECT_GT(hidden, 10);
