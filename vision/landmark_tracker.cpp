@@ -110,15 +110,18 @@ class Tracker {
       return false;
     // The fit moved the seeds onto the limbs' centre lines: reported like a seed snapped to its
     // marker. A thin part (the ski) may have looked like the empty scene to the patch test: when
-    // the outline placed it and the model's look at the seed frame shows it, it is on the body;
-    // else every frame of it is capped, as a bad seed is.
+    // the outline placed it and the model's look at the seed frame shows it, it is on the body.
+    // When the model's look shows it but the outline did not place it on the athlete, it is off
+    // the body: every frame of it is capped, as a bad seed is. (Hidden there, e.g. at the
+    // barrier's end, the model flags it itself until it is seen.)
     const int row = seed_frame_ - first_;
     for (PointTrackReport& report : result_.points) {
       const int i = result_.series.IndexOf(report.name);
       const int k = int(std::find(index.begin(), index.end(), i) - index.begin());
       report.used = result_.series.points[i][row];
-      const bool confirmed = k < 7 && refined.measured[k] && result_.series.quality[i][row] >= kFlaggedQuality;
-      if (!report.seed_problem.empty() && !confirmed)
+      const bool shown = result_.series.quality[i][row] >= kFlaggedQuality;
+      const bool confirmed = k < 7 && refined.measured[k] && shown;
+      if (!report.seed_problem.empty() && !confirmed && shown)
         for (double& q : result_.series.quality[i]) q = std::min(q, report.seed_quality);
       if (!report.seed_problem.empty() && confirmed) {
         const std::string old_warning = "seed of " + report.name + ": " + report.seed_problem;
