@@ -121,7 +121,8 @@ class Tracker {
       report.used = result_.series.points[i][row];
       const bool shown = result_.series.quality[i][row] >= kFlaggedQuality;
       const bool confirmed = k < 7 && refined.measured[k] && shown;
-      if (!report.seed_problem.empty() && !confirmed && shown)
+      // (Body joints only: the ski's thin ends and the toe fool the patch test near the barrier.)
+      if (!report.seed_problem.empty() && !confirmed && shown && k < 4)
         for (double& q : result_.series.quality[i]) q = std::min(q, report.seed_quality);
       if (!report.seed_problem.empty() && confirmed) {
         const std::string old_warning = "seed of " + report.name + ": " + report.seed_problem;
