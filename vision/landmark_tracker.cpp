@@ -100,14 +100,41 @@ class Tracker {
       index[k] = static_cast<int>(at - names_.begin());
       seeds[k] = seeds_[index[k]];
     }
-    for (const PointTrackReport& report : result_.points)
-      if (report.seed_quality < 1) return false;
     const auto step_done = [this] {
       ++done_;
       if (progress_) progress_(done_, total_);
     };
-    return TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
-                              step_done);
+    RefinedSeeds refined;
+    if (!TrackWithLimbModel(frames_, first_, last_, seed_frame_, options_.direction, index, seeds, result_.series,
+                            step_done, &refined))
+      return false;
+    // The fit moved the seeds onto the limbs' centre lines: reported like a seed snapped to its
+    // marker. A thin part (the ski) may have looked like the empty scene to the patch test: when
+    // the outline placed it and the model's look at the seed frame shows it, it is on the body.
+    // When the model's look shows it but the outline did not place it on the athlete, it is off
+    // the body: every frame of it is capped, as a bad seed is. (Hidden there, e.g. at the
+    // barrier's end, the model flags it itself until it is seen.)
+    const int row = seed_frame_ - first_;
+    for (PointTrackReport& report : result_.points) {
+      const int i = result_.series.IndexOf(report.name);
+      const int k = int(std::find(index.begin(), index.end(), i) - index.begin());
+      report.used = result_.series.points[i][row];
+      const bool shown = result_.series.quality[i][row] >= kFlaggedQuality;
+      const bool confirmed = k < 7 && refined.measured[k] && shown;
+      // (Body joints only: the ski's thin ends and the toe fool the patch test near the barrier.)
+      if (!report.seed_problem.empty() && !confirmed && shown && k < 4)
+        for (double& q : result_.series.quality[i]) q = std::min(q, report.seed_quality);
+      if (!report.seed_problem.empty() && confirmed) {
+        const std::string old_warning = "seed of " + report.name + ": " + report.seed_problem;
+        std::erase(result_.warnings, old_warning);
+        report.seed_problem.clear();
+        report.seed_quality = 1;
+      }
+      if ((report.used - report.seed).norm() > 1.5)
+        result_.warnings.push_back("seed of " + report.name + " moved " + Fixed((report.used - report.seed).norm()) +
+                                   " px onto the limb's centre line");
+    }
+    return true;
   }
 
   void BuildBackground() {
