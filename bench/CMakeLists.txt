@@ -20,3 +20,8 @@ target_link_libraries(bench_sync PRIVATE skjump_sync benchmark::benchmark)
 
 add_executable(bench_synth bench_synth.cpp)
 target_link_libraries(bench_synth PRIVATE skjump_synth benchmark::benchmark)
+
+# The tracking validation harness on randomised scenes (scripts/validate.sh), and its fixed-seed
+# CI subset: two small scenes with and without markers, asserting what the tracker achieves.
+add_executable(validate_tracking validate_tracking.cpp tracking_validation.cpp)
+target_link_libraries(validate_tracking PRIVATE skjump_synth skjump_vision CLI11::CLI11)
