@@ -26,7 +26,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on";
+  std::string blur = "on", barrier = "on", markers = "on", camera_side = "right";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -88,6 +88,9 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
       ->capture_default_str();
+  cmd->add_option("--camera-side", o->camera_side,
+                  "The in-run side the camera stands on: right (the jump goes to the image's right) or left")
+      ->capture_default_str();
   cmd->add_option("--force-rate", s.force_rate, "Force and photocell sampling rate in Hz (e.g. 1000, 2000)")
       ->capture_default_str();
   cmd->add_option("--force-noise", s.force_noise, "Load-cell noise sigma in N")->capture_default_str();
@@ -122,6 +125,7 @@ void AddSynthCommand(CLI::App& app) {
     options.blur = OnOff(o->blur, "--blur");
     options.barrier = OnOff(o->barrier, "--barrier");
     options.markers = OnOff(o->markers, "--markers");
+    options.camera_side = ParseCameraSide(o->camera_side, "--camera-side");
     if (cmd->count("--speed")) options.speed = o->speed;
     if (cmd->count("--vmax")) options.vmax = o->vmax;
     if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;

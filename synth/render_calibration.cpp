@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/output_files.h"
+#include "synth/render_camera.h"
 #include "synth/render_noise.h"
 #include "synth/render_raster.h"
 #include "synth/render_scene.h"
@@ -75,6 +76,8 @@ void DrawTarget(SampleCanvas& canvas, const CameraModel& camera, const InrunProf
       continue;
     }
     const TagBitmap tag = Tag36h11(id);
+    // The tag faces the camera: its columns run along the image's x, which is world -X on the left.
+    const double along = SideOf(camera) == CameraSide::kLeft ? -1 : 1;
     const double cell = target.tag_size / tag.width_at_border;
     const double half = 0.5 * cell * tag.total_width;
     fill(Rectangle(centre.x() - half - kPlateMargin, centre.y() - half - kPlateMargin, centre.x() + half + kPlateMargin,
@@ -83,8 +86,9 @@ void DrawTarget(SampleCanvas& canvas, const CameraModel& camera, const InrunProf
     for (int r = 0; r < tag.total_width; ++r)
       for (int col = 0; col < tag.total_width; ++col)
         if (tag.black[r][col]) {
-          const double x0 = centre.x() - half + col * cell, y1 = centre.y() + half - r * cell;
-          fill(Rectangle(x0, y1 - cell, x0 + cell, y1), kInk);
+          const double xa = centre.x() + along * (-half + col * cell), xb = xa + along * cell;
+          const double y1 = centre.y() + half - r * cell;
+          fill(Rectangle(std::min(xa, xb), y1 - cell, std::max(xa, xb), y1), kInk);
         }
   }
 }
@@ -109,14 +113,19 @@ CalibrationTargetLayout CalibrationTargetPlacement(const CameraModel& camera, co
       const double surface = InrunSurfaceY(hill, std::min(0.0, x));
       floor_y = std::max(floor_y, surface);
       if (render.barrier) {
-        const Eigen::Vector2d px = camera.Project({x, surface + render.barrier_height, render.barrier_z});
+        const Eigen::Vector2d px =
+            camera.Project({x, surface + render.barrier_height, TowardsCamera(camera, render.barrier_z)});
         floor_y = std::max(floor_y, camera.BackProjectToPlane(px, 0).y());
       }
     }
     y0 = floor_y + half + target.clearance;
   }
-  layout.corners_world = {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x0 + size, y0), Eigen::Vector2d(x0 + size, y0 + size),
-                          Eigen::Vector2d(x0, y0 + size)};
+  // Tag ids run bottom-left, bottom-right, top-right, top-left as the camera sees them; seen from
+  // the left side the image's left is the frame's far (+X) side.
+  const double left_x = SideOf(camera) == CameraSide::kLeft ? x0 + size : x0;
+  const double right_x = SideOf(camera) == CameraSide::kLeft ? x0 : x0 + size;
+  layout.corners_world = {Eigen::Vector2d(left_x, y0), Eigen::Vector2d(right_x, y0), Eigen::Vector2d(right_x, y0 + size),
+                          Eigen::Vector2d(left_x, y0 + size)};
   for (int i = 0; i < 4; ++i)
     layout.corners_px[i] = camera.Project({layout.corners_world[i].x(), layout.corners_world[i].y(), 0});
   layout.origin_px = camera.Project({0, 0, 0});

@@ -25,7 +25,7 @@ namespace skjump {
 struct CalibrationTargetOptions {
   double frame_size = 2.0;     // m, side of the square (tag centre to tag centre)
   double tag_size = 0.5;       // m, edge of a tag's black border (apriltag's "tag size")
-  double bottom_left_x = -3.0; // m, world X of corner 0 (bottom-left)
+  double bottom_left_x = -3.0; // m, world X of the frame's rear side (corner 0, bottom-left, in a right-side view)
   // m, world Y of corner 0; NaN = automatic: the lowest height at which the bottom tags' white
   // plates clear the in-run surface (and the barrier's image when drawn) by `clearance`.
   double bottom_left_y = std::numeric_limits<double>::quiet_NaN();

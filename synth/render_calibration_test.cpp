@@ -58,17 +58,19 @@ struct Case {
   double k1;
   bool barrier;
   double noise;
+  CameraSide side = CameraSide::kRight;
 };
 
 TEST(RenderCalibration, TagsAreDetectedAtTheProjectedCorners) {
   for (const Case& c : {Case{640, 480, 0, true, 2}, Case{640, 480, -0.1, true, 2}, Case{640, 480, 0.08, false, 0},
-                        Case{1280, 1024, 0, true, 2}, Case{1280, 1024, -0.1, true, 2}}) {
+                        Case{1280, 1024, 0, true, 2}, Case{1280, 1024, -0.1, true, 2},
+                        Case{640, 480, 0, true, 2, CameraSide::kLeft}, Case{640, 480, -0.1, true, 2, CameraSide::kLeft}}) {
     RenderOptions render;
     render.width = c.width;
     render.height = c.height;
     render.barrier = c.barrier;
     render.noise_sigma = c.noise;
-    const CameraModel camera = DefaultSyntheticCamera(c.width, c.height, c.k1);
+    const CameraModel camera = DefaultSyntheticCamera(c.width, c.height, c.k1, c.side);
     CalibrationTargetLayout layout;
     const cv::Mat image = RenderCalibrationFrame(camera, Hill(), {}, render, &layout);
     ASSERT_EQ(image.cols, c.width);
@@ -87,7 +89,10 @@ TEST(RenderCalibration, TagsAreDetectedAtTheProjectedCorners) {
       EXPECT_LT(error, 0.5) << "tag " << d.id << " at " << d.centre.transpose() << ", expected "
                             << layout.corners_px[d.id].transpose();
     }
-    std::printf("[ calib ] %dx%d k1=%+.2f barrier=%d noise=%.0f: %zu tags, centre error max %.3f px\n", c.width,
+    // Tag ids as seen by the camera (bottom-left, bottom-right, ...) on either side.
+    EXPECT_LT(layout.corners_px[0].x(), layout.corners_px[1].x());
+    EXPECT_EQ(layout.corners_world[0].x() > layout.corners_world[1].x(), c.side == CameraSide::kLeft);
+    std::printf("[ calib ] %s %dx%d k1=%+.2f barrier=%d noise=%.0f: %zu tags, centre error max %.3f px\n", CameraSideName(c.side).c_str(), c.width,
                 c.height, c.k1, c.barrier, c.noise, found.size(), max_error);
   }
 }

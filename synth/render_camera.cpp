@@ -7,13 +7,34 @@
 
 namespace skjump {
 
-CameraModel DefaultSyntheticCamera(int width, int height, double k1) {
+CameraSide ParseCameraSide(const std::string& value, const std::string& option) {
+  if (value == "right") return CameraSide::kRight;
+  if (value == "left") return CameraSide::kLeft;
+  throw UsageError(option + " must be right or left, not '" + value + "'");
+}
+
+std::string CameraSideName(CameraSide side) { return side == CameraSide::kLeft ? "left" : "right"; }
+
+double TowardsCamera(const CameraModel& camera, double towards) {
+  return camera.Centre().z() >= 0 ? towards : -towards;
+}
+
+CameraSide SideOf(const CameraModel& camera) { return camera.Centre().z() >= 0 ? CameraSide::kRight : CameraSide::kLeft; }
+
+CameraModel DefaultSyntheticCamera(int width, int height, double k1, CameraSide side) {
   if (width < 16 || height < 16) throw UsageError("synthetic camera: the image must be at least 16x16 px");
   // Same horizontal angle of view for every size: the plane Z = 0 spans the view's width.
   const double f = width * kSyntheticCameraDistance / (kSyntheticViewRight - kSyntheticViewLeft);
   const Eigen::Vector3d centre(0.5 * (kSyntheticViewLeft + kSyntheticViewRight), kSyntheticViewCentreY,
                                kSyntheticCameraDistance);
   CameraModel camera = CameraModel::LookingAlongMinusZ(f, f, width, height, centre);
+  if (side == CameraSide::kLeft) {
+    // Turned round the vertical: image x along world -X, the camera at -Z looking along +Z.
+    // The view's X range is mirrored about its centre, so the same world stretch is framed.
+    const Eigen::Vector3d left_centre(centre.x(), centre.y(), -centre.z());
+    camera.R << -1, 0, 0, 0, -1, 0, 0, 0, 1;
+    camera.t = -camera.R * left_centre;
+  }
   camera.k1 = k1;
   // Strong barrel distortion folds over: r (1 + k1 r^2) peaks at r = 1 / sqrt(-3 k1). The image
   // corners must image points inside the fold, or the picture would not be a camera's.
@@ -26,7 +47,7 @@ CameraModel DefaultSyntheticCamera(int width, int height, double k1) {
 }
 
 Eigen::Vector2d ProjectAthletePoint(const CameraModel& camera, const Eigen::Vector2d& world, double plane_offset) {
-  return camera.Project(Eigen::Vector3d(world.x(), world.y(), plane_offset));
+  return camera.Project(Eigen::Vector3d(world.x(), world.y(), TowardsCamera(camera, plane_offset)));
 }
 
 }  // namespace skjump

@@ -13,6 +13,13 @@
 // edge, the athlete and the landing slope below the edge. Every image size gets the same
 // horizontal angle of view (fx = fy scale with the width). docs/camera_setup.md explains the
 // choice for a real camera.
+//
+// The camera stands on either side of the in-run. On the right side (the default) world X, the
+// jump direction, points to the image's right and the camera is at +Z; on the left side it stands
+// at -Z looking along +Z (the same view turned round), so the jump goes to the image's left. The
+// world frame is the same for both: "nearer the camera" is +Z on the right, -Z on the left.
+#include <string>
+
 #include <Eigen/Core>
 
 #include "calib/camera_model.h"
@@ -24,14 +31,25 @@ inline constexpr double kSyntheticViewLeft = -8.5;        // m, world X at the i
 inline constexpr double kSyntheticViewRight = 8.0;        // m, world X at the image's right border
 inline constexpr double kSyntheticViewCentreY = 0.8;      // m, world Y on the optical axis
 
+enum class CameraSide { kRight, kLeft };
+// "right" / "left"; UsageError naming `option` otherwise.
+CameraSide ParseCameraSide(const std::string& value, const std::string& option);
+std::string CameraSideName(CameraSide side);
+
 // The default camera for an image of width x height pixels; k1 is the radial distortion of
 // normalised coordinates (OpenCV convention; the image corners are at r of about 0.95 at 16:9,
 // so k1 = +-0.1 moves them by about 9 % of r). Throws UsageError when k1 is so negative (about
 // below -0.13 at 4:3, -0.16 at 16:9) that the distortion folds over inside the image.
-CameraModel DefaultSyntheticCamera(int width, int height, double k1 = 0);
+CameraModel DefaultSyntheticCamera(int width, int height, double k1 = 0, CameraSide side = CameraSide::kRight);
+
+// World Z of a plane `towards` metres nearer the camera than Z = 0 (negative: farther), on the
+// camera's side of the calibration plane.
+double TowardsCamera(const CameraModel& camera, double towards);
+// The side a camera stands on (its centre's Z sign).
+CameraSide SideOf(const CameraModel& camera);
 
 // Pixel of an athlete landmark: world (x, y) in metres in the athlete's plane, which lies
-// plane_offset metres nearer the camera than the calibration plane (Z = plane_offset).
+// plane_offset metres nearer the camera than the calibration plane (TowardsCamera).
 Eigen::Vector2d ProjectAthletePoint(const CameraModel& camera, const Eigen::Vector2d& world, double plane_offset);
 
 }  // namespace skjump

@@ -1,6 +1,7 @@
 // The synthetic camera frames the scene as documented, at every image size.
 #include "synth/render_camera.h"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -44,6 +45,26 @@ TEST(RenderCamera, AthletePlaneIsNearerTheCamera) {
   // Magnified about the principal point by 10 / 9.8.
   EXPECT_NEAR(((nearer - principal) - (in_plane - principal) * (10.0 / 9.8)).norm(), 0, 1e-9);
   EXPECT_EQ(in_plane, camera.Project({2.0, -0.5, 0}));
+}
+
+TEST(RenderCamera, TheLeftSideCameraSeesTheMirrorOfTheRightSideView) {
+  for (double offset : {0.0, 0.3}) {
+    const CameraModel right = DefaultSyntheticCamera(640, 480, -0.05), left = DefaultSyntheticCamera(640, 480, -0.05, CameraSide::kLeft);
+    EXPECT_EQ(SideOf(right), CameraSide::kRight);
+    EXPECT_EQ(SideOf(left), CameraSide::kLeft);
+    EXPECT_NEAR(left.Centre().z(), -10.0, 1e-12);
+    EXPECT_NEAR(left.R.determinant(), 1.0, 1e-12);  // a real camera, not a mirror
+    for (const Eigen::Vector2d world : {Eigen::Vector2d(2.0, -0.5), Eigen::Vector2d(-6.0, 2.5), Eigen::Vector2d(0, 0)}) {
+      // The jump direction (+X) goes to the image's left; rows are unchanged; nearer the camera is -Z.
+      const Eigen::Vector2d r = ProjectAthletePoint(right, world, offset), l = ProjectAthletePoint(left, world, offset);
+      EXPECT_NEAR(l.x(), 639 - r.x(), 1e-9);
+      EXPECT_NEAR(l.y(), r.y(), 1e-9);
+    }
+    EXPECT_DOUBLE_EQ(TowardsCamera(left, 0.6), -0.6);
+    EXPECT_DOUBLE_EQ(TowardsCamera(right, 0.6), 0.6);
+  }
+  EXPECT_EQ(ParseCameraSide("left", "--camera-side"), CameraSide::kLeft);
+  EXPECT_THROW(ParseCameraSide("up", "--camera-side"), UsageError);
 }
 
 TEST(RenderCamera, DistortionIsTheCamerasAndFoldingIsRefused) {

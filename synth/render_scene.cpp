@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "synth/render_camera.h"
+
 namespace skjump {
 namespace {
 
@@ -94,7 +96,7 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
     }
     trees.push_back({60, -80});
     trees.push_back({-60, -80});
-    fill_world(canvas, trees, kTreeDepth, kTrees);
+    fill_world(canvas, trees, TowardsCamera(camera, kTreeDepth), kTrees);
 
     // Landing slope after the edge, continued flat under the table.
     Polygon landing;
@@ -157,14 +159,14 @@ SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, con
   layers.barrier_alpha = cv::Mat::zeros(h, w, CV_32FC1);
   if (options.barrier) {
     SampleCanvas canvas(full, kSupersampling);
-    fill_world(canvas, BarrierPolygon(hill, options), options.barrier_z, kBarrier);
+    fill_world(canvas, BarrierPolygon(hill, options), TowardsCamera(camera, options.barrier_z), kBarrier);
     // A red top rail, 3 cm.
     Polygon rail;
     for (double s = kInrunDrawnLength; s >= -1e-9; s -= 0.25)
       rail.push_back(hill.SurfacePoint(std::max(0.0, s)) + Eigen::Vector2d(0, options.barrier_height));
     for (double s = 0; s <= kInrunDrawnLength + 1e-9; s += 0.25)
       rail.push_back(hill.SurfacePoint(s) + Eigen::Vector2d(0, options.barrier_height - 0.03));
-    fill_world(canvas, rail, options.barrier_z, kBarrierTop);
+    fill_world(canvas, rail, TowardsCamera(camera, options.barrier_z), kBarrierTop);
     canvas.Accumulate(layers.barrier_colour, layers.barrier_alpha, 1.0f);
   }
   return layers;

@@ -32,7 +32,7 @@ struct SceneLayers {
 struct SceneOptions {
   bool barrier = true;
   double barrier_height = 0.20;  // m
-  double barrier_z = 0.6;        // m
+  double barrier_z = 0.6;        // m nearer the camera than Z = 0 (TowardsCamera)
   // Samples per pixel along each axis of the `extra` objects. The calibration frame uses more
   // than the video: 4x4 puts its tag edges on a quarter-pixel grid, which biases detected corners
   // by up to 0.1 px.
@@ -44,7 +44,7 @@ struct SceneOptions {
 SceneLayers RenderScene(const CameraModel& camera, const InrunProfile& hill, const SceneOptions& options,
                         const std::function<void(SampleCanvas&)>& extra = {});
 
-// The barrier's polygon in world metres (its plane is Z = options.barrier_z).
+// The barrier's polygon in world metres (its plane is options.barrier_z towards the camera).
 Polygon BarrierPolygon(const InrunProfile& hill, const SceneOptions& options);
 
 }  // namespace skjump

@@ -56,7 +56,7 @@ struct FrameRenderer::Impl {
     out.reserve(shapes.size());
     if (colours) colours->clear();
     for (const auto& shape : shapes) {
-      out.push_back(ProjectPolygon(camera, shape.world, options.plane_offset));
+      out.push_back(ProjectPolygon(camera, shape.world, TowardsCamera(camera, options.plane_offset)));
       if (colours) colours->push_back(shape.colour);
     }
     return out;

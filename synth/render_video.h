@@ -36,7 +36,7 @@ struct RenderOptions {
   double barrier_z = 0.6;         // m, the barrier's plane (nearer the camera than the athlete)
   bool markers = true;            // high-contrast joint markers at the seven landmarks
   double marker_radius = 0.065;   // m, bright disc; the dark ring around it reaches 1.8x this
-  double plane_offset = 0;        // m, the athlete's landmarks lie at Z = plane_offset
+  double plane_offset = 0;        // m, the athlete's landmarks lie this much nearer the camera (TowardsCamera)
   uint64_t seed = 1;              // noise seed; frame n uses a stream derived from (seed, n)
   // Video codec (fourcc); empty = automatic: 'MJPG' (MJPEG), else 'avc1' (H.264), else 'mp4v'.
   // MJPEG is the default because it keeps the markers: over 170 frames at 640x480 the decoded

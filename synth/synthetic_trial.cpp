@@ -41,7 +41,8 @@ Json OptionsJson(const SynthOptions& o) {
             {"noise", o.noise},        {"blur", o.blur},           {"barrier", o.barrier},
             {"markers", o.markers},    {"plane_offset", o.plane_offset}, {"force_rate", o.force_rate},
             {"force_noise", o.force_noise}, {"vibration", o.vibration}, {"trigger_latency", o.trigger_latency},
-            {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill}};
+            {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill},
+            {"camera_side", CameraSideName(o.camera_side)}};
   return j;
 }
 
@@ -107,7 +108,7 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   data.trigger_photocell = force.trigger_photocell;
   data.force = RecordForce(*data.motion, force);
 
-  data.camera = DefaultSyntheticCamera(options.width, options.height, options.k1);
+  data.camera = DefaultSyntheticCamera(options.width, options.height, options.k1, options.camera_side);
   data.video.fps = options.fps;
   data.video.latency = options.trigger_latency;
   data.video.frame0_time = data.force.trigger_time + options.trigger_latency;
@@ -207,6 +208,7 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
                                           {layout.corners_world[1].x(), layout.corners_world[1].y()},
                                           {layout.corners_world[2].x(), layout.corners_world[2].y()},
                                           {layout.corners_world[3].x(), layout.corners_world[3].y()}}}}},
+      {"camera_side", CameraSideName(options.camera_side)},
       {"synthetic", {{"seed", options.seed}, {"posture", options.individual ? options.individual->name : options.posture}}}};
   for (const auto& [key, value] : options.trial_fields.items()) trial[key] = value;
   dir.Write("trial.json", DumpJson(trial));

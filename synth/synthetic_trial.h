@@ -17,6 +17,7 @@
 #include "synth/force_recording.h"
 #include "synth/motion_model.h"
 #include "synth/posture_presets.h"
+#include "synth/render_camera.h"
 #include "synth/truth_files.h"
 
 namespace skjump {
@@ -33,6 +34,9 @@ struct SynthOptions {
   bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
   bool markers = true;       // joint markers at the seven landmarks
   double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
+  // The in-run side the camera stands on: right (the jump to the image's right) or left
+  // (render_camera.h); the truth's world frame is the same.
+  CameraSide camera_side = CameraSide::kRight;
   // Force plate and photocells.
   double force_rate = 2000;       // Hz
   double force_noise = 4.0;       // N, load-cell noise sigma

@@ -36,7 +36,7 @@ using VisibilityFunction = std::function<std::array<bool, 7>(const BodyPose&)>;
 
 struct TruthCamera {
   CameraModel camera;
-  double plane_offset = 0;  // m, athlete's landmarks at Z = plane_offset
+  double plane_offset = 0;  // m, athlete's landmarks this much nearer the camera (TowardsCamera)
 };
 
 // All section-7 quantities of the motion at time t, with the angle rates.
