@@ -27,7 +27,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on", scene = "plain";
+  std::string blur = "on", barrier = "on", markers = "on", scene = "plain", camera_side = "right";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -76,7 +76,7 @@ void AddSynthCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--scene", o->scene,
                   "Scene looks: plain (the original), cluttered, dark_suit, light_suit, flicker, cloud, shake, h264, "
-                  "far, hard, or random (every aspect drawn from --seed; the options given override the draw)")
+                  "far, left, hard, or random (every aspect drawn from --seed; the options given override the draw)")
       ->capture_default_str();
   cmd->add_option("--posture", s.posture, "Take-off and flight posture: hip_large, hip_small or mh")
       ->capture_default_str();
@@ -98,6 +98,9 @@ void AddSynthCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
+      ->capture_default_str();
+  cmd->add_option("--camera-side", o->camera_side,
+                  "The in-run side the camera stands on: right (the jump goes to the image's right) or left")
       ->capture_default_str();
   cmd->add_option("--force-rate", s.force_rate, "Force and photocell sampling rate in Hz (e.g. 1000, 2000)")
       ->capture_default_str();
@@ -139,8 +142,10 @@ void AddSynthCommand(CLI::App& app) {
       options.scene.markers = MarkerStyleByName(o->markers);
       options.markers = options.scene.markers != MarkerStyle::kNone;
     }
+    options.camera_side = ParseCameraSide(o->camera_side, "--camera-side");
     std::set<std::string> given;
-    for (const char* name : {"--noise", "--exposure", "--blur", "--codec", "--crf", "--fps", "--width", "--height", "--markers"})
+    for (const char* name : {"--noise", "--exposure", "--blur", "--codec", "--crf", "--fps", "--width", "--height", "--markers",
+                             "--camera-side"})
       if (cmd->count(name)) given.insert(name);
     ApplySceneStyle(options, given);
     if (cmd->count("--speed")) options.speed = o->speed;

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <random>
 
+#include "synth/render_camera.h"
 #include "synth/render_scene.h"
 
 namespace skjump {
 namespace {
 
+// m behind the hill's plane (away from the camera).
 constexpr double kFenceZ = -3, kBoardZ = -6, kSpectatorZ = -11, kTreeZ = -20;
 
 // Ground height behind the hill: flat under the in-run, the landing slope's profile after the edge.
@@ -35,7 +37,7 @@ cv::Vec3b RandomColour(std::mt19937_64& rng, int lo = 20, int hi = 240) {
 double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
 void Trees(SampleCanvas& canvas, const CameraModel& camera, std::mt19937_64& rng) {
-  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, kTreeZ), c); };
+  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, TowardsCamera(camera, kTreeZ)), c); };
   fill(Ground(-60, 60), cv::Vec3b(225, 228, 230));
   for (double x = -40; x <= 40; x += Uniform(rng, 0.8, 2.2)) {
     const double h = Uniform(rng, 4, 11), half = Uniform(rng, 0.8, 1.6), base = GroundY(x);
@@ -52,7 +54,7 @@ void Trees(SampleCanvas& canvas, const CameraModel& camera, std::mt19937_64& rng
 }
 
 void Spectators(SampleCanvas& canvas, const CameraModel& camera, int n, std::mt19937_64& rng) {
-  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, kSpectatorZ), c); };
+  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, TowardsCamera(camera, kSpectatorZ)), c); };
   fill(Ground(-60, 60), cv::Vec3b(230, 232, 236));
   for (int i = 0; i < n; ++i) {
     const double x = Uniform(rng, -14, 14), base = GroundY(x), h = Uniform(rng, 1.55, 1.95);
@@ -64,7 +66,7 @@ void Spectators(SampleCanvas& canvas, const CameraModel& camera, int n, std::mt1
 }
 
 void Fence(SampleCanvas& canvas, const CameraModel& camera, int posts) {
-  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, kFenceZ), c); };
+  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, TowardsCamera(camera, kFenceZ)), c); };
   fill(Ground(-60, 60), cv::Vec3b(232, 234, 238));
   const double x0 = -12, x1 = 12, step = (x1 - x0) / std::max(1, posts - 1);
   for (int i = 0; i < posts; ++i) {
@@ -84,7 +86,7 @@ void Fence(SampleCanvas& canvas, const CameraModel& camera, int posts) {
 
 // Boards with vertical stripes of saturated colours and a white band of dark blocks ("letters").
 void Boards(SampleCanvas& canvas, const CameraModel& camera, int n, std::mt19937_64& rng) {
-  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, kBoardZ), c); };
+  auto fill = [&](const Polygon& world, const cv::Vec3b& c) { canvas.Fill(ProjectPolygon(camera, world, TowardsCamera(camera, kBoardZ)), c); };
   fill(Ground(-60, 60), cv::Vec3b(228, 230, 234));
   for (int i = 0; i < n; ++i) {
     const double w = Uniform(rng, 2.0, 3.5), h = Uniform(rng, 0.8, 1.3), x = Uniform(rng, -13, 13 - w);

@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/json_file.h"
+#include "synth/render_camera.h"
 
 namespace skjump {
 
@@ -59,6 +60,7 @@ struct SceneStyle {
   double distance_m = 10;              // camera to the calibration plane
   double zoom = 1;                     // focal length / the one that frames the study's view at distance_m
   double roll_deg = 0;                 // rotation about the optical axis
+  CameraSide side = CameraSide::kRight;  // which side of the in-run the camera stands on
   AthleteLook look;
   // What the user may override by an option (SynthOptions fields; applied by ApplySceneStyle).
   MarkerStyle markers = MarkerStyle::kDisc;

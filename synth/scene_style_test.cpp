@@ -116,7 +116,7 @@ TEST(SceneStyle, RandomScenesKeepMarkerCentroidsOnTheShakenTruth) {
     o.exposure_s = 0;
     o.style = style;
     o.clip_frames = 40;
-    const FrameRenderer renderer(SceneCamera(o.width, o.height, 0, style.distance_m, style.zoom, style.roll_deg), Hill(), o);
+    const FrameRenderer renderer(SceneCamera(o.width, o.height, 0, style.distance_m, style.zoom, style.roll_deg, style.side), Hill(), o);
     const PoseFunction pose = render_test::MovingPose(Hill(), 24);
     double worst = 0, sum2 = 0;
     int n = 0;

@@ -18,6 +18,7 @@
 #include "synth/force_recording.h"
 #include "synth/motion_model.h"
 #include "synth/posture_presets.h"
+#include "synth/render_camera.h"
 #include "synth/scene_style.h"
 #include "synth/truth_files.h"
 
@@ -41,6 +42,9 @@ struct SynthOptions {
   bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
   bool markers = true;       // joint markers at the seven landmarks
   double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
+  // The in-run side the camera stands on: right (the jump to the image's right) or left
+  // (render_camera.h); the truth's world frame is the same.
+  CameraSide camera_side = CameraSide::kRight;
   // Force plate and photocells.
   double force_rate = 2000;       // Hz
   double force_noise = 4.0;       // N, load-cell noise sigma
@@ -62,7 +66,7 @@ struct SynthOptions {
 
 // Takes the scene's drawn noise, exposure, codec, frame rate, size and marker style into
 // `options`, except for the options the user gave (CLI names: "--noise", "--exposure", "--blur",
-// "--codec", "--crf", "--fps", "--width", "--height", "--markers"); then the scene records the
+// "--codec", "--crf", "--fps", "--width", "--height", "--markers", "--camera-side"); then the scene records the
 // values finally used. `--markers on` keeps a drawn style other than none (else disc).
 void ApplySceneStyle(SynthOptions& options, const std::set<std::string>& given);
 
