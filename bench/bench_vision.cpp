@@ -5,6 +5,11 @@
 //  - Ratio/<w>:         the two alternated in every iteration, and their ratio;
 //  - Track/<w>, Csrt/<w>, Kcf/<w>: tracking only, on the same frames already decoded, by our
 //    tracker and by OpenCV's CSRT and KCF trackers (one per landmark, box centred on the seed);
+//  - SceneRatio/<w>/<markers>: on a randomised synthetic trial (`skjump synth --scene random
+//    --seed 1003`, 240 fps, 640x480 or 1280x1024, with or without joint markers), decode alone and
+//    decode + track from its seeds.csv (both directions, as skjump track) alternated in every
+//    iteration; counters decode_ms_per_frame, decode_track_ms_per_frame and ratio (issue 15's
+//    goal: at most 1.5 with markers, 3 without);
 //  - SeedSearch/<w>: the automatic seed frame search (vision/seed_frame_search.h) on the
 //    decoded frames, per frame it searched for markers (compare with Decode's ms_per_frame).
 // Counters: ms_per_frame (process CPU time: every thread), and rms_px / max_px of the tracked
@@ -30,6 +35,8 @@
 #include "vision/seed_frame_search.h"
 #include "vision/test_scene.h"
 #include "vision/video_reader.h"
+#include "synth/synthetic_trial.h"
+#include "vision/seed_points.h"
 
 namespace fs = std::filesystem;
 using namespace skjump;
@@ -259,6 +266,55 @@ void SeedSearch(benchmark::State& state) {
   state.counters["found"] = found;
 }
 
+// A randomised scene's trial folder of a size, with or without markers (written once per process).
+const fs::path& SceneTrial(int width, bool markers) {
+  static std::map<std::pair<int, bool>, fs::path> dirs;
+  auto it = dirs.find({width, markers});
+  if (it != dirs.end()) return it->second;
+  const fs::path dir = fs::temp_directory_path() / ("skjump_bench_scene_" + std::to_string(::getpid())) /
+                       (std::to_string(width) + (markers ? "_markers" : "_markerless"));
+  fs::create_directories(dir.parent_path());
+  SynthOptions o;
+  o.seed = 1003;
+  o.scene = SceneStyleFor("random", o.seed);
+  o.width = width;
+  o.height = width == 640 ? 480 : 1024;
+  o.fps = 240;
+  o.markers = markers;
+  ApplySceneStyle(o, {"--width", "--height", "--fps", "--markers"});
+  WriteSyntheticTrial(o, dir, true);
+  return dirs[{width, markers}] = dir;
+}
+
+void SceneRatio(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const fs::path& dir = SceneTrial(width, state.range(1) != 0);
+  double decode_ms = 0, both_ms = 0;
+  int frames = 0;
+  for (auto _ : state) {
+    const double t0 = ProcessCpuMs();
+    {
+      VideoReader reader(dir / "video.mp4", 0, VideoReader::Pixels::kGray, size_t(4) << 30);
+      frames = reader.CountFrames();
+    }
+    const double t1 = ProcessCpuMs();
+    {
+      VideoReader reader(dir / "video.mp4", 0, VideoReader::Pixels::kGray, size_t(4) << 30);
+      frames = reader.CountFrames();
+      const SeedPoints seeds = ReadSeedPoints(dir / "seeds.csv", -1, reader.info().width, reader.info().height, frames);
+      const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+      benchmark::DoNotOptimize(TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, TrackerOptions{}));
+    }
+    const double t2 = ProcessCpuMs();
+    decode_ms += t1 - t0;
+    both_ms += t2 - t1;
+  }
+  const double per_frame = 1.0 / (double(state.iterations()) * frames);
+  state.counters["decode_ms_per_frame"] = decode_ms * per_frame;
+  state.counters["decode_track_ms_per_frame"] = both_ms * per_frame;
+  state.counters["ratio"] = both_ms / decode_ms;
+}
+
 }  // namespace
 
 // CPU time of the whole process: FFmpeg decodes in worker threads (the calling thread's own CPU
@@ -270,6 +326,8 @@ BENCHMARK(Ratio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(4.
 BENCHMARK(Track)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
 BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
+BENCHMARK(SceneRatio)->ArgsProduct({{640, 1280}, {1, 0}})->ArgNames({"w", "markers"})->Unit(benchmark::kMillisecond)
+    ->Iterations(2)->MeasureProcessCPUTime();
 BENCHMARK(SeedSearch)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
 
 int main(int argc, char** argv) {

@@ -328,6 +328,43 @@ Json ResultsJson(const std::vector<SceneResult>& results, const HarnessOptions& 
           {"goals", goals}, {"results", scenes}};
 }
 
+std::vector<SceneResult> ResultsFromJson(const Json& json) {
+  auto number = [](const Json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN; };
+  std::vector<SceneResult> out;
+  for (const auto& j : json.at("results")) {
+    SceneResult r;
+    r.seed = j.at("seed").get<uint64_t>();
+    r.markers = j.at("markers").get<bool>();
+    r.dir = j.at("dir").get<std::string>();
+    r.scene = j.at("scene");
+    r.rms = number(j, "rms_px");
+    r.p95 = number(j, "p95_px");
+    r.max = number(j, "max_px");
+    r.unflagged_share = number(j, "unflagged_over_3px_share");
+    r.lost_share = number(j, "lost_while_visible_share");
+    r.worst_frame = j.value("worst_frame", -1);
+    r.worst_landmark = j.value("worst_landmark", std::string());
+    r.synth_seconds = number(j, "synth_seconds");
+    r.track_seconds = number(j, "track_seconds");
+    r.error = j.value("error", std::string());
+    for (const auto& l : j.at("landmarks")) {
+      LandmarkErrors e;
+      e.name = l.at("name").get<std::string>();
+      e.rms = number(l, "rms_px");
+      e.p95 = number(l, "p95_px");
+      e.max = number(l, "max_px");
+      e.visible = l.value("visible", 0);
+      e.tracked_visible = l.value("tracked_visible", 0);
+      e.tracked = l.value("tracked", 0);
+      e.unflagged_over_3px = l.value("unflagged_over_3px", 0);
+      e.worst_frame = l.value("worst_frame", -1);
+      r.landmarks.push_back(e);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
 bool WriteWorstPicture(const SceneResult& r, const fs::path& png) {
   if (!r.error.empty() || r.worst_frame < 0 || !fs::exists(fs::path(r.dir) / "video.mp4")) return false;
   VideoReader reader(fs::path(r.dir) / "video.mp4");

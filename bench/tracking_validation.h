@@ -73,6 +73,8 @@ std::vector<GoalResult> EvaluateGoals(const std::vector<SceneResult>& results);
 // The markdown report: goals, per-family median/95th/worst of the scene RMS, worst scenes.
 std::string MarkdownReport(const std::vector<SceneResult>& results, const HarnessOptions& options);
 Json ResultsJson(const std::vector<SceneResult>& results, const HarnessOptions& options);
+// The results of a validation.json (ResultsJson), e.g. to join runs over several seed ranges.
+std::vector<SceneResult> ResultsFromJson(const Json& json);
 // The frame of the largest error with truth (green circles) and tracked points (red crosses),
 // written as PNG; false when the scene has no such frame.
 bool WriteWorstPicture(const SceneResult& result, const std::filesystem::path& png);

@@ -10,11 +10,13 @@
 //                     [--max-width W] [--max-fps F]
 //                     [--assert-rms-markers PX] [--assert-rms-markerless PX] [--assert-lost SHARE]
 //                     [--assert-unflagged SHARE]
+//   validate_tracking --from-json A/validation.json B/validation.json --out DIR   (join runs)
 // The --assert-* options make it a test: exit 1 when a scene's RMS (or lost-while-visible share,
 // or unflagged > 3 px share) exceeds the bound (bench/CMakeLists.txt's validate.ci_subset).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include <CLI/CLI.hpp>
 
@@ -71,6 +73,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-width", o.max_width, "Cap on the drawn image width (px; aspect ratio kept)");
   app.add_option("--max-fps", o.max_fps, "Cap on the drawn frame rate");
   app.add_flag("!--keep-videos", o.keep_videos, "Delete each scene's video.mp4 after measuring");
+  std::vector<std::string> from_json;
+  app.add_option("--from-json", from_json,
+                 "Do not run: report on the results of earlier runs' validation.json files (joined, e.g. seed ranges)");
   app.add_option("--assert-rms-markers", bounds.rms_markers, "Fail when a marked scene's RMS exceeds this (px)");
   app.add_option("--assert-rms-markerless", bounds.rms_markerless, "Fail when a markerless scene's RMS exceeds this (px)");
   app.add_option("--assert-lost", bounds.lost, "Fail when a scene's lost-while-visible share exceeds this (0..1)");
@@ -84,9 +89,21 @@ int main(int argc, char** argv) {
   o.without_markers = markers != "on";
   o.out = out;
   std::filesystem::create_directories(o.out);
-  std::cerr << "validate: " << o.scenes << " scenes x " << (markers == "both" ? 2 : 1) << " into " << out << " ("
-            << o.jobs << " jobs)\n";
-  const auto results = RunHarness(o, [](const std::string& line) { std::cerr << "validate: " << line << "\n"; });
+  std::vector<SceneResult> results;
+  if (!from_json.empty()) {
+    std::set<uint64_t> seeds;
+    for (const auto& file : from_json) {
+      const auto part = ResultsFromJson(ReadJsonFile(file));
+      results.insert(results.end(), part.begin(), part.end());
+    }
+    for (const auto& r : results) seeds.insert(r.seed);
+    o.scenes = static_cast<int>(seeds.size());
+    if (!seeds.empty()) o.first_seed = *seeds.begin();
+  } else {
+    std::cerr << "validate: " << o.scenes << " scenes x " << (markers == "both" ? 2 : 1) << " into " << out << " ("
+              << o.jobs << " jobs)\n";
+    results = RunHarness(o, [](const std::string& line) { std::cerr << "validate: " << line << "\n"; });
+  }
   for (bool with : {true, false}) {
     const SceneResult* worst = nullptr;
     for (const auto& r : results)

@@ -86,7 +86,8 @@ TEST(SceneStyle, EveryMarkerStyleIsCentredOnItsLandmark) {
     ASSERT_EQ(shapes.size(), limbs + 7 * per) << name;
     for (size_t i = 0; i < 7 && per > 0; ++i) {
       const Eigen::Vector2d truth = ProjectAthletePoint(camera, pose.landmarks[i], 0);
-      SampleCanvas canvas(cv::Rect(0, 0, camera.width, camera.height), kSupersampling);
+      const cv::Rect roi(static_cast<int>(truth.x()) - 30, static_cast<int>(truth.y()) - 30, 61, 61);
+      SampleCanvas canvas(roi, kSupersampling);
       // Shapes of landmark i: for disc, ring i and disc i; otherwise consecutive.
       for (size_t k = limbs; k < shapes.size(); ++k) {
         const size_t owner = style == MarkerStyle::kDisc ? (k - limbs) % 7 : (k - limbs) / per;
@@ -96,14 +97,16 @@ TEST(SceneStyle, EveryMarkerStyleIsCentredOnItsLandmark) {
       canvas.Accumulate(premultiplied, alpha, 1.0f);
       const cv::Moments m = cv::moments(alpha);
       ASSERT_GT(m.m00, 1) << name;
-      const Eigen::Vector2d centroid(m.m10 / m.m00, m.m01 / m.m00);
-      EXPECT_LT((centroid - truth).norm(), 0.02) << name << " landmark " << i;
+      const Eigen::Vector2d centroid(roi.x + m.m10 / m.m00, roi.y + m.m01 / m.m00);
+      // Coverage is quantised to the 4x4 sample grid: about 1/16 px at worst.
+      EXPECT_LT((centroid - truth).norm(), 0.05) << name << " landmark " << i;
     }
   }
 }
 
-// Random scenes rendered sharp and noise-free with disc markers (the light kept): the bright
-// blob's centroid is the projected landmark plus the frame's shake.
+// Random scenes rendered sharp and noise-free with disc markers (light, roll, distance, side,
+// clutter and a 1 px shake kept): the bright blob's centroid is the projected landmark plus the
+// frame's shake.
 TEST(SceneStyle, RandomScenesKeepMarkerCentroidsOnTheShakenTruth) {
   for (uint64_t seed : {7u, 12u}) {
     SceneStyle style = SceneStyleFor("random", seed);
@@ -140,8 +143,11 @@ TEST(SceneStyle, RandomScenesKeepMarkerCentroidsOnTheShakenTruth) {
     }
     std::printf("[ scene ] random seed %llu (roll %.1f deg, distance %.1f m): %d markers, rms %.3f max %.3f px\n",
                 static_cast<unsigned long long>(seed), style.roll_deg, style.distance_m, n, std::sqrt(sum2 / n), worst);
+    // As RenderVideo.MarkerCentroidsMatchProjection allows for the thresholded (binary) centroid
+    // (max 0.3 px), plus the bilinear shift's smoothing of the blob's edge.
     EXPECT_GT(n, 40);
-    EXPECT_LT(worst, 0.2);
+    EXPECT_LT(std::sqrt(sum2 / n), 0.15);
+    EXPECT_LT(worst, 0.35);
   }
 }
 
