@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -167,9 +168,10 @@ double ProcessCpuMs() {
 // Decode and DecodeTrack alternated within each iteration, so that both see the same machine
 // (on a shared machine the decoder's CPU time per frame varies several-fold between runs
 // seconds apart): the ratio, decode + track over decode alone.
-void Ratio(benchmark::State& state) {
-  const int width = static_cast<int>(state.range(0));
-  const fs::path& path = ClipPath(width);
+// Tracks the decoded clip (called with the reader and the frame count).
+using TrackClip = std::function<void(VideoReader& reader, int frames)>;
+
+void AlternateDecodeAndTrack(benchmark::State& state, const fs::path& path, const TrackClip& track) {
   double decode_ms = 0, both_ms = 0;
   int frames = 0;
   for (auto _ : state) {
@@ -182,10 +184,7 @@ void Ratio(benchmark::State& state) {
     {
       VideoReader reader(path, 0, VideoReader::Pixels::kGray, size_t(4) << 30);
       frames = reader.CountFrames();
-      const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
-      TrackerOptions options;
-      options.direction = TrackDirection::kForward;
-      benchmark::DoNotOptimize(TrackLandmarks(source, frames, 0, Names(), Seeds(width), options));
+      track(reader, frames);
     }
     const double t2 = ProcessCpuMs();
     decode_ms += t1 - t0;
@@ -195,6 +194,16 @@ void Ratio(benchmark::State& state) {
   state.counters["decode_ms_per_frame"] = decode_ms * per_frame;
   state.counters["decode_track_ms_per_frame"] = both_ms * per_frame;
   state.counters["ratio"] = both_ms / decode_ms;
+}
+
+void Ratio(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  AlternateDecodeAndTrack(state, ClipPath(width), [width](VideoReader& reader, int frames) {
+    const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+    TrackerOptions options;
+    options.direction = TrackDirection::kForward;
+    benchmark::DoNotOptimize(TrackLandmarks(source, frames, 0, Names(), Seeds(width), options));
+  });
 }
 
 void Track(benchmark::State& state) {
@@ -287,32 +296,12 @@ const fs::path& SceneTrial(int width, bool markers) {
 }
 
 void SceneRatio(benchmark::State& state) {
-  const int width = static_cast<int>(state.range(0));
-  const fs::path& dir = SceneTrial(width, state.range(1) != 0);
-  double decode_ms = 0, both_ms = 0;
-  int frames = 0;
-  for (auto _ : state) {
-    const double t0 = ProcessCpuMs();
-    {
-      VideoReader reader(dir / "video.mp4", 0, VideoReader::Pixels::kGray, size_t(4) << 30);
-      frames = reader.CountFrames();
-    }
-    const double t1 = ProcessCpuMs();
-    {
-      VideoReader reader(dir / "video.mp4", 0, VideoReader::Pixels::kGray, size_t(4) << 30);
-      frames = reader.CountFrames();
-      const SeedPoints seeds = ReadSeedPoints(dir / "seeds.csv", -1, reader.info().width, reader.info().height, frames);
-      const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
-      benchmark::DoNotOptimize(TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, TrackerOptions{}));
-    }
-    const double t2 = ProcessCpuMs();
-    decode_ms += t1 - t0;
-    both_ms += t2 - t1;
-  }
-  const double per_frame = 1.0 / (double(state.iterations()) * frames);
-  state.counters["decode_ms_per_frame"] = decode_ms * per_frame;
-  state.counters["decode_track_ms_per_frame"] = both_ms * per_frame;
-  state.counters["ratio"] = both_ms / decode_ms;
+  const fs::path& dir = SceneTrial(static_cast<int>(state.range(0)), state.range(1) != 0);
+  AlternateDecodeAndTrack(state, dir / "video.mp4", [&dir](VideoReader& reader, int frames) {
+    const SeedPoints seeds = ReadSeedPoints(dir / "seeds.csv", -1, reader.info().width, reader.info().height, frames);
+    const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+    benchmark::DoNotOptimize(TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, TrackerOptions{}));
+  });
 }
 
 }  // namespace
