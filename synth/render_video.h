@@ -37,7 +37,7 @@ struct RenderOptions {
   double barrier_z = 0.6;         // m, the barrier's plane (nearer the camera than the athlete)
   bool markers = true;            // high-contrast joint markers at the seven landmarks
   double marker_radius = 0.065;   // m, bright disc; the dark ring around it reaches 1.8x this
-  double plane_offset = 0;        // m, the athlete's landmarks lie at Z = plane_offset
+  double plane_offset = 0;        // m, the athlete's landmarks lie this much nearer the camera (TowardsCamera)
   uint64_t seed = 1;              // noise seed; frame n uses a stream derived from (seed, n)
   // Looks of the scene: clutter, light over the clip, camera shake, athlete colours, marker style
   // (style.markers, drawn when `markers`). Its noise/exposure/fps/size fields are not read (the

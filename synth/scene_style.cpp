@@ -87,6 +87,7 @@ void DrawRandom(SceneStyle& s, uint64_t seed) {
   s.distance_m = Uniform(cam, 6, 15);
   s.zoom = Uniform(cam, 0.9, 1.15);
   s.roll_deg = Uniform(cam, -3, 3);
+  s.side = Chance(cam, 0.5) ? CameraSide::kLeft : CameraSide::kRight;
   auto look = Stream(seed, 5);
   const std::vector<cv::Vec3b> helmets = {{30, 30, 30}, {240, 240, 240}, {140, 50, 25}, {20, 180, 230}, {40, 40, 190}};
   const cv::Vec3b helmet = Pick(look, helmets), glove = Pick(look, helmets);
@@ -170,7 +171,7 @@ Eigen::Vector2d SceneStyle::Shake(int n, double fps) const {
 
 const std::vector<std::string>& SceneNames() {
   static const std::vector<std::string> names = {"plain", "cluttered", "dark_suit", "light_suit", "flicker", "cloud",
-                                                 "shake", "h264",  "far",       "hard",       "random"};
+                                                 "shake", "h264",  "far",       "left",       "hard", "random"};
   return names;
 }
 
@@ -183,6 +184,8 @@ SceneStyle SceneStyleFor(const std::string& name, uint64_t seed) {
     Clutter(s, seed);
   } else if (name == "dark_suit") {
     s.look = DarkSuit();
+  } else if (name == "left") {
+    s.side = CameraSide::kLeft;
   } else if (name == "light_suit") {
     s.look = LightSuit();
   } else if (name == "flicker") {
@@ -227,7 +230,7 @@ Json SceneStyleJson(const SceneStyle& s) {
                  {"blur", ExposureFamily(s.exposure_s)},
                  {"fps", StringPrintf("%g", s.fps)},
                  {"size", std::to_string(s.width) + "x" + std::to_string(s.height)},
-                 {"side", "right"},
+                 {"side", CameraSideName(s.side)},
                  {"markers", MarkerStyleName(s.markers)},
                  {"suit", s.look.suit},
                  {"codec", s.codec.empty() ? "mjpeg" : "h264"},
@@ -243,7 +246,7 @@ Json SceneStyleJson(const SceneStyle& s) {
            {{"flicker_depth", s.flicker_depth}, {"flicker_hz", s.flicker_hz}, {"flicker_phase_rad", s.flicker_phase},
             {"cloud_depth", s.cloud_depth}, {"cloud_centre", s.cloud_centre}, {"cloud_width", s.cloud_width}}},
           {"camera",
-           {{"shake_px", s.shake_px}, {"distance_m", s.distance_m}, {"zoom", s.zoom}, {"roll_deg", s.roll_deg}}},
+           {{"side", CameraSideName(s.side)}, {"shake_px", s.shake_px}, {"distance_m", s.distance_m}, {"zoom", s.zoom}, {"roll_deg", s.roll_deg}}},
           {"athlete",
            {{"suit", s.look.suit}, {"trunk_rgb", colour(s.look.trunk)}, {"helmet_rgb", colour(s.look.helmet)},
             {"glove_rgb", colour(s.look.glove)}}},

@@ -45,7 +45,8 @@ Json OptionsJson(const SynthOptions& o) {
             {"noise", o.noise},        {"blur", o.blur},           {"barrier", o.barrier},
             {"markers", o.markers},    {"plane_offset", o.plane_offset}, {"force_rate", o.force_rate},
             {"force_noise", o.force_noise}, {"vibration", o.vibration}, {"trigger_latency", o.trigger_latency},
-            {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill}};
+            {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill},
+            {"camera_side", CameraSideName(o.camera_side)}};
   return j;
 }
 
@@ -62,6 +63,8 @@ void ApplySceneStyle(SynthOptions& o, const std::set<std::string>& given) {
   if (take("--fps")) o.fps = s.fps;
   if (take("--width")) o.width = s.width;
   if (take("--height")) o.height = s.height;
+  if (take("--camera-side")) o.camera_side = s.side;
+  s.side = o.camera_side;
   if (take("--markers")) {
     o.markers = s.markers != MarkerStyle::kNone;
   } else if (o.markers && s.markers == MarkerStyle::kNone) {
@@ -142,7 +145,7 @@ SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {
   data.force = RecordForce(*data.motion, force);
 
   data.camera = SceneCamera(options.width, options.height, options.k1, options.scene.distance_m, options.scene.zoom,
-                            options.scene.roll_deg);
+                            options.scene.roll_deg, options.camera_side);
   data.video.fps = options.fps;
   data.video.latency = options.trigger_latency;
   data.video.frame0_time = data.force.trigger_time + options.trigger_latency;
@@ -245,6 +248,7 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
                                           {layout.corners_world[1].x(), layout.corners_world[1].y()},
                                           {layout.corners_world[2].x(), layout.corners_world[2].y()},
                                           {layout.corners_world[3].x(), layout.corners_world[3].y()}}}}},
+      {"camera_side", CameraSideName(options.camera_side)},
       {"synthetic", {{"seed", options.seed}, {"posture", options.individual ? options.individual->name : options.posture}}}};
   if (options.scene.name != "plain") {
     trial["truth"]["scene"] = "truth/scene.json";

@@ -36,7 +36,7 @@ using VisibilityFunction = std::function<std::array<bool, 7>(const BodyPose&)>;
 
 struct TruthCamera {
   CameraModel camera;
-  double plane_offset = 0;  // m, athlete's landmarks at Z = plane_offset
+  double plane_offset = 0;  // m, athlete's landmarks this much nearer the camera (TowardsCamera)
   // Camera shake of frame n (px, added to every projected pixel of that frame); empty = none.
   std::function<Eigen::Vector2d(int)> shake;
   Eigen::Vector2d Pixel(const Eigen::Vector2d& world, int frame) const;
