@@ -26,7 +26,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on";
+  std::string blur = "on", barrier = "on", markers = "on", calib_clip = "on";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -85,6 +85,9 @@ void AddSynthCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--markers", o->markers, "High-contrast joint markers at the seven landmarks: on|off")
       ->capture_default_str();
+  cmd->add_option("--calib-clip", o->calib_clip,
+                  "calib_clip.mp4: the calibration frame carried through the field and held still at 5 places: on|off")
+      ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
       ->capture_default_str();
@@ -122,6 +125,7 @@ void AddSynthCommand(CLI::App& app) {
     options.blur = OnOff(o->blur, "--blur");
     options.barrier = OnOff(o->barrier, "--barrier");
     options.markers = OnOff(o->markers, "--markers");
+    options.calib_clip = OnOff(o->calib_clip, "--calib-clip");
     if (cmd->count("--speed")) options.speed = o->speed;
     if (cmd->count("--vmax")) options.vmax = o->vmax;
     if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;
@@ -147,8 +151,9 @@ void AddSynthCommand(CLI::App& app) {
     }
     std::printf("synthetic trial in %s (%d frames, %s) in %.1f s (video %.1f s)\n", report.out.string().c_str(),
                 report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
-    std::printf("  trial.json, video.mp4, calib.png, force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
-                "truth/camera.json\n");
+    std::printf("  trial.json, video.mp4, calib.png,%s force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
+                "truth/camera.json%s\n",
+                options.calib_clip ? " calib_clip.mp4," : "", options.calib_clip ? ", truth/calib_clip.json" : "");
   });
 }
 

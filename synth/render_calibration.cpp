@@ -52,16 +52,33 @@ double PlateHalfSize(const CalibrationTargetOptions& target) {
   return 0.5 * target.tag_size * tag.total_width / tag.width_at_border + kPlateMargin;
 }
 
-void DrawTarget(SampleCanvas& canvas, const CameraModel& camera, const InrunProfile& hill,
-                const CalibrationTargetOptions& target, const CalibrationTargetLayout& layout) {
-  auto fill = [&](const Polygon& world, const cv::Vec3b& colour) { canvas.Fill(ProjectPolygon(camera, world, 0), colour); };
+// The frame's legs down to the in-run under the bottom corners (the still image's stand).
+void DrawLegs(SampleCanvas& canvas, const CameraModel& camera, const InrunProfile& hill,
+              const CalibrationTargetLayout& layout) {
   const auto& c = layout.corners_world;
   const double hw = 0.5 * kBarWidth;
-  // Two legs down to the in-run, then the four bars (centre lines through the corners).
   for (int i : {0, 1}) {
     const double floor_y = InrunSurfaceY(hill, std::min(0.0, c[i].x())) - 0.05;
-    fill(Rectangle(c[i].x() - hw, floor_y, c[i].x() + hw, c[i].y()), kBar);
+    canvas.Fill(ProjectPolygon(camera, Rectangle(c[i].x() - hw, floor_y, c[i].x() + hw, c[i].y()), 0), kBar);
   }
+}
+
+}  // namespace
+
+CameraModel CameraInFrameCoordinates(const CameraModel& camera, const Eigen::Matrix3d& frame_to_world,
+                                     const Eigen::Vector3d& frame_origin) {
+  CameraModel c = camera;
+  c.R = camera.R * frame_to_world;
+  c.t = camera.R * frame_origin + camera.t;
+  return c;
+}
+
+void DrawCalibrationTarget(SampleCanvas& canvas, const CameraModel& frame_camera, const CalibrationTargetOptions& target) {
+  auto fill = [&](const Polygon& frame_xy, const cv::Vec3b& colour) { canvas.Fill(ProjectPolygon(frame_camera, frame_xy, 0), colour); };
+  const double hw = 0.5 * kBarWidth, s = target.frame_size;
+  const std::array<Eigen::Vector2d, 4> c = {Eigen::Vector2d(0, 0), Eigen::Vector2d(s, 0), Eigen::Vector2d(s, s),
+                                            Eigen::Vector2d(0, s)};
+  // The four bars (centre lines through the corners).
   fill(Rectangle(c[0].x(), c[0].y() - hw, c[1].x(), c[0].y() + hw), kBar);
   fill(Rectangle(c[3].x(), c[3].y() - hw, c[2].x(), c[3].y() + hw), kBar);
   fill(Rectangle(c[0].x() - hw, c[0].y(), c[0].x() + hw, c[3].y()), kBar);
@@ -89,7 +106,13 @@ void DrawTarget(SampleCanvas& canvas, const CameraModel& camera, const InrunProf
   }
 }
 
-}  // namespace
+std::vector<Eigen::Vector2d> CalibrationTargetOutline(const CameraModel& frame_camera, const CalibrationTargetOptions& target) {
+  const double half = PlateHalfSize(target), s = target.frame_size;
+  std::vector<Eigen::Vector2d> out;
+  for (double x : {-half, s + half})
+    for (double y : {-half, s + half}) out.push_back(frame_camera.Project({x, y, 0}));
+  return out;
+}
 
 CalibrationTargetLayout CalibrationTargetPlacement(const CameraModel& camera, const InrunProfile& hill,
                                                    const CalibrationTargetOptions& target,
@@ -132,8 +155,12 @@ cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hi
   scene.barrier_height = render.barrier_height;
   scene.barrier_z = render.barrier_z;
   scene.extra_supersampling = 16;
-  SceneLayers layers = RenderScene(camera, hill, scene,
-                                   [&](SampleCanvas& canvas) { DrawTarget(canvas, camera, hill, target, layout); });
+  const CameraModel frame_camera = CameraInFrameCoordinates(
+      camera, Eigen::Matrix3d::Identity(), Eigen::Vector3d(layout.corners_world[0].x(), layout.corners_world[0].y(), 0));
+  SceneLayers layers = RenderScene(camera, hill, scene, [&](SampleCanvas& canvas) {
+    DrawLegs(canvas, camera, hill, layout);
+    DrawCalibrationTarget(canvas, frame_camera, target);
+  });
   cv::Mat image = layers.background;
   CompositeOver(image, layers.barrier_colour, layers.barrier_alpha);
   if (render.noise_sigma > 0) AddGaussianNoise(image, render.noise_sigma, SplitMix64(render.seed ^ 0xCA11B0A7ULL));

@@ -12,12 +12,14 @@
 #include <array>
 #include <filesystem>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "calib/camera_model.h"
 #include "core/inrun_profile.h"
+#include "synth/render_raster.h"
 #include "synth/render_video.h"
 
 namespace skjump {
@@ -51,6 +53,16 @@ CalibrationTargetLayout CalibrationTargetPlacement(const CameraModel& camera, co
 cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hill,
                                const CalibrationTargetOptions& target, const RenderOptions& render,
                                CalibrationTargetLayout* layout = nullptr);
+
+// The frame drawn without its legs (bars, plates, tags; a high-contrast disc per corner without
+// tags) by `frame_camera`: the camera expressed in the frame's own axes (origin at tag 0's centre,
+// x along the bottom edge, y up, z out of the frame), see CameraInFrameCoordinates.
+void DrawCalibrationTarget(SampleCanvas& canvas, const CameraModel& frame_camera, const CalibrationTargetOptions& target);
+// `camera` seeing frame points: world = frame_to_world * frame + frame_origin (m).
+CameraModel CameraInFrameCoordinates(const CameraModel& camera, const Eigen::Matrix3d& frame_to_world,
+                                     const Eigen::Vector3d& frame_origin);
+// The pixels of the four outer corners of the frame's tag plates (its extent in the image).
+std::vector<Eigen::Vector2d> CalibrationTargetOutline(const CameraModel& frame_camera, const CalibrationTargetOptions& target);
 
 // Renders and writes `out` (e.g. DIR/calib.png, atomically via a temporary sibling).
 CalibrationTargetLayout RenderCalibrationImage(const CameraModel& camera, const InrunProfile& hill,

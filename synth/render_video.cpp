@@ -202,40 +202,52 @@ VideoReport RenderVideo(const FrameRenderer& renderer, const PoseFunction& pose,
   const RenderOptions& options = renderer.options();
   const CameraModel& camera = renderer.camera();
   if (frame_times.empty()) throw std::invalid_argument("RenderVideo: no frames to render");
-  if (!(options.fps > 0)) throw std::invalid_argument("RenderVideo: fps must be positive");
+  double render_seconds = 0;
+  VideoReport report = WriteVideoFrames(
+      [&](int i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        cv::Mat frame = renderer.RenderFrame(pose, frame_times[i], i);
+        render_seconds += Seconds(t0);
+        return frame;
+      },
+      static_cast<int>(frame_times.size()), options.fps, cv::Size(camera.width, camera.height), options.fourcc, out, progress);
+  report.render_seconds = render_seconds;
+  return report;
+}
+
+VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int count, double fps, cv::Size size,
+                             const std::string& fourcc, const std::filesystem::path& out, const RenderProgress& progress) {
+  if (count <= 0) throw std::invalid_argument("RenderVideo: no frames to render");
+  if (!(fps > 0)) throw std::invalid_argument("RenderVideo: fps must be positive");
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path tmp =
       out.parent_path() / ("." + out.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".mp4");
   VideoReport report;
   cv::VideoWriter writer;
   const std::vector<std::string> codecs =
-      options.fourcc.empty() ? std::vector<std::string>{"MJPG", "avc1", "mp4v"} : std::vector<std::string>{options.fourcc};
+      fourcc.empty() ? std::vector<std::string>{"MJPG", "avc1", "mp4v"} : std::vector<std::string>{fourcc};
   for (const std::string& codec : codecs) {
     if (codec.size() != 4) throw std::invalid_argument("RenderVideo: a fourcc has 4 characters, not '" + codec + "'");
-    if (OpenWriter(writer, tmp, codec, options.fps, cv::Size(camera.width, camera.height))) {
+    if (OpenWriter(writer, tmp, codec, fps, size)) {
       report.codec = codec;
       break;
     }
   }
   if (!writer.isOpened()) throw std::runtime_error("RenderVideo: OpenCV's FFmpeg backend cannot encode " +
-                             (options.fourcc.empty() ? std::string("MJPEG, H.264 or MPEG-4") : options.fourcc) + " here");
+                             (fourcc.empty() ? std::string("MJPEG, H.264 or MPEG-4") : fourcc) + " here");
   try {
-    const int n = static_cast<int>(frame_times.size());
-    for (int i = 0; i < n; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const cv::Mat frame = renderer.RenderFrame(pose, frame_times[i], i);
-      report.render_seconds += Seconds(t0);
-      writer.write(frame);
-      if (progress) progress(i + 1, n);
+    for (int i = 0; i < count; ++i) {
+      writer.write(frame(i));
+      if (progress) progress(i + 1, count);
     }
     writer.release();
     cv::VideoCapture check(tmp.string(), cv::CAP_FFMPEG);
-    const double frames = check.get(cv::CAP_PROP_FRAME_COUNT), fps = check.get(cv::CAP_PROP_FPS);
-    if (!check.isOpened() || std::lround(frames) != n || std::abs(fps - options.fps) > 1e-3 * options.fps)
-      throw std::runtime_error("RenderVideo: the written video does not decode with " + std::to_string(n) +
+    const double frames = check.get(cv::CAP_PROP_FRAME_COUNT), written_fps = check.get(cv::CAP_PROP_FPS);
+    if (!check.isOpened() || std::lround(frames) != count || std::abs(written_fps - fps) > 1e-3 * fps)
+      throw std::runtime_error("RenderVideo: the written video does not decode with " + std::to_string(count) +
                                " frames at the requested fps (got " + std::to_string(frames) + " frames, " +
-                               std::to_string(fps) + " fps)");
-    report.frames = n;
+                               std::to_string(written_fps) + " fps)");
+    report.frames = count;
     std::filesystem::rename(tmp, out);
   } catch (...) {
     std::error_code ignored;

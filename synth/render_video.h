@@ -106,4 +106,9 @@ VideoReport RenderVideo(const PoseFunction& pose, const std::vector<double>& fra
 VideoReport RenderVideo(const FrameRenderer& renderer, const PoseFunction& pose, const std::vector<double>& frame_times,
                         const std::filesystem::path& out, const RenderProgress& progress = {});
 
+// Writes `count` frames (CV_8UC3, BGR, `size`) from `frame(index)` as `out` at `fps` the same way
+// (codec `fourcc`, empty = automatic; temporary sibling renamed into place; decode check).
+VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int count, double fps, cv::Size size,
+                             const std::string& fourcc, const std::filesystem::path& out, const RenderProgress& progress = {});
+
 }  // namespace skjump

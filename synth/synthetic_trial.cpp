@@ -11,6 +11,7 @@
 #include "kinematics/segment_model.h"
 #include "synth/implied_areas.h"
 #include "synth/render_calibration.h"
+#include "synth/render_calibration_clip.h"
 #include "synth/render_camera.h"
 #include "synth/render_video.h"
 
@@ -39,7 +40,7 @@ Json OptionsJson(const SynthOptions& o) {
   Json j = {{"seed", o.seed},          {"posture", o.individual ? o.individual->name : o.posture},    {"fps", o.fps},
             {"width", o.width},        {"height", o.height},       {"k1", o.k1},
             {"noise", o.noise},        {"blur", o.blur},           {"barrier", o.barrier},
-            {"markers", o.markers},    {"plane_offset", o.plane_offset}, {"force_rate", o.force_rate},
+            {"markers", o.markers},    {"calib_clip", o.calib_clip}, {"plane_offset", o.plane_offset}, {"force_rate", o.force_rate},
             {"force_noise", o.force_noise}, {"vibration", o.vibration}, {"trigger_latency", o.trigger_latency},
             {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill}};
   return j;
@@ -165,6 +166,14 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   const CalibrationTargetOptions target;
   const CalibrationTargetLayout layout =
       RenderCalibrationImage(data.camera, *data.hill, target, render, dir.File("calib.png"));
+  std::optional<CalibClipTruth> clip;
+  if (options.calib_clip) {
+    say("calibration clip");
+    clip = RenderCalibrationClip(data.camera, *data.hill, target, render,
+                                 DefaultCalibClipPoses(data.camera, *data.hill, target, render, layout), CalibClipOptions{},
+                                 dir.File("calib_clip.mp4"));
+    dir.Write("truth/calib_clip.json", DumpJson(clip->ToJson(data.camera, target)));
+  }
 
   say("truth files");
   const VisibilityFunction visible = [&renderer](const BodyPose& pose) { return renderer.VisibleLandmarks(pose); };
@@ -208,6 +217,7 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
                                           {layout.corners_world[2].x(), layout.corners_world[2].y()},
                                           {layout.corners_world[3].x(), layout.corners_world[3].y()}}}}},
       {"synthetic", {{"seed", options.seed}, {"posture", options.individual ? options.individual->name : options.posture}}}};
+  if (clip) trial["truth"]["calib_clip"] = "truth/calib_clip.json";
   for (const auto& [key, value] : options.trial_fields.items()) trial[key] = value;
   dir.Write("trial.json", DumpJson(trial));
 

@@ -33,6 +33,7 @@ struct SynthOptions {
   bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
   bool markers = true;       // joint markers at the seven landmarks
   double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
+  bool calib_clip = true;    // calib_clip.mp4: the frame carried through the field (render_calibration_clip.h)
   // Force plate and photocells.
   double force_rate = 2000;       // Hz
   double force_noise = 4.0;       // N, load-cell noise sigma
