@@ -5,6 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/calibrate_field.h"
 #include "apps/commands.h"
 #include "apps/option_parsing.h"
 #include "calib/calibrate.h"
@@ -51,10 +52,18 @@ void AddCalibrateCommand(CLI::App& app) {
       "Points file: CSV u,v,x,y[,label][,system]: pixels and metres; system 'world' (default: the take-off frame, origin at\n"
       "the edge, X forward, Y up; no --origin needed) or 'frame' (the frame's own axes: tag 0's centre at (0,0), x along the\n"
       "bottom edge, y up; placed in the world by --origin and --rotation). Extra points (photocell posts, the edge) extend the\n"
-      "calibration across the field of view.");
+      "calibration across the field of view.\n"
+      "Whole field: a CLIP of the frame carried through the field and held still a moment at three or more places (along the\n"
+      "in-run and past the edge, some tilted): every still pose is found and one lens distortion, mapping and each pose's offset\n"
+      "from the athlete's plane are fitted jointly; --pose N says which pose stands in the athlete's plane (default: nearest\n"
+      "--origin; needed with --frame-position). A clip where the frame never stops, or stops at one place only, falls back to\n"
+      "the single-image calibration of its best frame, with a warning. --lines FILE (CSV label,u,v: pixels along lines straight\n"
+      "in the world) or --lines auto adds straight edges to the fit, also for a still IMAGE. --error-map FILE draws the\n"
+      "predicted 1-sigma position error over the picture.");
   struct Options {
     std::string input, trial, points, image_size, origin, frame_position, intrinsics, out, debug_image, distortion = "auto",
-                perspective = "auto";
+                perspective = "auto", lines, error_map;
+    int pose = 0;
     int frame_position_tag = 0;
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
@@ -91,9 +100,16 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output calib.json (default: calib.json, beside the trial with --trial)");
   cmd->add_option("--debug-image", o->debug_image,
                   "PNG with tags, control points, residual vectors, the world origin and X/Y axes (1 m) drawn");
+  cmd->add_option("--lines", o->lines,
+                  "Lines straight in the world (in-run edges, rails, horizon): CSV label,u,v of pixels along each, or 'auto' "
+                  "(long straight edges found in the picture); fitted jointly with the tags");
+  auto* pose = cmd->add_option("--pose", o->pose, "CLIP: the still pose (1-based, in the clip's order) that stands in the athlete's "
+                                                  "plane (default: the one nearest --origin)");
+  cmd->add_option("--error-map", o->error_map, "PNG of the predicted 1-sigma world position error over the picture (mm contours, "
+                                               "the athlete's band)");
   cmd->add_flag("--json", o->json, "Print calib.json (mapping and report) as JSON");
   cmd->add_flag("--force", o->force, "Replace existing outputs");
-  cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance, frame_tag, distortion] {
+  cmd->callback([o, rotation, tag_size, frame_size, plane_offset, camera_distance, frame_tag, distortion, pose] {
     CalibrateOptions options;
     if (!o->origin.empty()) options.origin_px = ParsePair(o->origin, ',', "--origin");
     if (!o->frame_position.empty()) options.frame_position = ParsePair(o->frame_position, ',', "--frame-position");
@@ -127,6 +143,16 @@ void AddCalibrateCommand(CLI::App& app) {
     if (!o->debug_image.empty()) CheckWritable(o->debug_image, o->force);
     if (o->pick_origin && options.frame_position) throw UsageError("give either --frame-position X,Y or --pick-origin, not both");
     if (o->pick_origin) options.origin_px = PickedOrigin(o->origin, o->input, trial);
+    if (!o->error_map.empty()) CheckWritable(o->error_map, o->force);
+    if (!trial && UsesFieldCalibration(o->input, o->lines)) {
+      if (!o->debug_image.empty()) throw UsageError("--debug-image applies to a still image without --lines; use --error-map");
+      FieldCalibrateCli cli{o->input, out, o->lines, o->points, std::nullopt, o->error_map, {}, o->json, o->force};
+      if (pose->count()) cli.pose = o->pose;
+      RunFieldCalibration(cli, options);
+      return;
+    }
+    if (pose->count()) throw UsageError("--pose N applies to a calibration CLIP (several still poses of the frame)");
+    if (!o->lines.empty()) throw UsageError("--lines needs the calibration IMAGE or CLIP (not --trial or --points alone)");
 
     CalibrationResult result;
     if (trial) {
@@ -157,10 +183,12 @@ void AddCalibrateCommand(CLI::App& app) {
     // never leaves a calib.json (or a stray image) behind.
     if (!png.empty()) WriteFileAtomically(o->debug_image, png, o->force);
     try {
+      if (!o->error_map.empty()) WriteErrorMapOfResult(result, o->error_map, o->force);
       WriteFileAtomically(out, DumpJson(json), o->force);
     } catch (...) {
       std::error_code ec;
       if (!png.empty()) std::filesystem::remove(o->debug_image, ec);
+      if (!o->error_map.empty()) std::filesystem::remove(o->error_map, ec);
       throw;
     }
     if (!o->points.empty()) {
@@ -172,8 +200,10 @@ void AddCalibrateCommand(CLI::App& app) {
       printed["out"] = out.string();
       std::cout << DumpJson(printed);
     } else {
-      std::cout << result.report.ToText() << "wrote " << out.string() << "\n";
+      const std::string athlete = AthleteErrorLine(result);
+      std::cout << result.report.ToText() << (athlete.empty() ? "" : "  " + athlete + "\n") << "wrote " << out.string() << "\n";
       if (!o->debug_image.empty()) std::cout << "wrote " << o->debug_image << "\n";
+      if (!o->error_map.empty()) std::cout << "wrote " << o->error_map << "\n";
     }
   });
 }

@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "calib/camera_estimation.h"
+#include "calib/error_map.h"
 #include "calib/tag_averaging.h"
 #include "core/error.h"
 #include "core/string_printf.h"
@@ -342,6 +343,9 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   // Report.
   FillResiduals(calibration, points, report);
   FillCoverage(calibration, fit, points, report);
+  report.extra["error_field"] =
+      SampleErrorField(width, height, [&](const Eigen::Vector2d& p) { return PlaneFitWorldSigma(fit, p); }, "plane fit covariance")
+          .ToJson();
   report.distortion = DistortionModelName(fit_options.distortion);
   report.k1 = fit.distortion.k1;
   report.k2 = fit.distortion.k2;

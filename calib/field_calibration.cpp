@@ -1,0 +1,266 @@
+#include "calib/field_calibration.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/error.h"
+#include "core/string_printf.h"
+
+namespace fs = std::filesystem;
+
+namespace skjump {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::string FramesText(const StillPose& p) {
+  return p.first_frame == p.last_frame ? "still image" : StringPrintf("frames %d-%d", p.first_frame, p.last_frame);
+}
+
+// A still image as one pose (its tags averaged over itself: AverageTags' checks and order).
+StillPoseScan ScanImage(const fs::path& path, const StillPoseOptions& options) {
+  const cv::Mat grey = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  if (grey.empty()) throw InputError(path.string(), "", "cannot be read as an image or a video", "give a PNG/JPEG image or a clip");
+  StillPoseScan scan;
+  scan.frames = 1;
+  scan.width = grey.cols, scan.height = grey.rows;
+  scan.first_frame = scan.best_frame = grey;
+  const TagDetector detector(options.detector);
+  StillPose pose;
+  pose.tags = AverageTags({detector.Detect(grey)}, {0});
+  for (const auto& tag : pose.tags.tags) pose.centre_px += tag.centre / static_cast<double>(pose.tags.tags.size());
+  if (!pose.tags.tags.empty()) scan.poses.push_back(pose);
+  return scan;
+}
+
+// The placed pose (index), or -1 when world points alone place the world.
+int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOptions& options) {
+  if (options.pose) {
+    if (*options.pose < 1 || *options.pose > static_cast<int>(poses.size()))
+      throw UsageError(StringPrintf("--pose %d: the clip has %zu still pose(s) of the frame (1..%zu)", *options.pose,
+                                    poses.size(), poses.size()));
+    return *options.pose - 1;
+  }
+  if (poses.size() == 1) return 0;
+  if (options.base.origin_px) {
+    int best = 0;
+    for (size_t i = 1; i < poses.size(); ++i)
+      if ((poses[i].centre_px - *options.base.origin_px).norm() < (poses[best].centre_px - *options.base.origin_px).norm())
+        best = static_cast<int>(i);
+    return best;
+  }
+  if (options.base.frame_position) {
+    std::string list;
+    for (size_t i = 0; i < poses.size(); ++i)
+      list += StringPrintf("%s%zu: %s, tags at (%.0f, %.0f) px", i ? "; " : "", i + 1, FramesText(poses[i]).c_str(),
+                           poses[i].centre_px.x(), poses[i].centre_px.y());
+    throw UsageError("--frame-position gives where one pose of the frame stood: say which with --pose N (" + list + ")");
+  }
+  return -1;
+}
+
+// The frame-system corners of a pose, for the placed one in the world system when the frame
+// position places it.
+FramePose FramePoseOf(const StillPose& pose, const std::vector<TagDetection>& tags, bool placed, int index,
+                      const CalibrateOptions& base) {
+  const double tag_size = base.tag_size.value_or(0.5), frame_size = base.frame_size.value_or(2.0);
+  const double rotation = placed ? base.rotation_deg.value_or(0) : 0;
+  FramePose out;
+  out.corners = FrameTagControlPoints(tags, tag_size, frame_size, rotation);
+  out.first_frame = pose.first_frame == pose.last_frame ? -1 : pose.first_frame;
+  out.last_frame = pose.first_frame == pose.last_frame ? -1 : pose.last_frame;
+  out.placed = placed;
+  out.label = StringPrintf("pose %d (%s)", index + 1, FramesText(pose).c_str());
+  if (placed && base.frame_position) {
+    const double r = rotation * M_PI / 180;
+    Eigen::Matrix2d R;
+    R << std::cos(r), -std::sin(r), std::sin(r), std::cos(r);
+    const Eigen::Vector2d anchor = FrameTagCentre(base.frame_position_tag, frame_size);
+    for (auto& c : out.corners) {
+      c.position = *base.frame_position + R * (c.position - anchor);
+      c.system = PointSystem::kWorld;
+    }
+  }
+  return out;
+}
+
+FieldFitOptions FitOptionsOf(const CalibrateOptions& base) {
+  FieldFitOptions o;
+  o.distortion = base.distortion.value_or(DistortionModel::kAuto);
+  o.centre = base.centre;
+  o.plane_offset = base.plane_offset.value_or(0);
+  o.camera_distance = base.camera_distance;
+  o.robust_px = base.robust_px;
+  o.Check();
+  return o;
+}
+
+// The joint fit; with distortion fitted, the tags' corners are recomputed from their edges
+// straightened by it and the fit repeated once (as CalibrateFromTags does for one image).
+FieldFit JointFit(FieldCalibration& result, const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
+                  int width, int height, const std::string& source) {
+  FieldFitInput input;
+  input.width = width, input.height = height;
+  input.lines = inputs.lines;
+  for (const auto& p : inputs.points)
+    if (p.system == PointSystem::kWorld) input.world_points.push_back(p);
+  if (options.base.origin_px && result.placed >= 0) input.origin_px = options.base.origin_px;
+  input.rotation_deg = options.base.rotation_deg.value_or(0);
+  auto poses_with = [&](const std::function<std::vector<TagDetection>(const StillPose&)>& tags_of) {
+    std::vector<FramePose> poses;
+    for (size_t i = 0; i < result.poses.size(); ++i)
+      poses.push_back(FramePoseOf(result.poses[i], tags_of(result.poses[i]), static_cast<int>(i) == result.placed,
+                                  static_cast<int>(i), options.base));
+    return poses;
+  };
+  input.poses = poses_with([](const StillPose& p) { return p.tags.tags; });
+  const FieldFitOptions fit_options = FitOptionsOf(options.base);
+  FieldFit fit = FitField(input, fit_options, source);
+  const PixelDistortion d = fit.calibration.distortion();
+  if (!d.IsIdentity()) {
+    input.poses = poses_with([&](const StillPose& p) {
+      std::vector<TagDetection> tags = p.tags.tags;
+      for (auto& tag : tags)
+        if (tag.refined)
+          RecomputeCorners(tag, [&](const Eigen::Vector2d& q) { return d.Undistort(q); },
+                           [&](const Eigen::Vector2d& q) { return d.Distort(q); });
+      return tags;
+    });
+    fit = FitField(input, fit_options, source);
+  }
+  return fit;
+}
+
+std::string FallbackWarning(const StillPoseScan& scan, const fs::path& clip) {
+  const std::string fix = "carry the frame to three or more places along the in-run and past the edge and hold it still about "
+                          "0.5 s at each (README, calibration clip)";
+  if (scan.poses.empty())
+    return StringPrintf("the frame never stands still in %s (%d frames): calibrated from its best single frame %d only; ",
+                        clip.filename().string().c_str(), scan.frames, scan.fallback_frame) + fix;
+  return StringPrintf("the frame stands still at one place only in %s (%s): calibrated from that pose alone, lens distortion "
+                      "and the field beyond the frame are poorly determined; ",
+                      clip.filename().string().c_str(), FramesText(scan.poses.front()).c_str()) + fix;
+}
+
+// Today's single-image calibration of the clip's best frame or its one still pose.
+void Fallback(FieldCalibration& result, const StillPoseScan& scan, const FieldCalibrateInputs& inputs,
+              const FieldCalibrateOptions& options, const std::string& source) {
+  const std::vector<TagDetection> tags = scan.poses.empty() ? scan.fallback_tags : scan.poses.front().tags.tags;
+  if (tags.size() < 2 && inputs.points.empty())
+    throw InputError(source, "", StringPrintf("shows %zu usable tag(s) of the calibration frame in its best frame", tags.size()),
+                     "film the frame with its four tags in view, held still a moment at each place");
+  result.fallback = CalibrateFromTags(tags, inputs.points, scan.width, scan.height, options.base, source);
+  result.calibration = result.fallback->calibration;
+  result.warnings.push_back(FallbackWarning(scan, inputs.input));
+  for (const auto& w : result.fallback->report.warnings) result.warnings.push_back(w);
+  if (auto field = ErrorField::FromJson(result.fallback->report.extra.value("error_field", Json()))) result.error_field = *field;
+}
+
+}  // namespace
+
+bool IsCalibrationClip(const fs::path& path) { return !cv::haveImageReader(path.string()); }
+
+FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
+                                const std::function<void(const std::string&)>& progress) {
+  const std::string source = inputs.input.string();
+  const bool clip = IsCalibrationClip(inputs.input);
+  if (progress) progress(clip ? "finding the frame's still poses in " + source : "detecting the frame's tags in " + source);
+  const StillPoseScan scan = clip ? FindStillPoses(inputs.input, options.still, [&](int done, int total) {
+                                      if (progress) progress(StringPrintf("  %d/%d frames", done, total));
+                                    })
+                                  : ScanImage(inputs.input, options.still);
+  FieldCalibration result;
+  result.poses = scan.poses;
+  result.frames = scan.frames;
+  result.notes = scan.notes;
+  result.lines = static_cast<int>(inputs.lines.size());
+  result.decode_seconds = scan.decode_seconds;
+  result.detect_seconds = scan.detect_seconds;
+  const auto start = std::chrono::steady_clock::now();
+  const bool joint = scan.poses.size() >= 2 || (!scan.poses.empty() && !inputs.lines.empty());
+  if (!joint && clip) {
+    Fallback(result, scan, inputs, options, source);
+    result.picture = scan.best_frame;
+  } else {
+    if (scan.poses.empty())
+      throw InputError(source, "", "shows no usable tags of the calibration frame (tag36h11 ids 0-3)",
+                       "check that the picture shows the frame with its four tags");
+    if (clip && scan.poses.size() < 2) result.warnings.push_back(FallbackWarning(scan, inputs.input) + "; the lines were used");
+    result.placed = ChoosePlaced(scan.poses, options);
+    if (progress) progress(StringPrintf("joint fit: %zu pose(s), %zu line(s), %zu point(s)", scan.poses.size(),
+                                        inputs.lines.size(), inputs.points.size()));
+    result.fit = JointFit(result, inputs, options, scan.width, scan.height, source);
+    result.calibration = result.fit->calibration;
+    for (const auto& w : result.fit->warnings) result.warnings.push_back(w);
+    const FieldFit& fit = *result.fit;
+    result.error_field =
+        SampleErrorField(scan.width, scan.height, [&](const Eigen::Vector2d& p) { return fit.WorldSigmaAt(p); }, "joint field fit");
+    result.picture = scan.best_frame;
+  }
+  result.fit_seconds = Seconds(start);
+  result.athlete = AthleteErrors(result.error_field, result.calibration, {});
+  for (const auto& e : result.athlete)
+    if (e.sigma_mm > kAthleteErrorWarnMm) {
+      result.warnings.push_back(AthleteErrorText(result.athlete) + StringPrintf(": above %.0f mm", kAthleteErrorWarnMm));
+      break;
+    }
+  return result;
+}
+
+Json FieldCalibration::ToJson() const {
+  Json json = calibration.ToJson();
+  Json report = fallback ? fallback->report.ToJson() : Json::object();
+  report["method"] = fit ? "joint field fit" : "single image (fallback)";
+  if (fit) report["field_fit"] = fit->ToJson();
+  Json poses_json = Json::array();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    Json ids = Json::array();
+    for (const auto& t : poses[i].tags.tags) ids.push_back(t.id);
+    poses_json.push_back({{"pose", i + 1}, {"first_frame", poses[i].first_frame}, {"last_frame", poses[i].last_frame},
+                          {"frames_used", poses[i].tags.frames_used}, {"tags", ids}, {"placed", static_cast<int>(i) == placed},
+                          {"centre_px", {poses[i].centre_px.x(), poses[i].centre_px.y()}}});
+  }
+  report["still_poses"] = poses_json;
+  report["frames_read"] = frames;
+  report["lines"] = lines;
+  report["notes"] = notes;
+  report["warnings"] = warnings;
+  if (!error_field.empty()) report["error_field"] = error_field.ToJson();
+  Json athlete_json = Json::array();
+  for (const auto& e : athlete)
+    athlete_json.push_back({{"x_m", e.x_m}, {"y_m", e.world.y()},
+                            {"sigma_mm", std::isfinite(e.sigma_mm) ? Json(e.sigma_mm) : Json(nullptr)}});
+  report["athlete_error"] = athlete_json;
+  report["seconds"] = {{"decode", decode_seconds}, {"detect", detect_seconds}, {"fit", fit_seconds}};
+  json["report"] = report;
+  return json;
+}
+
+std::string FieldCalibration::ToText() const {
+  std::string text;
+  if (fallback) {
+    text += fallback->report.ToText();
+  } else if (fit) {
+    text += StringPrintf("joint field fit: %zu still pose(s) of the frame in %d frame(s), %d line(s); RMS %.3f px\n", poses.size(),
+                         frames, lines, fit->rms_px);
+    for (size_t i = 0; i < poses.size(); ++i)
+      text += StringPrintf("  pose %zu: %s, %zu tags%s\n", i + 1, FramesText(poses[i]).c_str(), poses[i].tags.tags.size(),
+                           static_cast<int>(i) == placed ? " (placed: the athlete's plane)" : "");
+    for (const auto& p : fit->parameters)
+      text += StringPrintf("  %-18s %12.6g", p.name.c_str(), p.value) +
+              (p.determined && std::isfinite(p.sigma) ? StringPrintf(" +- %.3g", p.sigma) : std::string(" (fixed)")) +
+              (p.note.empty() ? "" : "  " + p.note) + "\n";
+  }
+  for (const auto& n : notes) text += "  note: " + n + "\n";
+  text += "  " + AthleteErrorText(athlete) + " (Y 1 m)\n";
+  for (const auto& w : warnings)
+    if (!fallback || std::find(fallback->report.warnings.begin(), fallback->report.warnings.end(), w) == fallback->report.warnings.end())
+      text += "  warning: " + w + "\n";
+  return text;
+}
+
+}  // namespace skjump

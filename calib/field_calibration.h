@@ -1,0 +1,63 @@
+#pragma once
+// `skjump calibrate CLIP` and `calibrate IMAGE --lines FILE`: the whole-field calibration from
+// what a jumping hill allows (issue 16). The clip's still poses of the frame (still_poses.h), an
+// image's tags, lines straight in the world (pixel_lines.h, auto_lines.h) and control points go
+// into one joint fit (field_fit.h); its predicted error over the picture (error_map.h) is kept.
+//
+// Placement: one pose stands in the athlete's plane and defines the world ("placed"): pose
+// `pose` (1-based, in the clip's order), else the pose whose tags are nearest the origin pixel;
+// with --frame-position and several poses, --pose is needed. World points alone also place it.
+// Fallback (documented in the README): a clip where the frame never stands still, or stands still
+// at one place only, gets the single-image calibration (calibrate.h) of its best frame (the
+// quietest with most tags) or of its one still pose, with a warning.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/calibrate.h"
+#include "calib/error_map.h"
+#include "calib/field_fit.h"
+#include "calib/still_poses.h"
+
+namespace skjump {
+
+struct FieldCalibrateOptions {
+  CalibrateOptions base;     // placement, frame and tag size, plane offset, distortion, camera distance
+  std::optional<int> pose;   // 1-based: the placed pose
+  StillPoseOptions still;
+};
+
+struct FieldCalibrateInputs {
+  std::filesystem::path input;              // clip or still image of the frame
+  std::vector<PixelPolyline> lines;         // lines file and/or automatic lines
+  std::vector<ControlPoint> points;         // world control points (--points)
+};
+
+struct FieldCalibration {
+  PlaneCalibration calibration;
+  std::optional<FieldFit> fit;                // the joint fit; empty for the fallback
+  std::optional<CalibrationResult> fallback;  // the single-image calibration
+  std::vector<StillPose> poses;               // still poses found (a still image: one)
+  int placed = -1;                            // index into poses
+  int frames = 0;                             // frames read (1 for an image)
+  std::vector<std::string> notes, warnings;
+  ErrorField error_field;
+  std::vector<AthleteError> athlete;          // at X = -5, 0, +5 m (Y 1 m)
+  cv::Mat picture;                            // grey frame for the error map (the placed pose's)
+  int lines = 0;
+  double decode_seconds = 0, detect_seconds = 0, fit_seconds = 0;
+
+  // calib.json: the mapping plus "report" (method, poses, the fit, warnings, error_field).
+  Json ToJson() const;
+  std::string ToText() const;  // the console summary
+};
+
+// True when `path` is a video (not a still image OpenCV reads).
+bool IsCalibrationClip(const std::filesystem::path& path);
+
+FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
+                                const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace skjump
