@@ -179,6 +179,7 @@ CalibrationResult LoadCalibrationFile(const fs::path& path) {
   if (report.is_object() && report.contains("warnings") && report.at("warnings").is_array())
     for (const Json& warning : report.at("warnings"))
       if (warning.is_string()) result.report.warnings.push_back(warning.get<std::string>());
+  if (report.is_object() && report.contains("error_field")) result.report.extra["error_field"] = report.at("error_field");
   return result;
 }
 

@@ -1,5 +1,7 @@
 #include "analysis/quality.h"
 
+#include "analysis/calibration_error.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -67,8 +69,22 @@ bool MissingOnlyAtEnds(const LandmarkSeries& series, size_t landmark) {
   return true;
 }
 
+// The predicted error at the athlete (-5, 0, +5 m): a note, a warning above kAthleteErrorWarnMm.
+void CalibrationErrorItems(const TrialAnalysis& analysis, Collector& out) {
+  const auto error = CalibrationErrorOf(analysis);
+  if (!error) return;
+  bool high = false;
+  for (const auto& e : error->at) high = high || e.sigma_mm > kAthleteErrorWarnMm;
+  out.Add("calibration_error_field", "calibration", high ? "warning" : "note",
+          AthleteErrorText(error->at) + (high ? StringPrintf(" (above %.0f mm: add calibration poses or lines there)", kAthleteErrorWarnMm) : ""));
+}
+
 void CalibrationItems(const CalibrationReport& report, Collector& out) {
-  for (const std::string& warning : report.warnings) out.Add(CalibrationWarningCode(warning), "calibration", "warning", warning);
+  for (const std::string& warning : report.warnings) {
+    // The field calibration's own athlete-error warning is given by CalibrationErrorItems.
+    if (Contains(warning, "predicted 1-sigma position error at the athlete")) continue;
+    out.Add(CalibrationWarningCode(warning), "calibration", "warning", warning);
+  }
   if (!report.clip_skipped.empty())
     out.Add("calibration_frames_skipped", "calibration", "note",
             StringPrintf("%zu of %d frames of the calibration clip left out (%s)", report.clip_skipped.size(),
@@ -187,6 +203,7 @@ std::string CalibrationWarningCode(const std::string& warning) {
 std::vector<QualityItem> QualityOf(const TrialAnalysis& analysis) {
   Collector out;
   CalibrationItems(analysis.calibration.report, out);
+  CalibrationErrorItems(analysis, out);
   if (analysis.tracking)
     TrackingItems(*analysis.tracking, out);
   else

@@ -14,6 +14,8 @@
 //     calibration_not_converged  the refinement did not converge
 //     calibration_warning        any other warning of the calibration report
 //     calibration_frames_skipped frames of a calibration clip left out (note)
+//     calibration_error_field    the predicted 1-sigma position error at the athlete at -5, 0 and +5 m
+//                                (note; a warning when one exceeds 10 mm)
 //   stage "tracking"
 //     tracking_seed              a seed point looks wrong (landmark)
 //     tracking_lost              frames without coordinates (landmark, frames)

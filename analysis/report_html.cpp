@@ -211,6 +211,12 @@ std::string RenderTrialReport(const TrialReportInput& input) {
          << input.calibration_image_base64
          << "\"><figcaption>Calibration: origin and axes. The ring marks the world origin (the take-off edge), X (red) "
             "and Y (blue) are 1 m long; grey lines are the 1 m grid, green the frame's tags.</figcaption></figure>\n";
+  if (!input.calibration_error_base64.empty())
+    html << "<figure id=\"calibration-error\"><img alt=\"predicted calibration error over the picture\" width=\"640\" "
+            "src=\"data:image/png;base64,"
+         << input.calibration_error_base64
+         << "\"><figcaption>Calibration: the predicted 1-sigma world position error over the picture (contours in mm), "
+            "with the tracked hip and ankle paths and the error at X = -5, 0 and +5 m.</figcaption></figure>\n";
   if (results.contains("sync") && results.at("sync").is_object()) {
     const Json& sync = results.at("sync");
     const bool flagged = sync.value("flagged", false);

@@ -25,6 +25,8 @@ struct TrialReportInput {
   // PNG of the calibration image with the world origin and axes drawn (calib/debug_image.h);
   // empty: no such figure.
   std::string calibration_image_base64;
+  // PNG of calib_error.png (the predicted calibration error over the picture); empty: none.
+  std::string calibration_error_base64;
 };
 
 // How the kinematics were obtained, from results.json's "kinematics" part: the filter in one

@@ -6,6 +6,7 @@
 #include "analysis/analyze_trial.h"
 #include "analysis/overlay_video.h"
 #include "analysis/report_html.h"
+#include "analysis/calibration_error.h"
 #include "calib/debug_image.h"
 #include "core/output_files.h"
 #include "kinematics/kinematics_output.h"
@@ -103,6 +104,12 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     write("calibration.png", std::string(png.begin(), png.end()));
     if (options.report) calibration_base64 = Base64OfFile(dir / "calibration.png");
   }
+  // The predicted calibration error with the athlete's path (calib/error_map.h).
+  std::string error_base64;
+  if (const auto error = CalibrationErrorOf(analysis)) {
+    write("calib_error.png", CalibrationErrorPng(analysis, *error));
+    if (options.report) error_base64 = Base64OfFile(dir / "calib_error.png");
+  }
   // The checksums in the results read every input once: build the document once, then add the
   // report's own stage time.
   Json results = ResultsDocument(analysis);
@@ -110,7 +117,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     {
       StageTimer timer(analysis.times, "report");
       if (progress) progress("report", "writing report.html");
-      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64, calibration_base64}));
+      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64, calibration_base64, error_base64}));
     }
     results["stage_seconds"]["report"] = analysis.times.back().seconds;
     results["stage_cpu_seconds"]["report"] = analysis.times.back().cpu_seconds;

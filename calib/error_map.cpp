@@ -67,7 +67,7 @@ void DrawLegend(cv::Mat& canvas) {
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.35, 1, &base);
     Label(canvas, text, {x - 6 - size.width, y + 4}, 0.35);
   }
-  Label(canvas, "1-sigma, mm", {canvas.cols - 110, top - 10}, 0.4);
+  Label(canvas, "mm", {x - 4, top + height + 16}, 0.4);
 }
 
 }  // namespace

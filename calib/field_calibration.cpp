@@ -31,6 +31,7 @@ StillPoseScan ScanImage(const fs::path& path, const StillPoseOptions& options) {
   scan.first_frame = scan.best_frame = grey;
   const TagDetector detector(options.detector);
   StillPose pose;
+  pose.picture = grey;
   pose.tags = AverageTags({detector.Detect(grey)}, {0});
   for (const auto& tag : pose.tags.tags) pose.centre_px += tag.centre / static_cast<double>(pose.tags.tags.size());
   if (!pose.tags.tags.empty()) scan.poses.push_back(pose);
@@ -199,7 +200,8 @@ FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldC
     const FieldFit& fit = *result.fit;
     result.error_field =
         SampleErrorField(scan.width, scan.height, [&](const Eigen::Vector2d& p) { return fit.WorldSigmaAt(p); }, "joint field fit");
-    result.picture = scan.best_frame;
+    result.picture = scan.poses[result.placed >= 0 ? result.placed : 0].picture;
+    if (result.picture.empty()) result.picture = scan.best_frame;
   }
   result.fit_seconds = Seconds(start);
   result.athlete = AthleteErrors(result.error_field, result.calibration, {});

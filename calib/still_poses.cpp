@@ -24,6 +24,29 @@ double ChangedFraction(const cv::Mat& a, const cv::Mat& b, double threshold) {
   return static_cast<double>(cv::countNonZero(difference > threshold)) / static_cast<double>(a.total());
 }
 
+// The tags' bounding box grown by half its size (and 16 px), inside the image; empty without tags.
+cv::Rect TagsRegion(const std::vector<TagDetection>& tags, cv::Size size) {
+  if (tags.empty()) return {};
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& tag : tags)
+    for (const auto& c : tag.corners) x0 = std::min(x0, c.x()), y0 = std::min(y0, c.y()), x1 = std::max(x1, c.x()), y1 = std::max(y1, c.y());
+  const double mx = 0.5 * (x1 - x0) + 16, my = 0.5 * (y1 - y0) + 16;
+  const cv::Rect box(cv::Point(static_cast<int>(x0 - mx), static_cast<int>(y0 - my)), cv::Point(static_cast<int>(x1 + mx), static_cast<int>(y1 + my)));
+  return box & cv::Rect(0, 0, size.width, size.height);
+}
+
+// Detections in a crop moved back to full-image pixels.
+std::vector<TagDetection> Shifted(std::vector<TagDetection> tags, cv::Point offset) {
+  const Eigen::Vector2d d(offset.x, offset.y);
+  for (auto& tag : tags) {
+    for (auto& c : tag.corners) c += d;
+    tag.centre += d;
+    for (auto& side : tag.edge_points)
+      for (auto& p : side) p += d;
+  }
+  return tags;
+}
+
 struct Run {
   int first = -1;
   cv::Mat start_small;
@@ -38,8 +61,15 @@ void FinishRun(const Run& run, int last, const StillPoseOptions& options, const 
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<TagDetection>> per_frame;
   std::vector<int> numbers;
+  // The first kept frame in full, the others only around the tags it found.
+  cv::Rect roi;
   for (const auto& [number, grey] : run.kept) {
-    per_frame.push_back(detector.Detect(grey));
+    if (roi.empty()) {
+      per_frame.push_back(detector.Detect(grey));
+      roi = TagsRegion(per_frame.back(), grey.size());
+    } else {
+      per_frame.push_back(Shifted(detector.Detect(grey(roi)), roi.tl()));
+    }
     numbers.push_back(number);
   }
   scan.detect_seconds += Seconds(start);
@@ -56,6 +86,7 @@ void FinishRun(const Run& run, int last, const StillPoseOptions& options, const 
                     std::all_of(scan.poses.begin(), scan.poses.end(),
                                 [&](const StillPose& p) { return p.tags.tags.size() < pose.tags.tags.size(); });
   if (most && !run.kept.empty()) scan.best_frame = run.kept.front().second;
+  if (!run.kept.empty()) pose.picture = run.kept.front().second;
   scan.poses.push_back(pose);
 }
 

@@ -23,7 +23,7 @@ struct StillPoseOptions {
   double still_fraction = 0.0005;  // share of changed pixels below which a frame is still
   int min_still_frames = 5;        // "several frames"
   int settle_frames = 1;           // frames skipped at a run's start (the frame settling)
-  int frames_per_pose = 6;         // frames of a run whose tags are detected and averaged
+  int frames_per_pose = 5;         // frames of a run whose tags are detected and averaged
   int min_tags = 2;                // frame tags a pose needs (each gives 4 corners)
   TagDetectorOptions detector;
 };
@@ -32,6 +32,7 @@ struct StillPose {
   int first_frame = 0, last_frame = 0;  // the still run (inclusive)
   AveragedTags tags;                    // averaged over the run's detected frames
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // mean of the tag centres
+  cv::Mat picture;                      // grey, one of its frames
 };
 
 struct StillPoseScan {
