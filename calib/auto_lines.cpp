@@ -58,6 +58,15 @@ std::vector<PixelPolyline> FindStraightEdges(const cv::Mat& grey, const AutoLine
     if (static_cast<int>(lines.size()) >= options.max_lines) break;
     const Eigen::Vector2d a(s[0], s[1]), b(s[2], s[3]);
     const Eigen::Vector2d t = (b - a).normalized(), n(-t.y(), t.x());
+    // The two sides of a thin stripe are one line: skip a segment along one already kept.
+    const Eigen::Vector2d mid = 0.5 * (a + b);
+    if (std::any_of(lines.begin(), lines.end(), [&](const PixelPolyline& kept) {
+          const Eigen::Vector2d ka = kept.pixels.front(), kb = kept.pixels.back();
+          const Eigen::Vector2d kt = (kb - ka).normalized();
+          const double distance = std::abs((mid - ka).x() * kt.y() - (mid - ka).y() * kt.x());
+          return std::abs(kt.dot(t)) > 0.995 && distance < 4 && (mid - ka).dot(kt) > 0 && (mid - ka).dot(kt) < (kb - ka).norm();
+        }))
+      continue;
     PixelPolyline line{"auto " + std::to_string(lines.size() + 1), "auto", {}};
     for (double d = options.step_px; d <= length - options.step_px; d += options.step_px) {
       const Eigen::Vector2d p = a + t * d;

@@ -1,5 +1,6 @@
 #include "calib/field_calibration.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -38,6 +39,20 @@ StillPoseScan ScanImage(const fs::path& path, const StillPoseOptions& options) {
   return scan;
 }
 
+// How far a pose looks tilted: |log(width / height)| of its four tag centres (0 for a frame
+// facing the camera with square pixels; 0.13 for 30 degrees about an axis in its plane); NaN
+// without all four tags.
+double TiltScore(const StillPose& pose) {
+  Eigen::Vector2d c[4];
+  int found = 0;
+  for (const auto& tag : pose.tags.tags)
+    if (tag.id >= 0 && tag.id < 4) c[tag.id] = tag.centre, ++found;
+  if (found < 4) return NAN;
+  const double width = 0.5 * ((c[1] - c[0]).norm() + (c[2] - c[3]).norm()), height = 0.5 * ((c[3] - c[0]).norm() + (c[2] - c[1]).norm());
+  return std::abs(std::log(width / height));
+}
+constexpr double kFacingTilt = 0.03;  // about 14 degrees
+
 // The placed pose (index), or -1 when world points alone place the world.
 int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOptions& options) {
   if (options.pose) {
@@ -48,10 +63,14 @@ int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOption
   }
   if (poses.size() == 1) return 0;
   if (options.base.origin_px) {
-    int best = 0;
-    for (size_t i = 1; i < poses.size(); ++i)
-      if ((poses[i].centre_px - *options.base.origin_px).norm() < (poses[best].centre_px - *options.base.origin_px).norm())
+    // Of the poses facing the camera (if any), the one nearest the origin's pixel.
+    const bool any_facing = std::any_of(poses.begin(), poses.end(), [](const StillPose& p) { return TiltScore(p) < kFacingTilt; });
+    int best = -1;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      if (any_facing && !(TiltScore(poses[i]) < kFacingTilt)) continue;
+      if (best < 0 || (poses[i].centre_px - *options.base.origin_px).norm() < (poses[best].centre_px - *options.base.origin_px).norm())
         best = static_cast<int>(i);
+    }
     return best;
   }
   if (options.base.frame_position) {
@@ -179,6 +198,7 @@ FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldC
   result.frames = scan.frames;
   result.notes = scan.notes;
   result.lines = static_cast<int>(inputs.lines.size());
+  result.lines_used = inputs.lines;
   result.decode_seconds = scan.decode_seconds;
   result.detect_seconds = scan.detect_seconds;
   const auto start = std::chrono::steady_clock::now();
@@ -229,6 +249,13 @@ Json FieldCalibration::ToJson() const {
   report["still_poses"] = poses_json;
   report["frames_read"] = frames;
   report["lines"] = lines;
+  Json lines_json = Json::array();
+  for (const auto& line : lines_used) {
+    Json pixels = Json::array();
+    for (const auto& p : line.pixels) pixels.push_back({p.x(), p.y()});
+    lines_json.push_back({{"label", line.label}, {"source", line.source}, {"pixels", pixels}});
+  }
+  report["lines_used"] = lines_json;
   report["notes"] = notes;
   report["warnings"] = warnings;
   if (!error_field.empty()) report["error_field"] = error_field.ToJson();

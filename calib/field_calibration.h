@@ -5,7 +5,8 @@
 // into one joint fit (field_fit.h); its predicted error over the picture (error_map.h) is kept.
 //
 // Placement: one pose stands in the athlete's plane and defines the world ("placed"): pose
-// `pose` (1-based, in the clip's order), else the pose whose tags are nearest the origin pixel;
+// `pose` (1-based, in the clip's order), else, of the poses facing the camera (the four tag
+// centres as wide as high within 3 %), the one whose tags are nearest the origin pixel;
 // with --frame-position and several poses, --pose is needed. World points alone also place it.
 // Fallback (documented in the README): a clip where the frame never stands still, or stands still
 // at one place only, gets the single-image calibration (calibrate.h) of its best frame (the
@@ -47,6 +48,7 @@ struct FieldCalibration {
   std::vector<AthleteError> athlete;          // at X = -5, 0, +5 m (Y 1 m)
   cv::Mat picture;                            // grey frame for the error map (the placed pose's)
   int lines = 0;
+  std::vector<PixelPolyline> lines_used;      // the lines given to the fit (file and automatic)
   double decode_seconds = 0, detect_seconds = 0, fit_seconds = 0;
 
   // calib.json: the mapping plus "report" (method, poses, the fit, warnings, error_field).

@@ -8,10 +8,13 @@ JSON: fx, fy, cx, cy, k1, k2, rotation, translation world->camera). numpy only.
   check_synth.py frame-corners CALIB        prints "x,y;x,y;x,y;x,y" (world, from the report)
   check_synth.py pixels CAMERA "x,y;..."    prints "u v" per line (truth pixels)
   check_synth.py intrinsics CAMERA OUT.yml  OpenCV FileStorage YAML of the truth intrinsics
-  check_synth.py landmarks CALIB FRAMES_CSV [--width W --height H]
+  check_synth.py landmarks CALIB FRAMES_CSV [--width W --height H] [--xrange X0,X1]
       world error (mm) of the calibration at the truth landmarks of truth/frames.csv (their
       pixels <name>_u,_v and world positions _x,_y, visible ones inside the image): prints
-      "rms_mm R max_mm M n N x_min X0 x_max X1"
+      "rms_mm R max_mm M n N x_min X0 x_max X1"; --xrange keeps landmarks with X0 <= x <= X1 (m)
+  check_synth.py lines CAMERA W H [--noise S]   a lines file (label,u,v) of lines straight in the world
+      across the field (rails at Y -1.5 and 4.5 m, posts at X -7 and 6 m, a diagonal stay), as a user would
+      pick them along such edges: truth pixels every 0.75 m inside the W x H image, Gaussian noise S px (0.3)
   check_synth.py world CALIB U V             the calibration's world point of a pixel: "x y" (m)
 """
 import csv
@@ -96,6 +99,7 @@ def main():
         calib = load(sys.argv[2])
         w = int(sys.argv[sys.argv.index("--width") + 1]) if "--width" in sys.argv else 640
         h = int(sys.argv[sys.argv.index("--height") + 1]) if "--height" in sys.argv else 480
+        xr = [float(a) for a in sys.argv[sys.argv.index("--xrange") + 1].split(",")] if "--xrange" in sys.argv else [-1e9, 1e9]
         errors, xs = [], []
         for row in csv.DictReader(open(sys.argv[3])):
             for name in [k[:-2] for k in row if k.endswith("_u")]:
@@ -103,10 +107,24 @@ def main():
                 if row.get(name + "_visible", "1") not in ("1", "1.0") or not (0 <= u <= w - 1 and 0 <= v <= h - 1):
                     continue
                 x, y = float(row[name + "_x"]), float(row[name + "_y"])
+                if not xr[0] <= x <= xr[1]:
+                    continue
                 errors.append(np.linalg.norm(plane_to_world(calib, u, v) - np.array([x, y])) * 1000)
                 xs.append(x)
         e = np.array(errors)
         print(f"rms_mm {math.sqrt(np.mean(e * e)):.3f} max_mm {e.max():.3f} n {len(e)} x_min {min(xs):.2f} x_max {max(xs):.2f}")
+    elif mode == "lines":
+        cam, w, h = load(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+        sigma = float(sys.argv[sys.argv.index("--noise") + 1]) if "--noise" in sys.argv else 0.3
+        rng = np.random.default_rng(7)
+        print("label,u,v")
+        for name, a, b in [("rail low", (-8, -1.5), (7, -1.5)), ("rail high", (-8, 4.5), (7, 4.5)), ("post left", (-7, -4), (-7, 5)),
+                           ("post right", (6, -4), (6, 5)), ("stay", (-8, -3), (7, 5))]:
+            n = int(math.hypot(b[0] - a[0], b[1] - a[1]) / 0.75)
+            for i in range(n + 1):
+                u, v = project(cam, a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n)
+                if 0 <= u <= w - 1 and 0 <= v <= h - 1:
+                    print(f"{name},{u + rng.normal(0, sigma):.3f},{v + rng.normal(0, sigma):.3f}")
     elif mode == "world":
         x, y = plane_to_world(load(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]))
         print(f"{x:.6f} {y:.6f}")
