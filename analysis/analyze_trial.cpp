@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/inrun_profile.h"
 #include "kinematics/kinematics_output.h"
+#include "calib/field_calibration.h"
 #include "calib/world_landmarks.h"
 #include "core/sha256.h"
 #include "sync/force_report.h"
@@ -136,7 +137,10 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     if (trial.calibration.file) {
       analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
     } else {
-      analysis.calibration = CalibrateFromTrial(trial, options.calibrate);
+      // A clip of the frame carried through the field: the joint field calibration (calib/field_calibration.h).
+      analysis.calibration = trial.calibration.image && IsCalibrationClip(*trial.calibration.image)
+                                 ? CalibrateClipOfTrial(trial, options.calibrate)
+                                 : CalibrateFromTrial(trial, options.calibrate);
     }
   }
 

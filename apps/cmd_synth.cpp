@@ -26,7 +26,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on", calib_clip = "on";
+  std::string blur = "on", barrier = "on", markers = "on", calib_clip = "off";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -86,7 +86,7 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--markers", o->markers, "High-contrast joint markers at the seven landmarks: on|off")
       ->capture_default_str();
   cmd->add_option("--calib-clip", o->calib_clip,
-                  "calib_clip.mp4: the calibration frame carried through the field and held still at 5 places: on|off")
+                  "calib_clip.mp4 (+ truth/calib_clip.json): the calibration frame carried through the field and held still at 5 places, for calibrate CLIP: on|off (off: it adds about 40 % to the run)")
       ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")

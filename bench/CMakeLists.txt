@@ -13,7 +13,7 @@ add_executable(bench_study bench_study.cpp)
 target_link_libraries(bench_study PRIVATE skjump_study benchmark::benchmark)
 
 add_executable(bench_calib bench_calib.cpp)
-target_link_libraries(bench_calib PRIVATE skjump_calib benchmark::benchmark)
+target_link_libraries(bench_calib PRIVATE skjump_calib skjump_synth benchmark::benchmark)
 
 add_executable(bench_sync bench_sync.cpp)
 target_link_libraries(bench_sync PRIVATE skjump_sync benchmark::benchmark)

@@ -4,7 +4,18 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <opencv2/videoio.hpp>
+
 #include "calib/calibrate.h"
+#include "calib/field_calibration.h"
+#include "core/data_path.h"
+#include "core/inrun_profile.h"
+#include "synth/render_calibration_clip.h"
+#include "synth/render_camera.h"
 #include "calib/test_scene.h"
 
 namespace {
@@ -52,6 +63,54 @@ void BM_DetectOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(image));
 }
 BENCHMARK(BM_DetectOnly)->Unit(benchmark::kMillisecond);
+
+// A 10 s calibration clip at 640x480 and 30 fps (synth/render_calibration_clip.h: five still
+// poses held 1.2 s, carried 1 s between them), decoded as the baseline, then calibrated: the
+// still poses found, their tags averaged and the joint field fit. Target (issue 16): at most 3x
+// its decoding.
+const std::filesystem::path& TenSecondClip() {
+  static const std::filesystem::path path = [] {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bench_calib_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const skjump::CameraModel camera = skjump::DefaultSyntheticCamera(640, 480, -0.05);
+    const auto hill = skjump::InrunProfile::Load(skjump::ResolveDataFile("hakuba_k90_takeoff", "hills"));
+    skjump::RenderOptions render;
+    const skjump::CalibrationTargetOptions target;
+    const auto layout = skjump::CalibrationTargetPlacement(camera, hill, target, render);
+    skjump::CalibClipOptions clip;
+    clip.hold_s = 1.2, clip.move_s = 1.0;
+    skjump::RenderCalibrationClip(camera, hill, target, render, skjump::DefaultCalibClipPoses(camera, hill, target, render, layout),
+                                  clip, dir / "clip.mp4");
+    return dir / "clip.mp4";
+  }();
+  return path;
+}
+
+void BM_DecodeClipBaseline(benchmark::State& state) {
+  TenSecondClip();  // rendered before timing
+  for (auto _ : state) {
+    cv::VideoCapture capture(TenSecondClip().string(), cv::CAP_FFMPEG);
+    cv::Mat frame;
+    int n = 0;
+    while (capture.read(frame)) ++n;
+    state.counters["frames"] = n;
+  }
+}
+BENCHMARK(BM_DecodeClipBaseline)->Unit(benchmark::kMillisecond);
+
+void BM_CalibrateClip(benchmark::State& state) {
+  skjump::FieldCalibrateInputs inputs;
+  inputs.input = TenSecondClip();  // rendered before timing
+  skjump::FieldCalibrateOptions options;
+  options.pose = 3;
+  options.base.frame_position = Eigen::Vector2d(-3.0, 1.3);
+  for (auto _ : state) {
+    const auto result = skjump::CalibrateField(inputs, options);
+    state.counters["poses"] = static_cast<double>(result.poses.size());
+    if (!result.fit) state.SkipWithError("no joint fit");
+  }
+}
+BENCHMARK(BM_CalibrateClip)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

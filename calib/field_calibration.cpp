@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/string_printf.h"
@@ -290,6 +291,47 @@ std::string FieldCalibration::ToText() const {
     if (!fallback || std::find(fallback->report.warnings.begin(), fallback->report.warnings.end(), w) == fallback->report.warnings.end())
       text += "  warning: " + w + "\n";
   return text;
+}
+
+CalibrationResult ToCalibrationResult(const FieldCalibration& field) {
+  CalibrationResult result = field.fallback ? *field.fallback : CalibrationResult{};
+  result.calibration = field.calibration;
+  if (!field.fallback) {
+    const Json json = field.ToJson().at("report");
+    result.report.distortion = field.fit ? DistortionModelName(field.fit->distortion) : "none";
+    result.report.rms_px = field.fit ? field.fit->rms_px : 0;
+    for (const auto& key : {"method", "field_fit", "still_poses", "frames_read", "lines", "athlete_error"}) result.report.extra[key] = json.at(key);
+  }
+  result.report.warnings = field.warnings;
+  if (!field.error_field.empty()) result.report.extra["error_field"] = field.error_field.ToJson();
+  if (!field.picture.empty()) cv::cvtColor(field.picture, result.image, cv::COLOR_GRAY2BGR);
+  return result;
+}
+
+CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides) {
+  const CalibrationSource& c = trial.calibration;
+  const Json calibration = trial.raw.is_object() ? trial.raw.value("calibration", Json::object()) : Json::object();
+  FieldCalibrateOptions options;
+  options.base = overrides;
+  CalibrateOptions& b = options.base;
+  if (!b.origin_px && !b.frame_position) {
+    b.origin_px = c.origin_px;
+    if (calibration.contains("frame_position") && calibration.at("frame_position").is_array() && calibration.at("frame_position").size() == 2)
+      b.frame_position = Eigen::Vector2d(calibration.at("frame_position")[0].get<double>(), calibration.at("frame_position")[1].get<double>());
+    b.frame_position_tag = calibration.value("frame_position_tag", 0);
+  }
+  if (calibration.contains("clip_pose") && calibration.at("clip_pose").is_number_integer()) options.pose = calibration.at("clip_pose").get<int>();
+  if (!b.rotation_deg) b.rotation_deg = c.rotation_deg;
+  if (!b.tag_size) b.tag_size = c.tag_size;
+  if (!b.frame_size) b.frame_size = c.frame_size;
+  if (!b.plane_offset) b.plane_offset = c.plane_offset;
+  if (!b.distortion && calibration.contains("distortion") && calibration.at("distortion").is_string())
+    b.distortion = ParseDistortionModel(calibration.at("distortion").get<std::string>());
+  options.still.detector = b.detector;
+  FieldCalibrateInputs inputs;
+  inputs.input = *c.image;
+  if (c.points) inputs.points = ReadControlPoints(*c.points);
+  return ToCalibrationResult(CalibrateField(inputs, options));
 }
 
 }  // namespace skjump

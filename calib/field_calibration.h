@@ -21,6 +21,7 @@
 #include "calib/error_map.h"
 #include "calib/field_fit.h"
 #include "calib/still_poses.h"
+#include "core/trial.h"
 
 namespace skjump {
 
@@ -61,5 +62,14 @@ bool IsCalibrationClip(const std::filesystem::path& path);
 
 FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
                                 const std::function<void(const std::string&)>& progress = {});
+
+// The result as the rest of the pipeline takes a calibration: the mapping, the picture, and a
+// report carrying the warnings, the error field and the joint fit (under extra).
+CalibrationResult ToCalibrationResult(const FieldCalibration& field);
+
+// analyze's path for a trial whose calibration.image is a clip: its origin_px (or frame_position
+// with calibration.clip_pose), rotation_deg, tag_size, frame_size, plane_offset, distortion and
+// points, `overrides` (the options) first.
+CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides);
 
 }  // namespace skjump

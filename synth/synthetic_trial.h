@@ -33,7 +33,9 @@ struct SynthOptions {
   bool barrier = true;       // the 20 cm side barrier hides the feet on the in-run
   bool markers = true;       // joint markers at the seven landmarks
   double plane_offset = 0;   // m, athlete's landmarks nearer the camera than the calibration frame
-  bool calib_clip = true;    // calib_clip.mp4: the frame carried through the field (render_calibration_clip.h)
+  // calib_clip.mp4, the frame carried through the field (render_calibration_clip.h). Off by default: it
+  // adds about 40 % to a trial's generation (640x480: 2.4 s vs 1.7 s CPU; 1280x720: 9.3 s vs 6.5 s).
+  bool calib_clip = false;
   // Force plate and photocells.
   double force_rate = 2000;       // Hz
   double force_noise = 4.0;       // N, load-cell noise sigma

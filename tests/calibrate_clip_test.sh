@@ -20,7 +20,7 @@ print(d)"; }
 
 for k1 in -0.05 0; do
   S="$TMP/s$k1"
-  "$SKJUMP" synth --out "$S" --width 640 --height 480 --k1 "$k1" --seed 3 > /dev/null 2>&1 || fail "synth --k1 $k1"
+  "$SKJUMP" synth --out "$S" --width 640 --height 480 --k1 "$k1" --seed 3 --calib-clip on > /dev/null 2>&1 || fail "synth --k1 $k1"
   [ -f "$S/calib_clip.mp4" ] && [ -f "$S/truth/calib_clip.json" ] || fail "synth wrote no calib_clip.mp4 / truth/calib_clip.json"
   POSE=$($PY -c "import json; p = json.load(open('$S/truth/calib_clip.json'))['poses']; print([q['placed'] for q in p].index(True) + 1)")
   FP=$($PY -c "import json; c = json.load(open('$S/trial.json'))['truth']['frame_tag_centres_m'][0]; print('%.4f,%.4f' % tuple(c))")
