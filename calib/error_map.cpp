@@ -89,7 +89,7 @@ Json ErrorField::ToJson() const {
     Json row = Json::array();
     for (int i = 0; i < cols; ++i) {
       const double v = sigma_m[static_cast<size_t>(j) * cols + i];
-      row.push_back(std::isfinite(v) ? Json(std::round(v * 1e4) / 10) : Json(nullptr));  // mm, 0.1 um steps
+      row.push_back(std::isfinite(v) ? Json(std::round(v * 1e7) / 1e4) : Json(nullptr));  // mm, 0.1 um steps
     }
     grid.push_back(row);
   }
