@@ -44,6 +44,10 @@ void RunFieldCalibration(const FieldCalibrateCli& cli, const CalibrateOptions& o
   inputs.input = cli.input;
   if (!cli.lines.empty() && cli.lines != "auto") inputs.lines = ReadPixelLines(cli.lines, size.x(), size.y());
   if (!cli.points.empty()) inputs.points = ReadControlPoints(cli.points);
+  for (const auto& p : inputs.points)
+    if (p.system == PointSystem::kFrame)
+      throw InputError(cli.points, "point '" + p.label + "'", "is in the frame system",
+                       "with a clip or --lines give world points (system world: the take-off frame); the frame's tags are found");
   FieldCalibrateOptions field;
   field.base = options;
   field.pose = cli.pose;
