@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <boost/math/distributions/fisher_f.hpp>
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
@@ -85,6 +86,7 @@ struct Model {
   bool focal = true;
   int distortion = 0;  // 0 none, 1 k1, 2 k1 k2
   bool centre = false;
+  double held_k1 = 0;  // k1's value when not fitted (0, or a limit for the error bound)
 };
 
 struct State {
@@ -304,11 +306,12 @@ State Initialise(const FieldFitInput& input, const std::vector<PoseKind>& kinds,
 }
 
 
-// Free coordinates of each parameter block (the rest held constant), for the information split.
-using FreeMap = std::map<const double*, std::vector<int>>;
+// Tangent size of each free parameter block (Ceres' jacobians are in tangent coordinates: a
+// block with held coordinates has only its free ones), for the information split.
+using FreeMap = std::map<const double*, int>;
 
 Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, const Model& model, const State& start,
-             const FieldFitOptions& options) {
+             const FieldFitOptions& options, int max_iterations = 100) {
   Solved r;
   r.state = std::make_unique<State>(start);
   r.model = model;
@@ -316,7 +319,7 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   State& s = *r.state;
   ceres::Problem& problem = *r.problem;
   if (model.distortion < 2) s.k[1] = 0;
-  if (model.distortion < 1) s.k[0] = 0;
+  if (model.distortion < 1) s.k[0] = model.held_k1;
   auto add_points = [&](Source source, const std::vector<ControlPoint>& points, double* pose) {
     for (const auto& p : points) {
       auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 1, 2, 2, 6, 6>(new CornerResidual{p.position, p.pixel});
@@ -352,7 +355,7 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   if (model.distortion == 1) problem.SetManifold(s.k, new ceres::SubsetManifold(2, {1}));
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = 100;
+  solver_options.max_num_iterations = max_iterations;
   solver_options.function_tolerance = 1e-12;
   solver_options.parameter_tolerance = 1e-12;
   solver_options.gradient_tolerance = 1e-14;
@@ -373,20 +376,13 @@ Solved Solve(const FieldFitInput& input, const std::vector<PoseKind>& kinds, con
   return r;
 }
 
-// The free coordinates of every parameter block of a solved problem.
-FreeMap FreeCoordinates(const Solved& r, const std::vector<PoseKind>& kinds) {
+// The free parameter blocks of a solved problem and their tangent sizes.
+FreeMap FreeCoordinates(const Solved& r) {
   FreeMap free;
   std::vector<double*> blocks;
   r.problem->GetParameterBlocks(&blocks);
-  for (double* block : blocks) {
-    if (r.problem->IsParameterBlockConstant(block)) continue;
-    std::vector<int> coordinates(r.problem->ParameterBlockSize(block));
-    for (size_t i = 0; i < coordinates.size(); ++i) coordinates[i] = static_cast<int>(i);
-    if (block == r.state->k) coordinates.resize(r.model.distortion);
-    for (size_t i = 0; i < kinds.size(); ++i)
-      if (block == r.state->poses[i].data() && kinds[i] == PoseKind::kInPlane) coordinates = {2, 3, 4};
-    free[block] = coordinates;
-  }
+  for (double* block : blocks)
+    if (!r.problem->IsParameterBlockConstant(block)) free[block] = r.problem->ParameterBlockTangentSize(block);
   return free;
 }
 
@@ -421,7 +417,7 @@ struct InformationMatrix {
 InformationMatrix Information(const Solved& r, const FreeMap& free) {
   InformationMatrix info;
   int columns = 0;
-  for (const auto& [block, coordinates] : free) info.offset[block] = columns, columns += static_cast<int>(coordinates.size());
+  for (const auto& [block, size] : free) info.offset[block] = columns, columns += size;
   info.total = Eigen::MatrixXd::Zero(columns, columns);
   for (const auto& source : r.sources) {
     Eigen::MatrixXd& group = info.by_group.try_emplace(source.group, Eigen::MatrixXd::Zero(columns, columns)).first->second;
@@ -431,16 +427,15 @@ InformationMatrix Information(const Solved& r, const FreeMap& free) {
       std::vector<std::vector<double>> storage(parameters.size());
       std::vector<double*> jacobians(parameters.size(), nullptr);
       for (size_t p = 0; p < parameters.size(); ++p)
-        if (free.count(parameters[p])) storage[p].resize(rows * r.problem->ParameterBlockSize(parameters[p])), jacobians[p] = storage[p].data();
+        if (free.count(parameters[p])) storage[p].resize(rows * free.at(parameters[p])), jacobians[p] = storage[p].data();
       double cost = 0, residual[2];
       r.problem->EvaluateResidualBlock(source.blocks[b], true, &cost, residual, jacobians.data());
       Eigen::MatrixXd j = Eigen::MatrixXd::Zero(rows, columns);
       for (size_t p = 0; p < parameters.size(); ++p) {
         if (!jacobians[p]) continue;
-        const auto& coordinates = free.at(parameters[p]);
-        const int size = r.problem->ParameterBlockSize(parameters[p]);
-        for (size_t c = 0; c < coordinates.size(); ++c)
-          for (int row = 0; row < rows; ++row) j(row, info.offset[parameters[p]] + c) = storage[p][row * size + coordinates[c]];
+        const int size = free.at(parameters[p]);
+        for (int c = 0; c < size; ++c)
+          for (int row = 0; row < rows; ++row) j(row, info.offset[parameters[p]] + c) = storage[p][row * size + c];
       }
       group += j.transpose() * j;
     }
@@ -485,6 +480,9 @@ struct Selection {
   Solved fit;
   Json evidence = Json::object();
   std::string k1_note, k2_note, centre_note;
+  // k1 not significant: the smallest |k1| the F-test would have found in 95 % of fits, for the
+  // bound on the undetermined distortion's error.
+  double k1_limit = 0;
 };
 
 Json FitSummary(const Solved& r) {
@@ -503,6 +501,20 @@ bool Significant(const Solved& reduced, const Solved& full, int extra, Json& evi
   note = std::isfinite(p) ? StringPrintf("F-test p = %.2g (%s at p < %g)", p, keep ? "significant" : "not significant", kDistortionAlpha)
                           : "no residual degrees of freedom to test it";
   return keep;
+}
+
+// The smallest |k1| the F-test finds in 95 % of fits (the minimum detectable effect: the test's
+// critical value plus 1.645 standard errors): a larger k1 would have been found.
+double DetectionLimit(const Solved& k1_fit, int coordinate) {
+  if (k1_fit.dof() <= 0) return 0;
+  const FreeMap free = FreeCoordinates(k1_fit);
+  if (!free.count(k1_fit.state->k)) return 0;
+  const InformationMatrix info = Information(k1_fit, free);
+  Eigen::VectorXd ridge = info.total.diagonal().cwiseAbs() * 1e-12;
+  for (int i = 0; i < ridge.size(); ++i) ridge(i) = std::max(ridge(i), 1e-300);
+  const double information = MarginalInformation(info.total, ridge, info.offset.at(k1_fit.state->k) + coordinate);
+  const double critical = boost::math::quantile(boost::math::complement(boost::math::fisher_f(1, k1_fit.dof()), kDistortionAlpha));
+  return information > 0 ? (std::sqrt(critical) + 1.645) * k1_fit.sigma() / std::sqrt(information) : 0;
 }
 
 Selection SelectModel(const FieldFitInput& input, const std::vector<PoseKind>& kinds, const FieldFitOptions& options,
@@ -528,6 +540,7 @@ Selection SelectModel(const FieldFitInput& input, const std::vector<PoseKind>& k
       else if (out.fit.dof() < 3) out.k2_note = "too few residuals left to test it";
     } else {
       out.k2_note = "not tested (k1 not significant)";
+      out.k1_limit = DetectionLimit(k1, 0);
     }
   }
   model = out.fit.model;
@@ -572,11 +585,18 @@ void PlaceByOrigin(const FieldFitInput& input, const std::vector<PoseKind>& kind
 }
 
 
-// The focal length's relative standard error in a fit with f free (infinite when not determined).
+// The focal length's relative standard error in a fit with f free (infinite when not determined),
+// from the information matrix (a rank-deficient one, poses parallel to the image, gives a huge
+// variance through the ridge).
 double FocalRelativeSigma(const Solved& r) {
-  Eigen::Matrix<double, 11, 11> covariance;
-  if (!CameraCovariance(r, &covariance)) return INFINITY;
-  return std::sqrt(std::max(0.0, covariance(0, 0))) / r.state->focal[0];
+  if (r.dof() <= 0) return INFINITY;
+  const FreeMap free = FreeCoordinates(r);
+  if (!free.count(r.state->focal)) return INFINITY;
+  const InformationMatrix info = Information(r, free);
+  Eigen::VectorXd ridge = info.total.diagonal().cwiseAbs() * 1e-12;
+  for (int i = 0; i < ridge.size(); ++i) ridge(i) = std::max(ridge(i), 1e-300);
+  const double information = MarginalInformation(info.total, ridge, info.offset.at(r.state->focal));
+  return information > 0 ? r.sigma() / std::sqrt(information) / r.state->focal[0] : INFINITY;
 }
 
 // Warnings for inputs that do not show what they are meant to.
@@ -709,18 +729,27 @@ CameraModel CameraFromParameters(const Eigen::Matrix<double, 11, 1>& p, int widt
   return camera;
 }
 
-// 1-sigma of a scalar function of the camera parameters, by central differences.
-template <typename F>
-double PropagatedSigma(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance, F function) {
-  Eigen::Matrix<double, 1, 11> j = Eigen::Matrix<double, 1, 11>::Zero();
+// Jacobian of a function of the camera parameters (R values) by central differences, steps a
+// thousandth of each parameter's standard error (0 for fixed ones).
+template <int R, typename F>
+Eigen::Matrix<double, R, 11> NumericJacobian(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance,
+                                            F function) {
+  Eigen::Matrix<double, R, 11> j = Eigen::Matrix<double, R, 11>::Zero();
   for (int i = 0; i < 11; ++i) {
     const double step = 1e-3 * std::sqrt(std::max(0.0, covariance(i, i)));
     if (!(step > 0)) continue;
     Eigen::Matrix<double, 11, 1> plus = p, minus = p;
     plus(i) += step;
     minus(i) -= step;
-    j(i) = (function(plus) - function(minus)) / (2 * step);
+    j.col(i) = (function(plus) - function(minus)) / (2 * step);
   }
+  return j;
+}
+
+// 1-sigma of a scalar function of the camera parameters.
+template <typename F>
+double PropagatedSigma(const Eigen::Matrix<double, 11, 1>& p, const Eigen::Matrix<double, 11, 11>& covariance, F function) {
+  const auto j = NumericJacobian<1>(p, covariance, [&](const Eigen::Matrix<double, 11, 1>& q) { return Eigen::Matrix<double, 1, 1>(function(q)); });
   return std::sqrt(std::max(0.0, (j * covariance * j.transpose())(0, 0)));
 }
 
@@ -742,10 +771,7 @@ ParameterEstimate Estimate(const std::string& name, double value, double sigma, 
                            const InformationMatrix& info, const double* block, int coordinate, const FreeMap& free) {
   ParameterEstimate e{name, value, determined ? sigma : NAN, determined, note, {}};
   const auto it = free.find(block);
-  if (determined && it != free.end()) {
-    const auto at = std::find(it->second.begin(), it->second.end(), coordinate);
-    if (at != it->second.end()) e.share = Shares(info, info.offset.at(block) + static_cast<int>(at - it->second.begin()));
-  }
+  if (determined && it != free.end() && coordinate < it->second) e.share = Shares(info, info.offset.at(block) + coordinate);
   return e;
 }
 
@@ -796,15 +822,23 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   std::vector<Eigen::Matrix3d> homographies;
   for (const auto& pose : input.poses) homographies.push_back(NormalisedDlt(Positions(pose.corners), Pixels(pose.corners), source));
   const double f_zhang = ZhangFocal(homographies, input.width, input.height);
-  const bool zhang = std::isfinite(f_zhang) && f_zhang > 0.2 * f_assumed && f_zhang < 5 * f_assumed;
+  // Determinability is judged at the assumed focal length (a fit with f free drifts where it is
+  // not determined, and its covariance there means nothing), then again after fitting it.
   Model probe_model;
+  probe_model.focal = false;
   probe_model.distortion = options.distortion == DistortionModel::kNone ? 0 : 1;
-  Solved probe = Solve(input, kinds, probe_model, Initialise(input, kinds, zhang ? f_zhang : f_assumed, source), options);
-  const double focal_sigma = probe.dof() > 0 ? FocalRelativeSigma(probe) : INFINITY;
+  const Solved fixed = Solve(input, kinds, probe_model, Initialise(input, kinds, f_assumed, source), options);
+  probe_model.focal = true;
+  double focal_sigma = FocalRelativeSigma(Solve(input, kinds, probe_model, *fixed.state, options, 0));
+  std::optional<Solved> probe;
+  if (focal_sigma < kMaxFocalRelativeSigma) {
+    probe = Solve(input, kinds, probe_model, *fixed.state, options);
+    focal_sigma = std::max(focal_sigma, FocalRelativeSigma(*probe));
+  }
   out.focal_determined = focal_sigma < kMaxFocalRelativeSigma;
   Model model;
   model.focal = out.focal_determined;
-  State start = out.focal_determined ? *probe.state : Initialise(input, kinds, f_assumed, source);
+  State start = out.focal_determined ? *probe->state : *fixed.state;
   Selection selection = SelectModel(input, kinds, options, model, start);
   selection.evidence["focal"] = {{"relative_sigma", std::isfinite(focal_sigma) ? Json(focal_sigma) : Json()},
                                  {"limit", kMaxFocalRelativeSigma}, {"zhang_px", std::isfinite(f_zhang) ? Json(f_zhang) : Json()},
@@ -822,13 +856,26 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
   out.calibration = PlaneMapping(out.camera);
   if (out.focal_determined || options.camera_distance) out.calibration.SetCamera(out.camera, out.side * options.plane_offset);
   out.plane_offset = out.side * options.plane_offset;
+  // The undetermined k1's bound: the fit with k1 held at +- its detection limit.
+  for (const double sign : {1.0, -1.0}) {
+    if (!(selection.k1_limit > 0)) break;
+    Model held = fit.model;
+    held.held_k1 = sign * selection.k1_limit;
+    out.bound_cameras.push_back(CameraOf(*Solve(input, kinds, held, *fit.state, options).state, input.width, input.height));
+  }
+  out.k1_limit = selection.k1_limit;
   out.residuals = Residuals(fit);
   out.poses = Poses(input, *fit.state, out.residuals, out.side);
+  for (const auto& pose : fit.state->poses) {
+    Eigen::Matrix<double, 3, 4> m;
+    m << Rotation(pose.data()), Translation(pose.data());
+    out.pose_to_world.push_back(m);
+  }
   out.rms_px = fit.residuals > 0 ? std::sqrt(fit.sum_squares / (fit.residuals)) : 0;
   out.sigma_px = fit.sigma();
   out.iterations = static_cast<int>(fit.summary.iterations.size());
   out.evidence = selection.evidence;
-  out.parameters = ParameterTable(fit, selection, out, FreeCoordinates(fit, kinds), distance);
+  out.parameters = ParameterTable(fit, selection, out, FreeCoordinates(fit), distance);
   if (!out.focal_determined)
     out.warnings.push_back(StringPrintf("the focal length is not determined by the poses (relative standard error %s, the limit %.0f %%): "
                                         "fixed for a camera %.1f m from the plane%s; the poses' offsets from the plane scale with it; "
@@ -848,21 +895,23 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
 
 double FieldFit::WorldSigmaAt(const Eigen::Vector2d& pixel) const {
   if (!has_covariance) return NAN;
-  Eigen::Matrix<double, 2, 11> j = Eigen::Matrix<double, 2, 11>::Zero();
   auto world = [&](const Eigen::Matrix<double, 11, 1>& p) -> Eigen::Vector2d {
     return CameraFromParameters(p, camera.width, camera.height).BackProjectToPlane(pixel, plane_offset).head<2>();
   };
-  for (int i = 0; i < 11; ++i) {
-    const double step = 1e-3 * std::sqrt(std::max(0.0, camera_covariance(i, i)));
-    if (!(step > 0)) continue;
-    Eigen::Matrix<double, 11, 1> plus = camera_parameters, minus = camera_parameters;
-    plus(i) += step;
-    minus(i) -= step;
-    j.col(i) = (world(plus) - world(minus)) / (2 * step);
-  }
+  const Eigen::Matrix<double, 2, 11> j = NumericJacobian<2>(camera_parameters, camera_covariance, world);
   const Eigen::Matrix2d world_covariance = j * camera_covariance * j.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(world_covariance);
   return std::sqrt(std::max(0.0, solver.eigenvalues()(1)));
+}
+
+double FieldFit::UndeterminedErrorAt(const Eigen::Vector2d& pixel) const {
+  double worst = 0;
+  const Eigen::Vector2d fitted = camera.BackProjectToPlane(pixel, plane_offset).head<2>();
+  for (const auto& bound : bound_cameras) {
+    const double d = (bound.BackProjectToPlane(pixel, plane_offset).head<2>() - fitted).norm();
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  return worst;
 }
 
 namespace {
@@ -871,25 +920,33 @@ Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Js
 
 }  // namespace
 
-Json FieldFit::ToJson() const {
-  Json parameter_rows = Json::array();
+Json ParameterTableJson(const std::vector<ParameterEstimate>& parameters) {
+  Json rows = Json::array();
   for (const auto& p : parameters) {
     Json share = Json::object();
     for (const auto& [source, fraction] : p.share) share[source] = fraction;
-    parameter_rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
-                              {"note", p.note}, {"sources", share}});
+    rows.push_back({{"name", p.name}, {"value", p.value}, {"sigma", NumberOrNull(p.sigma)}, {"determined", p.determined},
+                    {"note", p.note}, {"sources", share}});
   }
-  Json pose_rows = Json::array();
+  return rows;
+}
+
+Json PoseTableJson(const std::vector<PoseEstimate>& poses) {
+  Json rows = Json::array();
   for (const auto& p : poses)
-    pose_rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
-                         {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"corners", p.corners},
-                         {"first_frame", p.first_frame}, {"last_frame", p.last_frame}});
+    rows.push_back({{"label", p.label}, {"x_m", p.dx}, {"y_m", p.dy}, {"offset_m", p.dz}, {"tilt_deg", p.tilt_deg},
+                    {"rotation_deg", p.rotation_deg}, {"rms_px", p.rms_px}, {"corners", p.corners},
+                    {"first_frame", p.first_frame}, {"last_frame", p.last_frame}});
+  return rows;
+}
+
+Json FieldFit::ToJson() const {
   Json residual_rows = Json::array();
   for (const auto& r : residuals)
     residual_rows.push_back({{"source", r.source}, {"count", r.count}, {"rms_px", r.rms_px}, {"max_px", r.max_px}});
   return {{"model", {{"distortion", DistortionModelName(distortion)}, {"focal_determined", focal_determined},
                      {"centre_fitted", centre_fitted}}},
-          {"parameters", parameter_rows}, {"poses", pose_rows}, {"sources", residual_rows},
+          {"parameters", ParameterTableJson(parameters)}, {"poses", PoseTableJson(poses)}, {"sources", residual_rows},
           {"rms_px", rms_px}, {"sigma_px", sigma_px}, {"iterations", iterations}, {"camera", camera.ToJson()},
           {"evidence", evidence}, {"warnings", warnings}};
 }

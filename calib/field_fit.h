@@ -116,6 +116,7 @@ struct FieldFit {
   bool focal_determined = false, centre_fitted = false;
   std::vector<ParameterEstimate> parameters;
   std::vector<PoseEstimate> poses;
+  std::vector<Eigen::Matrix<double, 3, 4>> pose_to_world;  // each pose's frame system (x, y, 0) -> world (m)
   std::vector<SourceResidual> residuals;
   double rms_px = 0;     // all residuals
   double sigma_px = 0;   // residual standard deviation from the degrees of freedom
@@ -124,10 +125,15 @@ struct FieldFit {
   Json evidence = Json::object();     // the model choice: F statistics, p-values, fits' RMS
 
   // Predicted 1-sigma world position error (m, major semi-axis) on the athlete's plane of the
-  // point seen at `pixel`, from the covariance of the camera parameters (and, for distortion
-  // terms the data could not determine, their plausible size: see field_fit.cpp). NaN when
-  // there is no covariance (no degrees of freedom).
+  // point seen at `pixel`, from the covariance of the fitted camera parameters (the model as
+  // chosen: a term fixed because it is not determined does not count; see UndeterminedErrorAt).
+  // NaN when there is no covariance (no degrees of freedom).
   double WorldSigmaAt(const Eigen::Vector2d& pixel) const;
+  // The error a distortion the data could not determine may add (m): when k1 is not significant,
+  // how far the world point moves if the lens had the smallest k1 the F-test finds in 95 % of
+  // fits (k1_limit, either sign, the other parameters refitted). 0 when k1 was fitted. The map
+  // should show sqrt(WorldSigmaAt^2 + UndeterminedErrorAt^2) as the bound beside the 1-sigma.
+  double UndeterminedErrorAt(const Eigen::Vector2d& pixel) const;
   Json ToJson() const;
 
   // The propagation's inputs: camera parameters [f, cx, cy, k1, k2, rx, ry, rz, tx, ty, tz]
@@ -135,9 +141,16 @@ struct FieldFit {
   Eigen::Matrix<double, 11, 1> camera_parameters = Eigen::Matrix<double, 11, 1>::Zero();
   Eigen::Matrix<double, 11, 11> camera_covariance = Eigen::Matrix<double, 11, 11>::Zero();
   bool has_covariance = false;
+  double k1_limit = 0;                    // the undetermined k1's minimum detectable size (0: k1 fitted)
+  std::vector<CameraModel> bound_cameras;  // the fits with k1 held at +- k1_limit
   double plane_offset = 0;  // m, signed: the athlete's plane Z (on the camera's side)
   double side = 1;          // +1 when the camera is on the +Z side of the plane
 };
+
+// calib.json's rows of the parameter table ({name, value, sigma, determined, note, sources}) and
+// of the poses ({label, x_m, y_m, offset_m, tilt_deg, rotation_deg, rms_px, ...}).
+Json ParameterTableJson(const std::vector<ParameterEstimate>& parameters);
+Json PoseTableJson(const std::vector<PoseEstimate>& poses);
 
 // The fit. Throws InputError(source, ...) when the inputs cannot place the world (no placed pose
 // and fewer than 4 world points), a pose has fewer than 4 corners, or a line fewer than 3 pixels.
