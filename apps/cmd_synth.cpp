@@ -27,7 +27,7 @@ struct Options {
   std::string out;
   bool force = false, json = false;
   SynthOptions synth;
-  std::string blur = "on", barrier = "on", markers = "on", scene = "plain", camera_side = "right";
+  std::string blur = "on", barrier = "on", markers = "on", scene = "plain", camera_side = "right", calib_clip = "off";
   double speed = 0, vmax = 0, f2_f1 = 0, trigger_photocell = 0;
   int season = 0;
   SeasonOptions season_options;
@@ -96,6 +96,9 @@ void AddSynthCommand(CLI::App& app) {
                   "Joint markers at the seven landmarks: on|off, or a style: none, disc (bright disc in a dark ring, "
                   "on), white (white disc), rings (black-white rings), tape (bright band across the limb)")
       ->capture_default_str();
+  cmd->add_option("--calib-clip", o->calib_clip,
+                  "calib_clip.mp4 (+ truth/calib_clip.json): the calibration frame carried through the field and held still at 5 places, for calibrate CLIP: on|off (off: it adds about 40 % to the run)")
+      ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
       ->capture_default_str();
@@ -148,6 +151,7 @@ void AddSynthCommand(CLI::App& app) {
                              "--camera-side"})
       if (cmd->count(name)) given.insert(name);
     ApplySceneStyle(options, given);
+    options.calib_clip = OnOff(o->calib_clip, "--calib-clip");
     if (cmd->count("--speed")) options.speed = o->speed;
     if (cmd->count("--vmax")) options.vmax = o->vmax;
     if (cmd->count("--f2-f1")) options.f2_f1 = o->f2_f1;
@@ -173,8 +177,10 @@ void AddSynthCommand(CLI::App& app) {
     }
     std::printf("synthetic trial in %s (%d frames, %s) in %.1f s (video %.1f s)\n", report.out.string().c_str(),
                 report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
-    std::printf("  trial.json, video.mp4, calib.png, force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
-                "truth/camera.json%s\n", options.scene.name == "plain" ? "" : ", truth/scene.json");
+    std::printf("  trial.json, video.mp4, calib.png,%s force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
+                "truth/camera.json%s%s\n",
+                options.calib_clip ? " calib_clip.mp4," : "", options.calib_clip ? ", truth/calib_clip.json" : "",
+                options.scene.name == "plain" ? "" : ", truth/scene.json");
     if (options.scene.name != "plain")
       std::printf("  scene %s: %s\n", options.scene.name.c_str(), SceneStyleJson(options.scene)["family"].dump().c_str());
   });

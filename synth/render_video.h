@@ -116,4 +116,11 @@ VideoReport RenderVideo(const PoseFunction& pose, const std::vector<double>& fra
 VideoReport RenderVideo(const FrameRenderer& renderer, const PoseFunction& pose, const std::vector<double>& frame_times,
                         const std::filesystem::path& out, const RenderProgress& progress = {});
 
+// Writes `count` frames (CV_8UC3, BGR, `size`) from `frame(index)` as `out` at `fps` the same way
+// (codec `fourcc`, empty = automatic, "h264" = libx264 at `crf`; temporary sibling renamed into
+// place; decode check).
+VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int count, double fps, cv::Size size,
+                             const std::string& fourcc, int crf, const std::filesystem::path& out,
+                             const RenderProgress& progress = {});
+
 }  // namespace skjump

@@ -45,6 +45,9 @@ struct SynthOptions {
   // The in-run side the camera stands on: right (the jump to the image's right) or left
   // (render_camera.h); the truth's world frame is the same.
   CameraSide camera_side = CameraSide::kRight;
+  // calib_clip.mp4, the frame carried through the field (render_calibration_clip.h). Off by default: it
+  // adds about 40 % to a trial's generation (640x480: 2.4 s vs 1.7 s CPU; 1280x720: 9.3 s vs 6.5 s).
+  bool calib_clip = false;
   // Force plate and photocells.
   double force_rate = 2000;       // Hz
   double force_noise = 4.0;       // N, load-cell noise sigma
