@@ -153,9 +153,13 @@ class Tracker {
   // on its part inside the image.
   double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p) const {
     if (generic_marker_.empty()) return 1;
-    return NccInside(SamplePatch(image, p, half_), generic_marker_, p, image.size(),
-                     std::min<double>(half_, 1.8 * marker_radius_ + 0.5));
+    return NccInside(SamplePatch(image, p, half_), generic_marker_, p, image.size(), MarkerMask());
   }
+  // px, the disc of a marker point's templates that is compared (the marker itself: disc and
+  // ring); what lies beyond is the scene passing behind it (a banner's stripes, the table's end)
+  // and must not pull the match. 0 = the whole template (points not on markers).
+  double MarkerMask() const { return std::min<double>(half_, 1.8 * marker_radius_ + 0.5); }
+  double Mask(const Point& point) const { return point.marker && marker_radius_ > 0 ? MarkerMask() : 0.0; }
 
   bool Inside(const Eigen::Vector2d& p) const {
     // Up to a pixel beyond the border still counts: a marker whose centre is on the last
@@ -354,7 +358,7 @@ class Tracker {
     std::vector<double> du, dv;
     for (const Point& point : points) {
       if (point.lost) continue;
-      const NccMatch match = SearchNcc(image, point.adaptive, point.p, wide);
+      const NccMatch match = SearchNcc(image, point.adaptive, point.p, wide, Mask(point));
       if (match.found && match.score >= 0.7 && match.score - match.second_score > 0.05) {
         du.push_back(match.position.x() - point.p.x());
         dv.push_back(match.position.y() - point.p.y());
@@ -420,29 +424,34 @@ class Tracker {
       point.fail = false;
       if (point.lost) continue;
       const Eigen::Vector2d predicted = point.p + point.v;
-      const NccMatch match = SearchNcc(image, point.adaptive, predicted, Radius(point));
+      const double mask = Mask(point);
+      const NccMatch match = SearchNcc(image, point.adaptive, predicted, Radius(point), mask);
       if (!match.found || match.score < 0.3) {
         point.fail = true;
         continue;
       }
       Eigen::Vector2d position = match.position;
-      const LkResult lk = RefineLucasKanade(image, point.adaptive, position, 10, 1.5);
+      const LkResult lk = RefineLucasKanade(image, point.adaptive, position, 10, 1.5, mask);
       if (lk.converged) position = lk.position;
-      const LkResult drift = RefineLucasKanade(image, point.reference, position, 10, 1.5);
+      const LkResult drift = RefineLucasKanade(image, point.reference, position, 10, 1.5, mask);
       const double accept = point.marker ? 0.6 : 0.85;
       if (drift.converged && drift.ncc >= accept && (drift.position - position).norm() <= 1.0) position = drift.position;
       const cv::Mat look = SamplePatch(image, position, half_);
-      point.ncc_adapt = NccInside(look, point.adaptive, position, image.size());
+      point.ncc_adapt = NccInside(look, point.adaptive, position, image.size(), mask);
       const double marker_look = point.marker ? MarkerVisibility(image, position) : 1.0;
       // 4: forward-backward: the new look, searched for in the previous frame.
-      const NccMatch back = SearchNcc(previous, look, point.p, 2);
+      const NccMatch back = SearchNcc(previous, look, point.p, 2, mask);
       double fb = 1e9;
       if (back.found) {
-        const LkResult back_lk = RefineLucasKanade(previous, look, back.position, 10, 1.5);
+        const LkResult back_lk = RefineLucasKanade(previous, look, back.position, 10, 1.5, mask);
         fb = ((back_lk.converged ? back_lk.position : back.position) - point.p).norm();
       }
       double q = std::min(Ramp(point.ncc_adapt, 0.5, 0.8), 1 - Ramp(fb, 0.4, 1.5));
-      const double background = BackgroundDifference(image, position);
+      // Off a marker, a neighbourhood like the empty scene is not the athlete. A marker's own
+      // look is the evidence instead: the scene behind may have its grey (a white disc before
+      // a banner's white stripe), and a marker hidden by something in front fails that look and
+      // the occlusion test below.
+      const double background = point.marker ? 1e9 : BackgroundDifference(image, position);
       q = std::min(q, Ramp(background, background_threshold_, 1.6 * background_threshold_));
       if (point.marker) q = std::min(q, Ramp(marker_look, 0.6, 0.85));
       // A marker partly behind a static object (the barrier's end) is not trusted: its centre
@@ -462,6 +471,10 @@ class Tracker {
       point.q = q;
       point.fail = point.ncc_adapt < 0.4 || fb > 2.5 || background < background_threshold_ ||
                    marker_look < 0.4 || occluded > 0.4 || !Inside(position);
+      if (getenv("TRACKM_DEBUG") && (point.fail || q < 0.5))
+        fprintf(stderr, "row %d %s fail %d q %.2f ncc %.2f fb %.2f bg %.1f/%.1f look %.2f occ %.2f match %.2f at %.2f,%.2f\n", row_,
+                names_[point.index].c_str(), point.fail, q, point.ncc_adapt, fb, background, background_threshold_, marker_look,
+                occluded, match.score, position.x(), position.y());
     }
     // Plausibility of segment lengths among the points that were found.
     std::vector<double> plausible(points.size(), -1);  // best segment term per point, -1 = none evaluated
@@ -682,20 +695,20 @@ class Tracker {
     const int radius = static_cast<int>(std::ceil(prediction.radius));
     const cv::Mat& templ = point.reference;
     const double min_peak = point.marker ? 0.7 : 0.85;
-    const std::vector<NccMatch> peaks = NccPeaks(image, templ, prediction.position, radius, min_peak, 8);
+    const std::vector<NccMatch> peaks = NccPeaks(image, templ, prediction.position, radius, min_peak, 8, Mask(point));
     std::vector<ReacquireCandidate> candidates;
     std::vector<double> looks;
     for (const NccMatch& peak : peaks) {
       ReacquireCandidate c;
       c.position = Eigen::Vector2d(kNaN, kNaN);
       if (Inside(peak.position)) {
-        const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5);
+        const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5, Mask(point));
         const Eigen::Vector2d position = lk.converged ? lk.position : peak.position;
         const double look = point.marker
                                 ? MarkerVisibility(image, position)
                                 : NccInside(SamplePatch(image, position, half_), templ, position, image.size());
         const bool whole = point.marker ? OccludedFraction(image, position) == 0 : true;
-        if (look >= (point.marker ? 0.85 : 0.9) && whole && !ShowsBackground(image, position) &&
+        if (look >= (point.marker ? 0.85 : 0.9) && whole && (point.marker || !ShowsBackground(image, position)) &&
             position.x() >= 0 && position.y() >= 0 && position.x() <= width_ - 1 && position.y() <= height_ - 1) {
           c.position = position;
           c.score = look;

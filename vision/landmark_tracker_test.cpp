@@ -255,5 +255,82 @@ TEST(LandmarkTracker, LimbsOnlyFeetReacquiredOrFlagged) {
   }
 }
 
+
+// Static edges of the scene behind the athlete (a striped banner all seven markers cross, the
+// take-off table's dark block whose lit lip and end the ski passes just above): no marker is
+// lost or flagged, since none is ever covered, and each stays as accurate as on a plain scene.
+testing::SceneOptions StaticEdgeScene(testing::SceneOptions::MarkerStyle style) {
+  testing::SceneOptions options;
+  options.rise = 0;
+  options.marker_style = style;
+  const auto start = testing::ScenePose(options, 0);
+  options.stripes_start_u = start[5].x() + 60;
+  options.stripes_end_u = options.stripes_start_u + 90;
+  options.table_top = std::max(start[5].y(), start[6].y()) + 6;  // the ski's markers pass just above the lip
+  options.table_end_u = start[5].x() + 40;
+  return options;
+}
+
+struct EdgeErrors {
+  int missing = 0, flagged = 0, over_half = 0, count = 0;
+  double max = 0, rms = 0;
+};
+
+EdgeErrors CompareAll(const TrackResult& result, const testing::SceneOptions& options) {
+  EdgeErrors e;
+  double sum = 0;
+  for (size_t r = 0; r < result.series.rows(); ++r) {
+    const auto truth = testing::ScenePose(options, result.series.frames[r]);
+    for (int i = 0; i < 7; ++i) {
+      const Eigen::Vector2d p = result.series.points[i][r];
+      ++e.count;
+      if (!p.allFinite()) {
+        ++e.missing;
+        continue;
+      }
+      const double d = (p - truth[i]).norm();
+      if (result.series.quality[i][r] < kFlaggedQuality) ++e.flagged;
+      sum += d * d;
+      e.max = std::max(e.max, d);
+    }
+  }
+  e.rms = std::sqrt(sum / std::max(1, e.count - e.missing));
+  std::printf("    %d point-frames: %d missing, %d flagged, rms %.3f px, max %.3f px\n", e.count, e.missing, e.flagged, e.rms,
+              e.max);
+  return e;
+}
+
+TEST(LandmarkTracker, MarkersPassStaticEdgesWithoutLoss) {
+  const testing::SceneOptions options = StaticEdgeScene(testing::SceneOptions::MarkerStyle::kDisc);
+  const int frames = 60;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 20, Names(), Seeds(options, 20), tracker);
+  EXPECT_TRUE(result.marked);
+  const EdgeErrors e = CompareAll(result, options);
+  EXPECT_EQ(e.missing, 0);
+  EXPECT_EQ(e.flagged, 0);
+  EXPECT_LT(e.rms, 0.3);
+  EXPECT_LT(e.max, 1.0);
+}
+
+// Every marker style is detected on the seeds and tracked over the same static edges.
+TEST(LandmarkTracker, EveryMarkerStyleTrackedOverStaticEdges) {
+  using Style = testing::SceneOptions::MarkerStyle;
+  for (Style style : {Style::kWhite, Style::kRings, Style::kTape}) {
+    SCOPED_TRACE(static_cast<int>(style));
+    const testing::SceneOptions options = StaticEdgeScene(style);
+    const int frames = 60;
+    const Clip clip = MakeClip(options, frames);
+    const TrackResult result = TrackLandmarks(clip.Source(), frames, 20, Names(), Seeds(options, 20), TrackerOptions{});
+    EXPECT_TRUE(result.marked);
+    const EdgeErrors e = CompareAll(result, options);
+    EXPECT_EQ(e.missing, 0);
+    EXPECT_EQ(e.flagged, 0);
+    EXPECT_LT(e.rms, 0.3);
+    EXPECT_LT(e.max, 1.0);
+  }
+}
+
 }  // namespace
 }  // namespace skjump

@@ -249,14 +249,64 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
   return scores.colRange(0, columns);
 }
 
+// The same over the template's disc of `mask_radius` px only (what lies beyond, e.g. the scene
+// around a marker, does not count): a direct sum over the disc's pixels per position.
+cv::Mat MaskedNccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
+                        double mask_radius) {
+  const int th = templ.rows, tw = templ.cols, half = tw / 2;
+  const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, columns + tw - 1, rows + th - 1));
+  std::vector<int> offsets;  // into a row-major window of the region
+  std::vector<float> t;
+  double mean = 0;
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < tw; ++x)
+      if ((x - half) * (x - half) + (y - half) * (y - half) <= mask_radius * mask_radius) {
+        offsets.push_back(y * region.cols + x);
+        t.push_back(templ.at<float>(y, x));
+        mean += t.back();
+      }
+  const int n = static_cast<int>(t.size());
+  mean /= std::max(1, n);
+  double t_norm = 0;
+  for (float& v : t) {
+    v = static_cast<float>(v - mean);
+    t_norm += double(v) * v;
+  }
+  t_norm = std::sqrt(t_norm);
+  cv::Mat scores(rows, columns, CV_32F, cv::Scalar(0));
+  const float* base = region.ptr<float>();
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < columns; ++x) {
+      const float* origin = base + y * region.cols + x;
+      double s = 0, s2 = 0, st = 0;
+      for (int k = 0; k < n; ++k) {
+        const double v = origin[offsets[k]];
+        s += v;
+        s2 += v * v;
+        st += v * t[k];
+      }
+      const double norm = std::sqrt(std::max(0.0, s2 - s * s / std::max(1, n))) * t_norm;
+      scores.at<float>(y, x) = norm > 1e-9 ? static_cast<float>(std::clamp(st / norm, -1.0, 1.0)) : 0.f;
+    }
+  return scores;
+}
+
+cv::Mat Scores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
+               double mask_radius) {
+  if (mask_radius > 0 && mask_radius < templ.cols / 2)
+    return MaskedNccScores(image, templ, corner, columns, rows, mask_radius);
+  return NccScores(image, templ, corner, columns, rows);
+}
+
 }  // namespace
 
-NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius) {
+NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius,
+                   double mask_radius) {
   NccMatch match;
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(predicted.x())), cy = static_cast<int>(std::lround(predicted.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
+  const cv::Mat scores = Scores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1, mask_radius);
   double best = -2;
   cv::Point at;
   cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
@@ -278,12 +328,12 @@ NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vect
 }
 
 std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& centre, int radius,
-                               double min_score, int max_count) {
+                               double min_score, int max_count, double mask_radius) {
   std::vector<NccMatch> peaks;
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(centre.x())), cy = static_cast<int>(std::lround(centre.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
+  const cv::Mat scores = Scores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1, mask_radius);
   for (int y = 0; y < scores.rows; ++y)
     for (int x = 0; x < scores.cols; ++x) {
       const float s = scores.at<float>(y, x);
@@ -323,22 +373,28 @@ std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const
 }
 
 LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& start, int max_iterations,
-                           double max_travel) {
+                           double max_travel, double mask_radius) {
   LkResult result;
   result.position = start;
   const int size = templ.cols, half = size / 2, n = size * size;
-  // The Gaussian weights depend on the size only (the border gets none): computed once per size.
+  // The Gaussian weights depend on the size and mask only (the border gets none): computed
+  // once per both. Masked, the weights are flat over the disc with a one-pixel soft edge (the
+  // part of the template that is the target, e.g. a marker, counts alike).
   thread_local int weights_size = -1;
+  thread_local double weights_mask = -1;
   thread_local std::vector<float> w;
-  if (weights_size != size) {
+  const bool masked = mask_radius > 0 && mask_radius < half;
+  if (weights_size != size || weights_mask != (masked ? mask_radius : 0)) {
     const double sigma = 0.6 * half;
     w.assign(n, 0.f);
     for (int y = 1; y < size - 1; ++y)
       for (int x = 1; x < size - 1; ++x) {
         const double r2 = (x - half) * (x - half) + (y - half) * (y - half);
-        w[y * size + x] = static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
+        w[y * size + x] = masked ? static_cast<float>(std::clamp(mask_radius + 0.5 - std::sqrt(r2), 0.0, 1.0))
+                                 : static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
       }
     weights_size = size;
+    weights_mask = masked ? mask_radius : 0;
   }
   // Weighted template statistics and gradients (central differences).
   thread_local std::vector<float> gx, gy, t0;
@@ -372,9 +428,12 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   const double trace = hxx + hyy, det = hxx * hyy - hxy * hxy;
   result.min_eigen = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det))) / wsum;
   thread_local cv::Mat patch;
+  const auto score = [&](const Eigen::Vector2d& at) {
+    return masked ? NccInside(patch, templ, at, image.size(), mask_radius) : Ncc(patch, templ);
+  };
   if (det <= 1e-9 * trace * trace || t_std < 1e-6) {
     SamplePatchInto(image, start, half, patch);
-    result.ncc = Ncc(patch, templ);
+    result.ncc = score(start);
     return result;
   }
   Eigen::Vector2d p = start;
@@ -400,7 +459,7 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
     if ((p - start).norm() > max_travel) {
       result.position = p;
       SamplePatchInto(image, p, half, patch);
-      result.ncc = Ncc(patch, templ);
+      result.ncc = score(p);
       return result;
     }
     if (delta.norm() < 0.01) {
@@ -410,7 +469,7 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   }
   result.position = p;
   SamplePatchInto(image, p, half, patch);
-  result.ncc = Ncc(patch, templ);
+  result.ncc = score(p);
   return result;
 }
 

@@ -40,14 +40,16 @@ struct NccMatch {
 
 // Searches `image` for `templ` (a SamplePatch) with its centre within `radius` px (square
 // window) of `predicted`; the peak is refined by fitting a parabola through it and its
-// neighbours in u and in v.
-NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius);
+// neighbours in u and in v. With mask_radius > 0 (px, below the template's half-size) only the
+// template's disc of that radius is compared: the scene around a marker does not pull the match.
+NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius,
+                   double mask_radius = 0);
 
 // Every local maximum (3x3) of the NCC of `templ` over the square window of `radius` px around
 // `centre` that scores at least `min_score`, best first, at most `max_count`, each refined by the
 // same parabola fit. Used to list the candidates when a lost point is looked for again.
 std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& centre, int radius,
-                               double min_score, int max_count = 8);
+                               double min_score, int max_count = 8, double mask_radius = 0);
 
 struct LkResult {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
@@ -59,8 +61,10 @@ struct LkResult {
 // Refines the position of `templ` in `image` from `start` by inverse-compositional
 // Lucas-Kanade on translation (Gaussian weights of sigma 0.6 half; gain/offset normalised).
 // Stops when a step is below 0.01 px, after `max_iterations`, or when the position wanders
-// more than `max_travel` px from `start` (then converged = false).
+// more than `max_travel` px from `start` (then converged = false). With mask_radius > 0 the
+// weights cover only the template's disc of that radius (flat, soft-edged), as SearchNcc's mask;
+// `ncc` is then over that disc too.
 LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& start,
-                           int max_iterations = 12, double max_travel = 3.0);
+                           int max_iterations = 12, double max_travel = 3.0, double mask_radius = 0);
 
 }  // namespace skjump

@@ -25,6 +25,15 @@ struct SceneOptions {
   double rise = 0.8;             // px per frame upwards at 640 px width
   uint32_t seed = 7;
   int supersample = 4;           // drawing resolution factor (shapes are placed to 1/16 px either way)
+  // Static edges behind the athlete (part of the empty scene, passed over, never in front):
+  // a striped banner of vertical dark and bright bands over [stripes_start_u, stripes_end_u),
+  // and a dark table block below table_top whose end (a hard corner) is at table_end_u.
+  double stripes_start_u = 0, stripes_end_u = 0;  // no banner when equal
+  double stripe_width = 5;       // px at 640 px width, one band
+  double table_top = 1e9, table_end_u = -1e9;     // no table by default
+  // The markers' look: a bright disc in a dark ring, a white disc alone, black-white concentric
+  // rings, or a bright tape band across the limb at the joint.
+  enum class MarkerStyle { kDisc, kWhite, kRings, kTape } marker_style = MarkerStyle::kDisc;
 };
 
 // The seven landmarks (kLandmarkNames order) of frame n in pixels.
@@ -57,7 +66,10 @@ inline cv::Mat SceneFrame(const SceneOptions& o, int n) {
   const double s = o.width / 640.0;
   // Background (static, drawn once per size): a smooth gradient with static blobs for texture.
   static thread_local cv::Mat cached;
-  if (cached.rows != o.height * f || cached.cols != o.width * f) {
+  static thread_local std::array<double, 5> cached_edges{};
+  const std::array<double, 5> edges{o.stripes_start_u, o.stripes_end_u, o.stripe_width, o.table_top, o.table_end_u};
+  if (cached.rows != o.height * f || cached.cols != o.width * f || cached_edges != edges) {
+    cached_edges = edges;
     cv::Mat gradient(o.height, o.width, CV_8UC3);
     for (int y = 0; y < o.height; ++y)
       for (int x = 0; x < o.width; ++x)
@@ -69,6 +81,21 @@ inline cv::Mat SceneFrame(const SceneOptions& o, int n) {
       const Eigen::Vector2d c(layout() % o.width, layout() % o.height);
       cv::circle(cached, Fixed(c, f), static_cast<int>((3 + layout() % 6) * s * f * 16), cv::Scalar(120, 140, 130),
                  cv::FILLED, cv::LINE_AA, 4);
+    }
+    const double band = o.stripe_width * s;
+    for (int k = 0; o.stripes_start_u + k * band < o.stripes_end_u; k += 2) {
+      const double u0 = o.stripes_start_u + k * band, u1 = std::min(o.stripes_end_u, u0 + band);
+      cv::rectangle(cached, cv::Point(int(std::lround((u0 + 0.5) * f)), 0), cv::Point(int(std::lround((u1 + 0.5) * f)) - 1, cached.rows - 1),
+                    cv::Scalar(25, 25, 25), cv::FILLED);
+      if (u1 + band <= o.stripes_end_u)
+        cv::rectangle(cached, cv::Point(int(std::lround((u1 + 0.5) * f)), 0),
+                      cv::Point(int(std::lround((u1 + band + 0.5) * f)) - 1, cached.rows - 1), cv::Scalar(235, 235, 235), cv::FILLED);
+    }
+    if (o.table_end_u > 0 && o.table_top < o.height) {
+      const int top = static_cast<int>(std::lround((o.table_top + 0.5) * f));
+      const int end = std::min(cached.cols, static_cast<int>(std::lround((o.table_end_u + 0.5) * f)));
+      cv::rectangle(cached, cv::Point(0, top), cv::Point(end - 1, cached.rows - 1), cv::Scalar(20, 20, 20), cv::FILLED);
+      cv::rectangle(cached, cv::Point(0, top), cv::Point(end - 1, top + 2 * f - 1), cv::Scalar(240, 240, 240), cv::FILLED);  // lit lip
     }
   }
   cv::Mat hi = cached.clone();
@@ -84,10 +111,30 @@ inline cv::Mat SceneFrame(const SceneOptions& o, int n) {
   line(p[3], p[4], 5, limb);
   cv::circle(hi, Fixed(p[0] + Eigen::Vector2d(4, -8) * s, f), int(6 * s * f * 16), limb, cv::FILLED, cv::LINE_AA, 4);
   if (o.markers) {
+    using Style = SceneOptions::MarkerStyle;
     const double r = 2.7 * s;
-    for (const auto& point : p) {
-      cv::circle(hi, Fixed(point, f), int(std::lround(1.7 * r * f * 16)), cv::Scalar(15, 15, 15), cv::FILLED, cv::LINE_AA, 4);
-      cv::circle(hi, Fixed(point, f), int(std::lround(r * f * 16)), cv::Scalar(250, 250, 250), cv::FILLED, cv::LINE_AA, 4);
+    auto disc = [&](const Eigen::Vector2d& c, double radius, double grey) {
+      cv::circle(hi, Fixed(c, f), int(std::lround(radius * f * 16)), cv::Scalar(grey, grey, grey), cv::FILLED, cv::LINE_AA, 4);
+    };
+    for (size_t k = 0; k < p.size(); ++k) {
+      const Eigen::Vector2d& point = p[k];
+      if (o.marker_style == Style::kDisc) {
+        disc(point, 1.7 * r, 15);
+        disc(point, r, 250);
+      } else if (o.marker_style == Style::kWhite) {
+        disc(point, r, 250);
+      } else if (o.marker_style == Style::kRings) {
+        disc(point, 2.2 * r, 15);
+        disc(point, 1.6 * r, 250);
+        disc(point, 1.0 * r, 15);
+        disc(point, 0.5 * r, 250);
+      } else {
+        // Across the limb (the segment towards the next landmark up the chain, or the ski).
+        const Eigen::Vector2d along = (k == 0 ? p[0] - p[1] : k <= 3 ? p[k - 1] - p[k] : p[5] - p[6]).normalized();
+        const Eigen::Vector2d across(-along.y(), along.x());
+        const Eigen::Vector2d a = point - 1.6 * r * across, b = point + 1.6 * r * across;
+        cv::line(hi, Fixed(a, f), Fixed(b, f), cv::Scalar(250, 250, 250), std::max(1, int(std::lround(1.2 * r * f))), cv::LINE_AA, 4);
+      }
     }
   }
   if (o.barrier) {
