@@ -158,7 +158,7 @@ class Tracker {
   // px, the disc of a marker point's templates that is compared (the marker itself: disc and
   // ring); what lies beyond is the scene passing behind it (a banner's stripes, the table's end)
   // and must not pull the match. 0 = the whole template (points not on markers).
-  double MarkerMask() const { return std::min<double>(half_, 1.8 * marker_radius_ + 0.5); }
+  double MarkerMask() const { return marker_mask_ > 0 ? marker_mask_ : std::min<double>(half_, 1.8 * marker_radius_ + 0.5); }
   double Mask(const Point& point) const { return point.marker && marker_radius_ > 0 ? MarkerMask() : 0.0; }
 
   bool Inside(const Eigen::Vector2d& p) const {
@@ -220,6 +220,17 @@ class Tracker {
         }
       if (n > 0) generic /= n;
       generic_marker_ = generic;
+      // Where the seeds' looks agree is the marker itself; where they differ, what lies around
+      // it (limb, suit, scene): the per-pixel spread tells them apart for every marker style.
+      if (n > 0) {
+        marker_spread_ = cv::Mat::zeros(generic.size(), CV_32F);
+        for (size_t i = 0; i < names_.size(); ++i)
+          if (fits[i].is_marker) {
+            cv::Mat d;
+            cv::absdiff(SamplePatch(image, fits[i].centre, half_), generic, d);
+            marker_spread_ = cv::max(marker_spread_, d);
+          }
+      }
       std::vector<double> radii;
       for (size_t i = 0; i < names_.size(); ++i)
         if (fits[i].is_marker) radii.push_back(fits[i].radius);
@@ -253,6 +264,8 @@ class Tracker {
         double top = 0, bottom = 0;
         cv::minMaxLoc(generic_marker_, &bottom, &top);
         marker_far_ = std::max(3 * background_threshold_, 0.25 * (top - bottom));
+        marker_mask_ = MarkerExtent();
+        if (getenv("TRACKM_DEBUG")) fprintf(stderr, "marker radius %.2f disc %.2f mask %.2f far %.1f\n", marker_radius_, disc_radius_, marker_mask_, marker_far_);
       }
     }
     const int row = seed_frame_ - first_;
@@ -585,6 +598,10 @@ class Tracker {
                                 fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
         const double empty = background_.at<uint8_t>(y, x);
         if (std::abs(expected - empty) < 3 * background_threshold_) continue;
+        // Only the marker's own pixels (the seeds agree there) have an expected grey.
+        if (!marker_spread_.empty() && marker_spread_.at<float>(std::min(2 * h, int(std::lround(ty))),
+                                                                std::min(2 * h, int(std::lround(tx)))) > marker_far_)
+          continue;
         // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
         // match the scene also matches the marker's look, and does not count). Where the
         // static object's edge runs through the pixel (the empty scene changes across it), the
@@ -641,6 +658,27 @@ class Tracker {
     if (image.type() == CV_8UC1) return image.at<uint8_t>(y, x);
     const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
     return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
+  }
+
+  // px, how far from its centre a marker is itself: the radius out to which the seeds' looks
+  // agree (a disc and its ring, concentric rings, a disc alone), beyond which their
+  // surroundings differ. At least a pixel and a half beyond the bright disc (a match needs the
+  // disc's edge and some of what surrounds it), at most the template.
+  double MarkerExtent() const {
+    if (marker_spread_.empty() || marker_radius_ <= 0) return 0;
+    const int h = marker_spread_.cols / 2;
+    std::vector<double> sum(h + 2, 0);
+    std::vector<int> count(h + 2, 0);
+    for (int y = 0; y < marker_spread_.rows; ++y)
+      for (int x = 0; x < marker_spread_.cols; ++x) {
+        const int k = static_cast<int>(std::lround(std::hypot(x - h, y - h)));
+        if (k > h) continue;
+        sum[k] += marker_spread_.at<float>(y, x);
+        ++count[k];
+      }
+    int agree = 0;
+    while (agree + 1 <= h && sum[agree + 1] <= marker_far_ * count[agree + 1]) ++agree;
+    return std::clamp(agree + 0.5, marker_radius_ + 1.5, double(h));
   }
 
   // Where lost point k should be now, and how far to look: from the rigid ski group when two
@@ -778,6 +816,8 @@ class Tracker {
   double scale_ = 1;
   cv::Mat background_;
   cv::Mat generic_marker_;     // the markers' common look (average of the seeds on markers)
+  cv::Mat marker_spread_;      // per pixel of that look, the largest deviation of a seed's look from it
+  double marker_mask_ = 0;     // px, radius of a marker's own look (MarkerExtent)
   double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
   double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)
   double background_threshold_ = 8;

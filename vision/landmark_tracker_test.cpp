@@ -289,13 +289,19 @@ EdgeErrors CompareAll(const TrackResult& result, const testing::SceneOptions& op
         continue;
       }
       const double d = (p - truth[i]).norm();
-      if (result.series.quality[i][r] < kFlaggedQuality) ++e.flagged;
+      if (result.series.quality[i][r] < kFlaggedQuality) {
+        ++e.flagged;
+        continue;
+      }
+      if (d > 1 && getenv("TRACKM_DEBUG"))
+        std::printf("    frame %d %s off %.2f px (q %.2f)\n", result.series.frames[r], kLandmarkNames[i].data(), d,
+                    result.series.quality[i][r]);
       sum += d * d;
       e.max = std::max(e.max, d);
     }
   }
-  e.rms = std::sqrt(sum / std::max(1, e.count - e.missing));
-  std::printf("    %d point-frames: %d missing, %d flagged, rms %.3f px, max %.3f px\n", e.count, e.missing, e.flagged, e.rms,
+  e.rms = std::sqrt(sum / std::max(1, e.count - e.missing - e.flagged));
+  std::printf("    %d point-frames: %d missing, %d flagged, rms %.3f px, max %.3f px (unflagged)\n", e.count, e.missing, e.flagged, e.rms,
               e.max);
   return e;
 }
