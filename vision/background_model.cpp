@@ -111,7 +111,7 @@ std::vector<int> BackgroundSampleFrames(int first, int last) {
 }
 
 double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background, const Eigen::Vector2d& point,
-                                double radius) {
+                                double radius, double gain) {
   const int half = std::max(1, static_cast<int>(std::ceil(radius)));
   const cv::Mat a = SamplePatch(image, point, half), b = SamplePatch(background, point, half);
   double sum = 0;
@@ -119,10 +119,32 @@ double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background,
   for (int y = 0; y < a.rows; ++y)
     for (int x = 0; x < a.cols; ++x) {
       if ((x - half) * (x - half) + (y - half) * (y - half) > radius * radius) continue;
-      sum += std::abs(a.at<float>(y, x) - b.at<float>(y, x));
+      sum += std::abs(a.at<float>(y, x) - gain * b.at<float>(y, x));
       ++count;
     }
   return count ? sum / count : 0;
+}
+
+double SceneGain(const cv::Mat& image, const cv::Mat& background) {
+  if (image.size() != background.size() || background.type() != CV_8UC1)
+    throw std::invalid_argument("SceneGain: the image and the grey background differ in size or type");
+  // About 4000 samples, whatever the size.
+  const int step = std::max(1, static_cast<int>(std::sqrt(double(image.total()) / 4000)));
+  const bool colour = image.channels() == 3;
+  std::vector<float> ratios;
+  ratios.reserve(image.total() / (step * step) + 1);
+  for (int y = step / 2; y < image.rows; y += step)
+    for (int x = step / 2; x < image.cols; x += step) {
+      const double empty = background.at<uint8_t>(y, x);
+      if (empty < 24 || empty > 232) continue;
+      const double seen = colour ? 0.114 * image.at<cv::Vec3b>(y, x)[0] + 0.587 * image.at<cv::Vec3b>(y, x)[1] +
+                                       0.299 * image.at<cv::Vec3b>(y, x)[2]
+                                 : image.at<uint8_t>(y, x);
+      ratios.push_back(static_cast<float>(seen / empty));
+    }
+  if (ratios.empty()) return 1;
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  return ratios[ratios.size() / 2];
 }
 
 }  // namespace skjump

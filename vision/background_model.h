@@ -24,7 +24,14 @@ std::vector<int> BackgroundSampleFrames(int first, int last);
 // Mean absolute grey difference between `image` and `background` over the disc of `radius` px
 // around `point` (sub-pixel sampled). A point on the athlete differs by tens of grey levels;
 // one showing the empty scene differs by about the sensor noise.
+// With `gain`, the image is compared with the background times it (the light of that frame,
+// SceneGain).
 double DifferenceFromBackground(const cv::Mat& image, const cv::Mat& background, const Eigen::Vector2d& point,
-                                double radius);
+                                double radius, double gain = 1);
+
+// The light of `image` relative to the empty scene (mains flicker, a passing cloud multiply the
+// whole picture): the median ratio of image to background over a sparse grid of pixels neither
+// dark nor saturated in the scene (the athlete covers few of them). 1 when none qualify.
+double SceneGain(const cv::Mat& image, const cv::Mat& background);
 
 }  // namespace skjump

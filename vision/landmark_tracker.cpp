@@ -116,8 +116,11 @@ class Tracker {
     background_ = MedianBackground(samples);
     // Sensor noise from the seed frame's difference to the empty scene (most pixels are scene):
     // the median absolute difference, from its histogram.
-    cv::Mat diff;
-    cv::absdiff(Grey(frames_(seed_frame_)), background_, diff);
+    const cv::Mat seed_image = Grey(frames_(seed_frame_));
+    gain_ = SceneGain(seed_image, background_);
+    cv::Mat lit, diff;
+    background_.convertTo(lit, CV_8U, gain_);
+    cv::absdiff(seed_image, lit, diff);
     std::array<size_t, 256> histogram{};
     for (int y = 0; y < diff.rows; ++y) {
       const uint8_t* row = diff.ptr<uint8_t>(y);
@@ -140,9 +143,14 @@ class Tracker {
   }
 
   // Mean grey difference from the empty scene around p (infinite without a scene model).
-  double BackgroundDifference(const cv::Mat& image, const Eigen::Vector2d& p) const {
+  // Over a marker, its whole extent: a marker shows something of itself that differs from the
+  // scene behind (its ring, or the limb around a white disc), even where its disc has the
+  // scene's grey (a white disc before a banner's white stripe); a piece of the scene that merely
+  // resembles it (the stripe itself) does not.
+  double BackgroundDifference(const cv::Mat& image, const Eigen::Vector2d& p, bool marker = false) const {
     if (background_.empty()) return std::numeric_limits<double>::infinity();
-    return DifferenceFromBackground(image, background_, p, std::max(1.5, 0.35 * half_));
+    const double radius = marker && marker_radius_ > 0 ? MarkerMask() : std::max(1.5, 0.35 * half_);
+    return DifferenceFromBackground(image, background_, p, radius, gain_);
   }
   bool ShowsBackground(const cv::Mat& image, const Eigen::Vector2d& p) const {
     return BackgroundDifference(image, p) < background_threshold_;
@@ -400,6 +408,7 @@ class Tracker {
     bool first_step = true;
     for (int f = seed_frame_ + step; f >= first_ && f <= last_; f += step) {
       const cv::Mat image = Grey(frames_(f));
+      if (!background_.empty()) gain_ = SceneGain(image, background_);
       if (first_step) InitialiseMotion(points, image);
       first_step = false;
       row_ = f - first_;
@@ -460,11 +469,8 @@ class Tracker {
         fb = ((back_lk.converged ? back_lk.position : back.position) - point.p).norm();
       }
       double q = std::min(Ramp(point.ncc_adapt, 0.5, 0.8), 1 - Ramp(fb, 0.4, 1.5));
-      // Off a marker, a neighbourhood like the empty scene is not the athlete. A marker's own
-      // look is the evidence instead: the scene behind may have its grey (a white disc before
-      // a banner's white stripe), and a marker hidden by something in front fails that look and
-      // the occlusion test below.
-      const double background = point.marker ? 1e9 : BackgroundDifference(image, position);
+      // A neighbourhood like the empty scene is not the athlete (a marker: its whole extent).
+      const double background = BackgroundDifference(image, position, point.marker);
       q = std::min(q, Ramp(background, background_threshold_, 1.6 * background_threshold_));
       if (point.marker) q = std::min(q, Ramp(marker_look, 0.6, 0.85));
       // A marker partly behind a static object (the barrier's end) is not trusted: its centre
@@ -596,7 +602,7 @@ class Tracker {
                                 fx * (1 - fy) * generic_marker_.at<float>(iy, ix + 1) +
                                 (1 - fx) * fy * generic_marker_.at<float>(iy + 1, ix) +
                                 fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
-        const double empty = background_.at<uint8_t>(y, x);
+        const double empty = gain_ * background_.at<uint8_t>(y, x);
         if (std::abs(expected - empty) < 3 * background_threshold_) continue;
         // Only the marker's own pixels (the seeds agree there) have an expected grey.
         if (!marker_spread_.empty() && marker_spread_.at<float>(std::min(2 * h, int(std::lround(ty))),
@@ -746,7 +752,8 @@ class Tracker {
                                 ? MarkerVisibility(image, position)
                                 : NccInside(SamplePatch(image, position, half_), templ, position, image.size());
         const bool whole = point.marker ? OccludedFraction(image, position) == 0 : true;
-        if (look >= (point.marker ? 0.85 : 0.9) && whole && (point.marker || !ShowsBackground(image, position)) &&
+        if (look >= (point.marker ? 0.85 : 0.9) && whole &&
+            BackgroundDifference(image, position, point.marker) >= background_threshold_ &&
             position.x() >= 0 && position.y() >= 0 && position.x() <= width_ - 1 && position.y() <= height_ - 1) {
           c.position = position;
           c.score = look;
@@ -821,6 +828,7 @@ class Tracker {
   double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
   double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)
   double background_threshold_ = 8;
+  double gain_ = 1;            // the light of the frame being tracked relative to the empty scene (SceneGain)
   // Grey difference from the markers' common look that no whole marker shows (the look is an
   // average over the seeds, and the compression blurs it): a quarter of its disc-to-ring
   // contrast, at least 3 noise thresholds.

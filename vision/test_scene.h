@@ -124,16 +124,15 @@ inline cv::Mat SceneFrame(const SceneOptions& o, int n) {
       } else if (o.marker_style == Style::kWhite) {
         disc(point, r, 250);
       } else if (o.marker_style == Style::kRings) {
-        disc(point, 2.2 * r, 15);
-        disc(point, 1.6 * r, 250);
-        disc(point, 1.0 * r, 15);
-        disc(point, 0.5 * r, 250);
+        for (int ring = 0; ring < 4; ++ring) disc(point, 1.8 * r * (1 - 0.2 * ring), ring % 2 ? 250 : 15);
       } else {
         // Across the limb (the segment towards the next landmark up the chain, or the ski).
         const Eigen::Vector2d along = (k == 0 ? p[0] - p[1] : k <= 3 ? p[k - 1] - p[k] : p[5] - p[6]).normalized();
         const Eigen::Vector2d across(-along.y(), along.x());
-        const Eigen::Vector2d a = point - 1.6 * r * across, b = point + 1.6 * r * across;
-        cv::line(hi, Fixed(a, f), Fixed(b, f), cv::Scalar(250, 250, 250), std::max(1, int(std::lround(1.2 * r * f))), cv::LINE_AA, 4);
+        std::vector<cv::Point> band;
+        for (const auto& [sa, sb] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+          band.push_back(Fixed(point + sa * 0.35 * r * along + sb * 1.3 * r * across, f));
+        cv::fillConvexPoly(hi, band, cv::Scalar(250, 250, 250), cv::LINE_AA, 4);
       }
     }
   }
