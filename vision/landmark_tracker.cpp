@@ -159,9 +159,15 @@ class Tracker {
   // How much the neighbourhood of p looks like a whole marker (disc and ring), in NCC: a marker
   // half behind the barrier or another limb scores low; one cut by the image border is judged
   // on its part inside the image.
-  double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p) const {
+  // Its own seed look counts as well as the common one: a marker without a ring (a white disc,
+  // a tape band across the limb) is seen with what surrounds it at that joint, which the other
+  // joints' markers do not share.
+  double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p, const cv::Mat& own = {}) const {
     if (generic_marker_.empty()) return 1;
-    return NccInside(SamplePatch(image, p, half_), generic_marker_, p, image.size(), MarkerMask());
+    const cv::Mat patch = SamplePatch(image, p, half_);
+    const double common = NccInside(patch, generic_marker_, p, image.size(), MarkerMask());
+    if (own.empty() || own.size() != patch.size()) return common;
+    return std::max(common, NccInside(patch, own, p, image.size(), MarkerMask()));
   }
   // px, the disc of a marker point's templates that is compared (the marker itself: disc and
   // ring); what lies beyond is the scene passing behind it (a banner's stripes, the table's end)
@@ -460,7 +466,7 @@ class Tracker {
       if (drift.converged && drift.ncc >= accept && (drift.position - position).norm() <= 1.0) position = drift.position;
       const cv::Mat look = SamplePatch(image, position, half_);
       point.ncc_adapt = NccInside(look, point.adaptive, position, image.size(), mask);
-      const double marker_look = point.marker ? MarkerVisibility(image, position) : 1.0;
+      const double marker_look = point.marker ? MarkerVisibility(image, position, point.reference) : 1.0;
       // 4: forward-backward: the new look, searched for in the previous frame.
       const NccMatch back = SearchNcc(previous, look, point.p, 2, mask);
       double fb = 1e9;
@@ -749,7 +755,7 @@ class Tracker {
         const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5, Mask(point));
         const Eigen::Vector2d position = lk.converged ? lk.position : peak.position;
         const double look = point.marker
-                                ? MarkerVisibility(image, position)
+                                ? MarkerVisibility(image, position, templ)
                                 : NccInside(SamplePatch(image, position, half_), templ, position, image.size());
         const bool whole = point.marker ? OccludedFraction(image, position) == 0 : true;
         if (look >= (point.marker ? 0.85 : 0.9) && whole &&
