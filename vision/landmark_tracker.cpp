@@ -379,6 +379,26 @@ class Tracker {
     return static_cast<int>(std::lround(3 + 2 * scale_ + 0.4 * point.v.norm()));
   }
 
+  // Matched on its own disc, one marker looks much like another: the search stays within about
+  // half the way to the nearest other landmark (the athlete moves as a whole, so the offsets
+  // between landmarks change little from frame to frame), and of the peaks about as good as
+  // the best, the nearest to the prediction is taken.
+  NccMatch NearestMarkerMatch(const Point& point, const std::vector<Point>& points, const cv::Mat& image,
+                              const Eigen::Vector2d& predicted) const {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Point& other : points)
+      if (&other != &point && !other.lost) nearest = std::min(nearest, (other.p - point.p).norm());
+    const int radius = std::max(2, std::min(Radius(point), int(std::floor(0.6 * nearest))));
+    const std::vector<NccMatch> peaks = NccPeaks(image, point.adaptive, predicted, radius, 0.3, 6, Mask(point));
+    if (peaks.empty()) return {};
+    const NccMatch* chosen = &peaks.front();
+    for (const NccMatch& peak : peaks)
+      if (peak.score >= peaks.front().score - 0.15 &&
+          (peak.position - predicted).norm() < (chosen->position - predicted).norm())
+        chosen = &peak;
+    return *chosen;
+  }
+
   // The first step of a sweep: the athlete's common motion from a wide search of every point.
   void InitialiseMotion(std::vector<Point>& points, const cv::Mat& image) {
     const int wide = static_cast<int>(std::lround(0.04 * width_)) + 4;
@@ -453,7 +473,8 @@ class Tracker {
       if (point.lost) continue;
       const Eigen::Vector2d predicted = point.p + point.v;
       const double mask = Mask(point);
-      const NccMatch match = SearchNcc(image, point.adaptive, predicted, Radius(point), mask);
+      const NccMatch match = point.marker ? NearestMarkerMatch(point, points, image, predicted)
+                                          : SearchNcc(image, point.adaptive, predicted, Radius(point), mask);
       if (!match.found || match.score < 0.3) {
         point.fail = true;
         continue;

@@ -338,5 +338,34 @@ TEST(LandmarkTracker, EveryMarkerStyleTrackedOverStaticEdges) {
   }
 }
 
+
+// A post in front of the whole athlete (a fence post, a pole: static, covering every marker in
+// turn): each landmark, not only the ski group, is flagged or missing while covered and found
+// again as soon as its whole marker is clear of the post, as accurately as before.
+TEST(LandmarkTracker, EveryLandmarkReacquiredAfterAPost) {
+  testing::SceneOptions options;
+  options.rise = 0;
+  options.barrier = true;
+  const auto start = testing::ScenePose(options, 0);
+  options.barrier_top = -1;
+  options.barrier_start_u = start[5].x() + 20;  // ahead of the ski tip
+  options.barrier_end_u = options.barrier_start_u + 12;
+  const int frames = 70;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  tracker.direction = TrackDirection::kForward;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 0, Names(), Seeds(options, 0), tracker);
+  const double margin = 2.7 + 1;  // marker disc radius + 1 px
+  for (int landmark = 0; landmark < 7; ++landmark) {
+    const Reappearance r = CheckReappearance(result, options, landmark, margin);
+    std::printf("    %s: hidden %d (unflagged %d), visible %d (missing %d), max error %.3f px\n",
+                kLandmarkNames[landmark].data(), r.hidden, r.hidden_unflagged, r.visible, r.visible_missing, r.max_error);
+    EXPECT_GT(r.hidden, 1) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.hidden_unflagged, 0) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.visible_missing, 0) << kLandmarkNames[landmark];
+    EXPECT_LT(r.max_error, 0.6) << kLandmarkNames[landmark];
+  }
+}
+
 }  // namespace
 }  // namespace skjump
