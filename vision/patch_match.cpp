@@ -250,45 +250,77 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
 }
 
 // The same over the template's disc of `mask_radius` px only (what lies beyond, e.g. the scene
-// around a marker, does not count): a direct sum over the disc's pixels per position.
+// around a marker, does not count): the products with the zero-mean template set to zero
+// beyond the disc (vectorised as above), and the window's sums over the disc from row prefix
+// sums, one disc row span at a time.
 cv::Mat MaskedNccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
                         double mask_radius) {
   const int th = templ.rows, tw = templ.cols, half = tw / 2;
-  const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, columns + tw - 1, rows + th - 1));
-  std::vector<int> offsets;  // into a row-major window of the region
-  std::vector<float> t;
+  const int vectors = std::clamp((columns + kVectorLanes - 1) / kVectorLanes, 1, 4);
+  const int chunk = vectors * kVectorLanes;
+  const int padded = (columns + chunk - 1) / chunk * chunk;
+  const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, padded + tw - 1, rows + th - 1));
+  std::vector<int> span_x0(th, 1), span_x1(th, 0);  // the disc's columns per template row (empty: x0 > x1)
   double mean = 0;
+  int n = 0;
   for (int y = 0; y < th; ++y)
     for (int x = 0; x < tw; ++x)
       if ((x - half) * (x - half) + (y - half) * (y - half) <= mask_radius * mask_radius) {
-        offsets.push_back(y * region.cols + x);
-        t.push_back(templ.at<float>(y, x));
-        mean += t.back();
+        if (span_x0[y] > span_x1[y]) span_x0[y] = x;
+        span_x1[y] = x;
+        mean += templ.at<float>(y, x);
+        ++n;
       }
-  const int n = static_cast<int>(t.size());
   mean /= std::max(1, n);
+  cv::Mat zero_mean(th, tw, CV_32F, cv::Scalar(0));
   double t_norm = 0;
-  for (float& v : t) {
-    v = static_cast<float>(v - mean);
-    t_norm += double(v) * v;
-  }
+  for (int y = 0; y < th; ++y)
+    for (int x = span_x0[y]; x <= span_x1[y]; ++x) {
+      const float t = static_cast<float>(templ.at<float>(y, x) - mean);
+      zero_mean.at<float>(y, x) = t;
+      t_norm += double(t) * t;
+    }
   t_norm = std::sqrt(t_norm);
-  cv::Mat scores(rows, columns, CV_32F, cv::Scalar(0));
-  const float* base = region.ptr<float>();
-  for (int y = 0; y < rows; ++y)
+  cv::Mat scores(rows, padded, CV_32F);
+  for (int y = 0; y < rows; y += 2) {
+    const bool pair = y + 1 < rows;
+    float* first = scores.ptr<float>(y);
+    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
+    switch (vectors) {
+      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
+      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
+      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
+      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
+    }
+  }
+  // Row prefix sums of the region's greys and their squares (whole numbers: exact in double).
+  const int width = region.cols + 1;
+  std::vector<double> sum(size_t(region.rows) * width, 0), square(size_t(region.rows) * width, 0);
+  for (int y = 0; y < region.rows; ++y) {
+    const float* row = region.ptr<float>(y);
+    for (int x = 0; x < region.cols; ++x) {
+      sum[size_t(y) * width + x + 1] = sum[size_t(y) * width + x] + row[x];
+      square[size_t(y) * width + x + 1] = square[size_t(y) * width + x] + double(row[x]) * row[x];
+    }
+  }
+  for (int y = 0; y < rows; ++y) {
+    float* row = scores.ptr<float>(y);
     for (int x = 0; x < columns; ++x) {
-      const float* origin = base + y * region.cols + x;
-      double s = 0, s2 = 0, st = 0;
-      for (int k = 0; k < n; ++k) {
-        const double v = origin[offsets[k]];
-        s += v;
-        s2 += v * v;
-        st += v * t[k];
+      double s = 0, s2 = 0;
+      for (int ty = 0; ty < th; ++ty) {
+        if (span_x0[ty] > span_x1[ty]) continue;
+        const size_t at = size_t(y + ty) * width + x;
+        s += sum[at + span_x1[ty] + 1] - sum[at + span_x0[ty]];
+        s2 += square[at + span_x1[ty] + 1] - square[at + span_x0[ty]];
       }
       const double norm = std::sqrt(std::max(0.0, s2 - s * s / std::max(1, n))) * t_norm;
-      scores.at<float>(y, x) = norm > 1e-9 ? static_cast<float>(std::clamp(st / norm, -1.0, 1.0)) : 0.f;
+      const double num = row[x];
+      row[x] = static_cast<float>(std::abs(num) < norm           ? num / norm
+                                  : std::abs(num) < 1.125 * norm ? (num > 0 ? 1 : -1)
+                                                                 : 0);
     }
-  return scores;
+  }
+  return scores.colRange(0, columns);
 }
 
 cv::Mat Scores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
