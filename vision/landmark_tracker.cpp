@@ -279,7 +279,6 @@ class Tracker {
         cv::minMaxLoc(generic_marker_, &bottom, &top);
         marker_far_ = std::max(3 * background_threshold_, 0.25 * (top - bottom));
         marker_mask_ = MarkerExtent();
-        if (getenv("TRACKM_DEBUG")) fprintf(stderr, "marker radius %.2f disc %.2f mask %.2f far %.1f\n", marker_radius_, disc_radius_, marker_mask_, marker_far_);
       }
     }
     const int row = seed_frame_ - first_;
@@ -517,10 +516,6 @@ class Tracker {
       point.q = q;
       point.fail = point.ncc_adapt < 0.4 || fb > 2.5 || background < background_threshold_ ||
                    marker_look < 0.4 || occluded > 0.4 || !Inside(position);
-      if (getenv("TRACKM_DEBUG") && (point.fail || q < 0.5))
-        fprintf(stderr, "row %d %s fail %d q %.2f ncc %.2f fb %.2f bg %.1f/%.1f look %.2f occ %.2f match %.2f at %.2f,%.2f\n", row_,
-                names_[point.index].c_str(), point.fail, q, point.ncc_adapt, fb, background, background_threshold_, marker_look,
-                occluded, match.score, position.x(), position.y());
     }
     // Plausibility of segment lengths among the points that were found.
     std::vector<double> plausible(points.size(), -1);  // best segment term per point, -1 = none evaluated

@@ -19,10 +19,15 @@
 // missing (NaN, q = 0) rather than guessed, and it is re-acquired with its seed template when it
 // reappears near where its neighbours say it should be.
 //
-// When most seeds sit on joint markers (a bright disc in a dark ring), the clip is treated as
-// marked: a seed that is not on a marker is a bad seed (all its q capped at 0.3), a seed a
-// pixel or two off its marker is moved onto the marker's centre (reported), and a hidden marker
-// is lost until it reappears.
+// When most seeds sit on joint markers (a bright disc in a dark ring, a white disc, concentric
+// rings), the clip is treated as marked: a seed that is not on a marker is a bad seed (all its q
+// capped at 0.3), a seed a pixel or two off its marker is moved onto the marker's centre
+// (reported), and a hidden marker is lost until it reappears. A marker is matched on its own
+// extent only (where the seeds' looks agree: disc and ring), so the scene passing behind it (a
+// banner's stripes, fence posts, the table's end) neither pulls nor fails the match; its search
+// stays within 0.6 of the way to the nearest other landmark and takes the nearest good peak
+// (markers look alike). The empty-scene comparisons divide out each frame's light (flicker,
+// a passing cloud: SceneGain).
 //
 // Without markers the limbs are uniform and a patch has nothing to lock onto: when all seven
 // points are seeded cleanly on the body, they come from fitting an articulated model of the
