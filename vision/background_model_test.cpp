@@ -52,5 +52,25 @@ TEST(MedianBackground, RejectsTooFewOrMixedFrames) {
   EXPECT_THROW(MedianBackground(frames), std::invalid_argument);
 }
 
+
+// Flicker multiplies the whole picture: the gain is found from the scene, whatever an athlete
+// (a fifth of the picture, far from the scene's grey) covers; the difference from the scene
+// around a point of it then is the noise, not the flicker.
+TEST(SceneGain, LightOfTheFrameAgainstTheEmptyScene) {
+  cv::Mat scene(120, 160, CV_8UC1);
+  cv::RNG rng(5);
+  rng.fill(scene, cv::RNG::UNIFORM, 40, 200);
+  for (const double gain : {0.8, 1.0, 1.15}) {
+    cv::Mat frame;
+    scene.convertTo(frame, CV_8U, gain);
+    cv::rectangle(frame, cv::Rect(20, 20, 60, 60), cv::Scalar(250), cv::FILLED);  // the athlete
+    EXPECT_NEAR(SceneGain(frame, scene), gain, 0.01) << gain;
+    const Eigen::Vector2d p(120, 60);
+    EXPECT_LT(DifferenceFromBackground(frame, scene, p, 3, SceneGain(frame, scene)), 1.0) << gain;
+    if (gain != 1.0) EXPECT_GT(DifferenceFromBackground(frame, scene, p, 3), 5.0) << gain;
+  }
+  EXPECT_THROW(SceneGain(scene, cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace skjump
