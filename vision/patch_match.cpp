@@ -177,6 +177,31 @@ void TemplateProducts(const cv::Mat& region, const cv::Mat& zero_mean, int y, bo
 
 // Zero-mean normalised cross-correlation (OpenCV's TM_CCOEFF_NORMED) of `templ` placed with its
 // top-left corner at every (x, y) of [0, columns) x [0, rows) relative to `corner` in `image`.
+// The products of the zero-mean template with every window of the region, two rows of
+// positions at a time, `vectors` lanes of positions wide.
+void AllProducts(const cv::Mat& region, const cv::Mat& zero_mean, int rows, int padded, int vectors, cv::Mat& scores) {
+  for (int y = 0; y < rows; y += 2) {
+    const bool pair = y + 1 < rows;
+    float* first = scores.ptr<float>(y);
+    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
+    switch (vectors) {
+      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
+      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
+      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
+      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
+    }
+  }
+}
+
+// NCC from a window's product with the zero-mean template, its sum and sum of squares over n
+// samples. As OpenCV: a flat window or template scores 0; rounding just beyond +-1 is clamped.
+float Normalised(double product, double s, double s2, int n, double t_norm) {
+  const double norm = std::sqrt(std::max(0.0, s2 - s * s / n)) * t_norm;
+  return static_cast<float>(std::abs(product) < norm           ? product / norm
+                            : std::abs(product) < 1.125 * norm ? (product > 0 ? 1 : -1)
+                                                               : 0);
+}
+
 // Computed directly rather than by cv::matchTemplate, whose Fourier transforms and integral
 // images cost several times more on the tracker's small windows: the products with the
 // zero-mean template, lanes of positions at a time, and the window sums of the region's greys
@@ -209,17 +234,7 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
       sum[x] += v;
       square[x] += v * v;
     }
-  for (int y = 0; y < rows; y += 2) {
-    const bool pair = y + 1 < rows;
-    float* first = scores.ptr<float>(y);
-    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
-    switch (vectors) {
-      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
-      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
-      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
-      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
-    }
-  }
+  AllProducts(region, zero_mean, rows, padded, vectors, scores);
   for (int y = 0; y < rows; ++y) {
     if (y > 0)
       for (int x = 0; x < region.cols; ++x) {
@@ -238,12 +253,7 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
         s += sum[x + tw - 1] - sum[x - 1];
         s2 += square[x + tw - 1] - square[x - 1];
       }
-      // As OpenCV: a flat window or template scores 0; rounding just beyond +-1 is clamped.
-      const double norm = std::sqrt(std::max(0.0, s2 - s * s / n)) * t_norm;
-      const double num = row[x];
-      row[x] = static_cast<float>(std::abs(num) < norm           ? num / norm
-                                  : std::abs(num) < 1.125 * norm ? (num > 0 ? 1 : -1)
-                                                                 : 0);
+      row[x] = Normalised(row[x], s, s2, n, t_norm);
     }
   }
   return scores.colRange(0, columns);
@@ -282,17 +292,7 @@ cv::Mat MaskedNccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Po
     }
   t_norm = std::sqrt(t_norm);
   cv::Mat scores(rows, padded, CV_32F);
-  for (int y = 0; y < rows; y += 2) {
-    const bool pair = y + 1 < rows;
-    float* first = scores.ptr<float>(y);
-    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
-    switch (vectors) {
-      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
-      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
-      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
-      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
-    }
-  }
+  AllProducts(region, zero_mean, rows, padded, vectors, scores);
   // Row prefix sums of the region's greys and their squares (whole numbers: exact in double).
   const int width = region.cols + 1;
   std::vector<double> sum(size_t(region.rows) * width, 0), square(size_t(region.rows) * width, 0);
@@ -313,11 +313,7 @@ cv::Mat MaskedNccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Po
         s += sum[at + span_x1[ty] + 1] - sum[at + span_x0[ty]];
         s2 += square[at + span_x1[ty] + 1] - square[at + span_x0[ty]];
       }
-      const double norm = std::sqrt(std::max(0.0, s2 - s * s / std::max(1, n))) * t_norm;
-      const double num = row[x];
-      row[x] = static_cast<float>(std::abs(num) < norm           ? num / norm
-                                  : std::abs(num) < 1.125 * norm ? (num > 0 ? 1 : -1)
-                                                                 : 0);
+      row[x] = Normalised(row[x], s, s2, std::max(1, n), t_norm);
     }
   }
   return scores.colRange(0, columns);
