@@ -626,8 +626,9 @@ class Tracker {
                                 fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
         const double empty = gain_ * background_.at<uint8_t>(y, x);
         if (std::abs(expected - empty) < 3 * background_threshold_) continue;
-        // Only the marker's own pixels (the seeds agree there) have an expected grey.
-        if (!marker_spread_.empty() && marker_spread_.at<float>(std::min(2 * h, int(std::lround(ty))),
+        // Only the marker's own pixels have an expected grey: the disc, and beyond it where the
+        // seeds agree (a ring; not the surroundings of a white disc).
+        if (!marker_spread_.empty() && d > disc_radius_ + 0.5 && marker_spread_.at<float>(std::min(2 * h, int(std::lround(ty))),
                                                                 std::min(2 * h, int(std::lround(tx)))) > marker_far_)
           continue;
         // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
