@@ -143,8 +143,11 @@ class Tracker {
     background_ = MedianBackground(samples);
     // Sensor noise from the seed frame's difference to the empty scene (most pixels are scene):
     // the median absolute difference, from its histogram.
-    cv::Mat diff;
-    cv::absdiff(Grey(frames_(seed_frame_)), background_, diff);
+    const cv::Mat seed_image = Grey(frames_(seed_frame_));
+    gain_ = SceneGain(seed_image, background_);
+    cv::Mat lit, diff;
+    background_.convertTo(lit, CV_8U, gain_);
+    cv::absdiff(seed_image, lit, diff);
     std::array<size_t, 256> histogram{};
     for (int y = 0; y < diff.rows; ++y) {
       const uint8_t* row = diff.ptr<uint8_t>(y);
@@ -167,9 +170,14 @@ class Tracker {
   }
 
   // Mean grey difference from the empty scene around p (infinite without a scene model).
-  double BackgroundDifference(const cv::Mat& image, const Eigen::Vector2d& p) const {
+  // Over a marker, its whole extent: a marker shows something of itself that differs from the
+  // scene behind (its ring, or the limb around a white disc), even where its disc has the
+  // scene's grey (a white disc before a banner's white stripe); a piece of the scene that merely
+  // resembles it (the stripe itself) does not.
+  double BackgroundDifference(const cv::Mat& image, const Eigen::Vector2d& p, bool marker = false) const {
     if (background_.empty()) return std::numeric_limits<double>::infinity();
-    return DifferenceFromBackground(image, background_, p, std::max(1.5, 0.35 * half_));
+    const double radius = marker && marker_radius_ > 0 ? MarkerMask() : std::max(1.5, 0.35 * half_);
+    return DifferenceFromBackground(image, background_, p, radius, gain_);
   }
   bool ShowsBackground(const cv::Mat& image, const Eigen::Vector2d& p) const {
     return BackgroundDifference(image, p) < background_threshold_;
@@ -178,11 +186,21 @@ class Tracker {
   // How much the neighbourhood of p looks like a whole marker (disc and ring), in NCC: a marker
   // half behind the barrier or another limb scores low; one cut by the image border is judged
   // on its part inside the image.
-  double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p) const {
+  // Its own seed look counts as well as the common one: a marker without a ring (a white disc,
+  // a tape band across the limb) is seen with what surrounds it at that joint, which the other
+  // joints' markers do not share.
+  double MarkerVisibility(const cv::Mat& image, const Eigen::Vector2d& p, const cv::Mat& own = {}) const {
     if (generic_marker_.empty()) return 1;
-    return NccInside(SamplePatch(image, p, half_), generic_marker_, p, image.size(),
-                     std::min<double>(half_, 1.8 * marker_radius_ + 0.5));
+    const cv::Mat patch = SamplePatch(image, p, half_);
+    const double common = NccInside(patch, generic_marker_, p, image.size(), MarkerMask());
+    if (own.empty() || own.size() != patch.size()) return common;
+    return std::max(common, NccInside(patch, own, p, image.size(), MarkerMask()));
   }
+  // px, the disc of a marker point's templates that is compared (the marker itself: disc and
+  // ring); what lies beyond is the scene passing behind it (a banner's stripes, the table's end)
+  // and must not pull the match. 0 = the whole template (points not on markers).
+  double MarkerMask() const { return marker_mask_ > 0 ? marker_mask_ : std::min<double>(half_, 1.8 * marker_radius_ + 0.5); }
+  double Mask(const Point& point) const { return point.marker && marker_radius_ > 0 ? MarkerMask() : 0.0; }
 
   bool Inside(const Eigen::Vector2d& p) const {
     // Up to a pixel beyond the border still counts: a marker whose centre is on the last
@@ -243,6 +261,17 @@ class Tracker {
         }
       if (n > 0) generic /= n;
       generic_marker_ = generic;
+      // Where the seeds' looks agree is the marker itself; where they differ, what lies around
+      // it (limb, suit, scene): the per-pixel spread tells them apart for every marker style.
+      if (n > 0) {
+        marker_spread_ = cv::Mat::zeros(generic.size(), CV_32F);
+        for (size_t i = 0; i < names_.size(); ++i)
+          if (fits[i].is_marker) {
+            cv::Mat d;
+            cv::absdiff(SamplePatch(image, fits[i].centre, half_), generic, d);
+            marker_spread_ = cv::max(marker_spread_, d);
+          }
+      }
       std::vector<double> radii;
       for (size_t i = 0; i < names_.size(); ++i)
         if (fits[i].is_marker) radii.push_back(fits[i].radius);
@@ -276,6 +305,7 @@ class Tracker {
         double top = 0, bottom = 0;
         cv::minMaxLoc(generic_marker_, &bottom, &top);
         marker_far_ = std::max(3 * background_threshold_, 0.25 * (top - bottom));
+        marker_mask_ = MarkerExtent();
       }
     }
     const int row = seed_frame_ - first_;
@@ -375,13 +405,33 @@ class Tracker {
     return static_cast<int>(std::lround(3 + 2 * scale_ + 0.4 * point.v.norm()));
   }
 
+  // Matched on its own disc, one marker looks much like another: the search stays within about
+  // half the way to the nearest other landmark (the athlete moves as a whole, so the offsets
+  // between landmarks change little from frame to frame), and of the peaks about as good as
+  // the best, the nearest to the prediction is taken.
+  NccMatch NearestMarkerMatch(const Point& point, const std::vector<Point>& points, const cv::Mat& image,
+                              const Eigen::Vector2d& predicted) const {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Point& other : points)
+      if (&other != &point && !other.lost) nearest = std::min(nearest, (other.p - point.p).norm());
+    const int radius = std::max(2, std::min(Radius(point), int(std::floor(0.6 * nearest))));
+    const std::vector<NccMatch> peaks = NccPeaks(image, point.adaptive, predicted, radius, 0.3, 6, Mask(point));
+    if (peaks.empty()) return {};
+    const NccMatch* chosen = &peaks.front();
+    for (const NccMatch& peak : peaks)
+      if (peak.score >= peaks.front().score - 0.15 &&
+          (peak.position - predicted).norm() < (chosen->position - predicted).norm())
+        chosen = &peak;
+    return *chosen;
+  }
+
   // The first step of a sweep: the athlete's common motion from a wide search of every point.
   void InitialiseMotion(std::vector<Point>& points, const cv::Mat& image) {
     const int wide = static_cast<int>(std::lround(0.04 * width_)) + 4;
     std::vector<double> du, dv;
     for (const Point& point : points) {
       if (point.lost) continue;
-      const NccMatch match = SearchNcc(image, point.adaptive, point.p, wide);
+      const NccMatch match = SearchNcc(image, point.adaptive, point.p, wide, Mask(point));
       if (match.found && match.score >= 0.7 && match.score - match.second_score > 0.05) {
         du.push_back(match.position.x() - point.p.x());
         dv.push_back(match.position.y() - point.p.y());
@@ -410,6 +460,7 @@ class Tracker {
     bool first_step = true;
     for (int f = seed_frame_ + step; f >= first_ && f <= last_; f += step) {
       const cv::Mat image = Grey(frames_(f));
+      if (!background_.empty()) gain_ = SceneGain(image, background_);
       if (first_step) InitialiseMotion(points, image);
       first_step = false;
       row_ = f - first_;
@@ -447,29 +498,32 @@ class Tracker {
       point.fail = false;
       if (point.lost) continue;
       const Eigen::Vector2d predicted = point.p + point.v;
-      const NccMatch match = SearchNcc(image, point.adaptive, predicted, Radius(point));
+      const double mask = Mask(point);
+      const NccMatch match = point.marker ? NearestMarkerMatch(point, points, image, predicted)
+                                          : SearchNcc(image, point.adaptive, predicted, Radius(point), mask);
       if (!match.found || match.score < 0.3) {
         point.fail = true;
         continue;
       }
       Eigen::Vector2d position = match.position;
-      const LkResult lk = RefineLucasKanade(image, point.adaptive, position, 10, 1.5);
+      const LkResult lk = RefineLucasKanade(image, point.adaptive, position, 10, 1.5, mask);
       if (lk.converged) position = lk.position;
-      const LkResult drift = RefineLucasKanade(image, point.reference, position, 10, 1.5);
+      const LkResult drift = RefineLucasKanade(image, point.reference, position, 10, 1.5, mask);
       const double accept = point.marker ? 0.6 : 0.85;
       if (drift.converged && drift.ncc >= accept && (drift.position - position).norm() <= 1.0) position = drift.position;
       const cv::Mat look = SamplePatch(image, position, half_);
-      point.ncc_adapt = NccInside(look, point.adaptive, position, image.size());
-      const double marker_look = point.marker ? MarkerVisibility(image, position) : 1.0;
+      point.ncc_adapt = NccInside(look, point.adaptive, position, image.size(), mask);
+      const double marker_look = point.marker ? MarkerVisibility(image, position, point.reference) : 1.0;
       // 4: forward-backward: the new look, searched for in the previous frame.
-      const NccMatch back = SearchNcc(previous, look, point.p, 2);
+      const NccMatch back = SearchNcc(previous, look, point.p, 2, mask);
       double fb = 1e9;
       if (back.found) {
-        const LkResult back_lk = RefineLucasKanade(previous, look, back.position, 10, 1.5);
+        const LkResult back_lk = RefineLucasKanade(previous, look, back.position, 10, 1.5, mask);
         fb = ((back_lk.converged ? back_lk.position : back.position) - point.p).norm();
       }
       double q = std::min(Ramp(point.ncc_adapt, 0.5, 0.8), 1 - Ramp(fb, 0.4, 1.5));
-      const double background = BackgroundDifference(image, position);
+      // A neighbourhood like the empty scene is not the athlete (a marker: its whole extent).
+      const double background = BackgroundDifference(image, position, point.marker);
       q = std::min(q, Ramp(background, background_threshold_, 1.6 * background_threshold_));
       if (point.marker) q = std::min(q, Ramp(marker_look, 0.6, 0.85));
       // A marker partly behind a static object (the barrier's end) is not trusted: its centre
@@ -597,8 +651,13 @@ class Tracker {
                                 fx * (1 - fy) * generic_marker_.at<float>(iy, ix + 1) +
                                 (1 - fx) * fy * generic_marker_.at<float>(iy + 1, ix) +
                                 fx * fy * generic_marker_.at<float>(iy + 1, ix + 1);
-        const double empty = background_.at<uint8_t>(y, x);
+        const double empty = gain_ * background_.at<uint8_t>(y, x);
         if (std::abs(expected - empty) < 3 * background_threshold_) continue;
+        // Only the marker's own pixels have an expected grey: the disc, and beyond it where the
+        // seeds agree (a ring; not the surroundings of a white disc).
+        if (!marker_spread_.empty() && d > disc_radius_ + 0.5 && marker_spread_.at<float>(std::min(2 * h, int(std::lround(ty))),
+                                                                std::min(2 * h, int(std::lround(tx)))) > marker_far_)
+          continue;
         // Hidden: the scene is seen where the marker should be (a marker pixel that happens to
         // match the scene also matches the marker's look, and does not count). Where the
         // static object's edge runs through the pixel (the empty scene changes across it), the
@@ -657,6 +716,27 @@ class Tracker {
     return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2];
   }
 
+  // px, how far from its centre a marker is itself: the radius out to which the seeds' looks
+  // agree (a disc and its ring, concentric rings, a disc alone), beyond which their
+  // surroundings differ. At least a pixel and a half beyond the bright disc (a match needs the
+  // disc's edge and some of what surrounds it), at most the template.
+  double MarkerExtent() const {
+    if (marker_spread_.empty() || marker_radius_ <= 0) return 0;
+    const int h = marker_spread_.cols / 2;
+    std::vector<double> sum(h + 2, 0);
+    std::vector<int> count(h + 2, 0);
+    for (int y = 0; y < marker_spread_.rows; ++y)
+      for (int x = 0; x < marker_spread_.cols; ++x) {
+        const int k = static_cast<int>(std::lround(std::hypot(x - h, y - h)));
+        if (k > h) continue;
+        sum[k] += marker_spread_.at<float>(y, x);
+        ++count[k];
+      }
+    int agree = 0;
+    while (agree + 1 <= h && sum[agree + 1] <= marker_far_ * count[agree + 1]) ++agree;
+    return std::clamp(agree + 0.5, marker_radius_ + 1.5, double(h));
+  }
+
   // Where lost point k should be now, and how far to look: from the rigid ski group when two
   // of its members are tracked, else from a tracked neighbour (its segment length and the
   // direction last seen between them), else where the neighbours' motion carried it.
@@ -709,20 +789,21 @@ class Tracker {
     const int radius = static_cast<int>(std::ceil(prediction.radius));
     const cv::Mat& templ = point.reference;
     const double min_peak = point.marker ? 0.7 : 0.85;
-    const std::vector<NccMatch> peaks = NccPeaks(image, templ, prediction.position, radius, min_peak, 8);
+    const std::vector<NccMatch> peaks = NccPeaks(image, templ, prediction.position, radius, min_peak, 8, Mask(point));
     std::vector<ReacquireCandidate> candidates;
     std::vector<double> looks;
     for (const NccMatch& peak : peaks) {
       ReacquireCandidate c;
       c.position = Eigen::Vector2d(kNaN, kNaN);
       if (Inside(peak.position)) {
-        const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5);
+        const LkResult lk = RefineLucasKanade(image, templ, peak.position, 10, 1.5, Mask(point));
         const Eigen::Vector2d position = lk.converged ? lk.position : peak.position;
         const double look = point.marker
-                                ? MarkerVisibility(image, position)
+                                ? MarkerVisibility(image, position, templ)
                                 : NccInside(SamplePatch(image, position, half_), templ, position, image.size());
         const bool whole = point.marker ? OccludedFraction(image, position) == 0 : true;
-        if (look >= (point.marker ? 0.85 : 0.9) && whole && !ShowsBackground(image, position) &&
+        if (look >= (point.marker ? 0.85 : 0.9) && whole &&
+            BackgroundDifference(image, position, point.marker) >= background_threshold_ &&
             position.x() >= 0 && position.y() >= 0 && position.x() <= width_ - 1 && position.y() <= height_ - 1) {
           c.position = position;
           c.score = look;
@@ -792,9 +873,12 @@ class Tracker {
   double scale_ = 1;
   cv::Mat background_;
   cv::Mat generic_marker_;     // the markers' common look (average of the seeds on markers)
+  cv::Mat marker_spread_;      // per pixel of that look, the largest deviation of a seed's look from it
+  double marker_mask_ = 0;     // px, radius of a marker's own look (MarkerExtent)
   double marker_radius_ = 0;   // px, disc radius of the markers (median over the seeds' best-contrast fits)
   double disc_radius_ = 0;     // px, the markers' disc radius to its edge (from their common look)
   double background_threshold_ = 8;
+  double gain_ = 1;            // the light of the frame being tracked relative to the empty scene (SceneGain)
   // Grey difference from the markers' common look that no whole marker shows (the look is an
   // average over the seeds, and the compression blurs it): a quarter of its disc-to-ring
   // contrast, at least 3 noise thresholds.

@@ -255,5 +255,126 @@ TEST(LandmarkTracker, LimbsOnlyFeetReacquiredOrFlagged) {
   }
 }
 
+
+// Static edges of the scene behind the athlete (a striped banner all seven markers cross, the
+// take-off table's dark block whose lit lip and end the ski passes just above): no marker is
+// lost or flagged, since none is ever covered, and each stays as accurate as on a plain scene.
+testing::SceneOptions StaticEdgeScene(testing::SceneOptions::MarkerStyle style) {
+  testing::SceneOptions options;
+  options.rise = 0;
+  options.marker_style = style;
+  const auto start = testing::ScenePose(options, 0);
+  options.stripes_start_u = start[5].x() + 60;
+  options.stripes_end_u = options.stripes_start_u + 90;
+  options.table_top = std::max(start[5].y(), start[6].y()) + 6;  // the ski's markers pass just above the lip
+  options.table_end_u = start[5].x() + 40;
+  return options;
+}
+
+struct EdgeErrors {
+  int missing = 0, flagged = 0, over_half = 0, count = 0;
+  double max = 0, rms = 0;
+};
+
+EdgeErrors CompareAll(const TrackResult& result, const testing::SceneOptions& options) {
+  EdgeErrors e;
+  double sum = 0;
+  for (size_t r = 0; r < result.series.rows(); ++r) {
+    const auto truth = testing::ScenePose(options, result.series.frames[r]);
+    for (int i = 0; i < 7; ++i) {
+      const Eigen::Vector2d p = result.series.points[i][r];
+      ++e.count;
+      if (!p.allFinite()) {
+        ++e.missing;
+        continue;
+      }
+      const double d = (p - truth[i]).norm();
+      if (result.series.quality[i][r] < kFlaggedQuality) {
+        ++e.flagged;
+        continue;
+      }
+      sum += d * d;
+      e.max = std::max(e.max, d);
+    }
+  }
+  e.rms = std::sqrt(sum / std::max(1, e.count - e.missing - e.flagged));
+  std::printf("    %d point-frames: %d missing, %d flagged, rms %.3f px, max %.3f px (unflagged)\n", e.count, e.missing, e.flagged, e.rms,
+              e.max);
+  return e;
+}
+
+TEST(LandmarkTracker, MarkersPassStaticEdgesWithoutLoss) {
+  const testing::SceneOptions options = StaticEdgeScene(testing::SceneOptions::MarkerStyle::kDisc);
+  const int frames = 60;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 20, Names(), Seeds(options, 20), tracker);
+  EXPECT_TRUE(result.marked);
+  const EdgeErrors e = CompareAll(result, options);
+  EXPECT_EQ(e.missing, 0);
+  EXPECT_EQ(e.flagged, 0);
+  EXPECT_LT(e.rms, 0.3);
+  EXPECT_LT(e.max, 1.0);
+}
+
+// Every marker style is detected on the seeds (the clip is treated as marked, each seed
+// snapped onto its marker's centre) and tracked on the plain scene, at 1280 px width (the
+// rings' 0.2-radius bands are then a pixel wide).
+TEST(LandmarkTracker, EveryMarkerStyleDetectedAndTracked) {
+  using Style = testing::SceneOptions::MarkerStyle;
+  // Not yet the tape band (a thin bar, not a blob: FitMarker's disc and ring do not fit it).
+  for (Style style : {Style::kWhite, Style::kRings}) {
+    SCOPED_TRACE(static_cast<int>(style));
+    testing::SceneOptions options;
+    options.width = 1280;
+    options.height = 960;
+    options.supersample = 2;
+    options.rise = 0;
+    options.marker_style = style;
+    const int frames = 40;
+    const Clip clip = MakeClip(options, frames);
+    const TrackResult result = TrackLandmarks(clip.Source(), frames, 20, Names(), Seeds(options, 20), TrackerOptions{});
+    EXPECT_TRUE(result.marked);
+    const auto truth = testing::ScenePose(options, 20);
+    for (size_t i = 0; i < result.points.size(); ++i) {
+      EXPECT_TRUE(result.points[i].on_marker) << result.points[i].name;
+      EXPECT_LT((result.points[i].used - truth[i]).norm(), 0.3) << result.points[i].name;
+    }
+    const EdgeErrors e = CompareAll(result, options);
+    EXPECT_EQ(e.missing, 0);
+    EXPECT_EQ(e.flagged, 0);
+    EXPECT_LT(e.rms, 0.3);
+    EXPECT_LT(e.max, 1.0);
+  }
+}
+
+// A post in front of the whole athlete (a fence post, a pole: static, covering every marker in
+// turn): each landmark, not only the ski group, is flagged or missing while covered and found
+// again as soon as its whole marker is clear of the post, as accurately as before.
+TEST(LandmarkTracker, EveryLandmarkReacquiredAfterAPost) {
+  testing::SceneOptions options;
+  options.rise = 0;
+  options.barrier = true;
+  const auto start = testing::ScenePose(options, 0);
+  options.barrier_top = -1;
+  options.barrier_start_u = start[5].x() + 20;  // ahead of the ski tip
+  options.barrier_end_u = options.barrier_start_u + 12;
+  const int frames = 70;
+  const Clip clip = MakeClip(options, frames);
+  TrackerOptions tracker;
+  tracker.direction = TrackDirection::kForward;
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 0, Names(), Seeds(options, 0), tracker);
+  const double margin = 2.7 + 1;  // marker disc radius + 1 px
+  for (int landmark = 0; landmark < 7; ++landmark) {
+    const Reappearance r = CheckReappearance(result, options, landmark, margin);
+    std::printf("    %s: hidden %d (unflagged %d), visible %d (missing %d), max error %.3f px\n",
+                kLandmarkNames[landmark].data(), r.hidden, r.hidden_unflagged, r.visible, r.visible_missing, r.max_error);
+    EXPECT_GT(r.hidden, 1) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.hidden_unflagged, 0) << kLandmarkNames[landmark];
+    EXPECT_EQ(r.visible_missing, 0) << kLandmarkNames[landmark];
+    EXPECT_LT(r.max_error, 0.6) << kLandmarkNames[landmark];
+  }
+}
+
 }  // namespace
 }  // namespace skjump

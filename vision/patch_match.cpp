@@ -177,6 +177,31 @@ void TemplateProducts(const cv::Mat& region, const cv::Mat& zero_mean, int y, bo
 
 // Zero-mean normalised cross-correlation (OpenCV's TM_CCOEFF_NORMED) of `templ` placed with its
 // top-left corner at every (x, y) of [0, columns) x [0, rows) relative to `corner` in `image`.
+// The products of the zero-mean template with every window of the region, two rows of
+// positions at a time, `vectors` lanes of positions wide.
+void AllProducts(const cv::Mat& region, const cv::Mat& zero_mean, int rows, int padded, int vectors, cv::Mat& scores) {
+  for (int y = 0; y < rows; y += 2) {
+    const bool pair = y + 1 < rows;
+    float* first = scores.ptr<float>(y);
+    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
+    switch (vectors) {
+      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
+      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
+      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
+      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
+    }
+  }
+}
+
+// NCC from a window's product with the zero-mean template, its sum and sum of squares over n
+// samples. As OpenCV: a flat window or template scores 0; rounding just beyond +-1 is clamped.
+float Normalised(double product, double s, double s2, int n, double t_norm) {
+  const double norm = std::sqrt(std::max(0.0, s2 - s * s / n)) * t_norm;
+  return static_cast<float>(std::abs(product) < norm           ? product / norm
+                            : std::abs(product) < 1.125 * norm ? (product > 0 ? 1 : -1)
+                                                               : 0);
+}
+
 // Computed directly rather than by cv::matchTemplate, whose Fourier transforms and integral
 // images cost several times more on the tracker's small windows: the products with the
 // zero-mean template, lanes of positions at a time, and the window sums of the region's greys
@@ -209,17 +234,7 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
       sum[x] += v;
       square[x] += v * v;
     }
-  for (int y = 0; y < rows; y += 2) {
-    const bool pair = y + 1 < rows;
-    float* first = scores.ptr<float>(y);
-    float* second = pair ? scores.ptr<float>(y + 1) : nullptr;
-    switch (vectors) {
-      case 1: TemplateProducts<1>(region, zero_mean, y, pair, padded, first, second); break;
-      case 2: TemplateProducts<2>(region, zero_mean, y, pair, padded, first, second); break;
-      case 3: TemplateProducts<3>(region, zero_mean, y, pair, padded, first, second); break;
-      default: TemplateProducts<4>(region, zero_mean, y, pair, padded, first, second); break;
-    }
-  }
+  AllProducts(region, zero_mean, rows, padded, vectors, scores);
   for (int y = 0; y < rows; ++y) {
     if (y > 0)
       for (int x = 0; x < region.cols; ++x) {
@@ -238,25 +253,88 @@ cv::Mat NccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& c
         s += sum[x + tw - 1] - sum[x - 1];
         s2 += square[x + tw - 1] - square[x - 1];
       }
-      // As OpenCV: a flat window or template scores 0; rounding just beyond +-1 is clamped.
-      const double norm = std::sqrt(std::max(0.0, s2 - s * s / n)) * t_norm;
-      const double num = row[x];
-      row[x] = static_cast<float>(std::abs(num) < norm           ? num / norm
-                                  : std::abs(num) < 1.125 * norm ? (num > 0 ? 1 : -1)
-                                                                 : 0);
+      row[x] = Normalised(row[x], s, s2, n, t_norm);
     }
   }
   return scores.colRange(0, columns);
 }
 
+// The same over the template's disc of `mask_radius` px only (what lies beyond, e.g. the scene
+// around a marker, does not count): the products with the zero-mean template set to zero
+// beyond the disc (vectorised as above), and the window's sums over the disc from row prefix
+// sums, one disc row span at a time.
+cv::Mat MaskedNccScores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
+                        double mask_radius) {
+  const int th = templ.rows, tw = templ.cols, half = tw / 2;
+  const int vectors = std::clamp((columns + kVectorLanes - 1) / kVectorLanes, 1, 4);
+  const int chunk = vectors * kVectorLanes;
+  const int padded = (columns + chunk - 1) / chunk * chunk;
+  const cv::Mat region = GreyRegion(image, cv::Rect(corner.x, corner.y, padded + tw - 1, rows + th - 1));
+  std::vector<int> span_x0(th, 1), span_x1(th, 0);  // the disc's columns per template row (empty: x0 > x1)
+  double mean = 0;
+  int n = 0;
+  for (int y = 0; y < th; ++y)
+    for (int x = 0; x < tw; ++x)
+      if ((x - half) * (x - half) + (y - half) * (y - half) <= mask_radius * mask_radius) {
+        if (span_x0[y] > span_x1[y]) span_x0[y] = x;
+        span_x1[y] = x;
+        mean += templ.at<float>(y, x);
+        ++n;
+      }
+  mean /= std::max(1, n);
+  cv::Mat zero_mean(th, tw, CV_32F, cv::Scalar(0));
+  double t_norm = 0;
+  for (int y = 0; y < th; ++y)
+    for (int x = span_x0[y]; x <= span_x1[y]; ++x) {
+      const float t = static_cast<float>(templ.at<float>(y, x) - mean);
+      zero_mean.at<float>(y, x) = t;
+      t_norm += double(t) * t;
+    }
+  t_norm = std::sqrt(t_norm);
+  cv::Mat scores(rows, padded, CV_32F);
+  AllProducts(region, zero_mean, rows, padded, vectors, scores);
+  // Row prefix sums of the region's greys and their squares (whole numbers: exact in double).
+  const int width = region.cols + 1;
+  std::vector<double> sum(size_t(region.rows) * width, 0), square(size_t(region.rows) * width, 0);
+  for (int y = 0; y < region.rows; ++y) {
+    const float* row = region.ptr<float>(y);
+    for (int x = 0; x < region.cols; ++x) {
+      sum[size_t(y) * width + x + 1] = sum[size_t(y) * width + x] + row[x];
+      square[size_t(y) * width + x + 1] = square[size_t(y) * width + x] + double(row[x]) * row[x];
+    }
+  }
+  for (int y = 0; y < rows; ++y) {
+    float* row = scores.ptr<float>(y);
+    for (int x = 0; x < columns; ++x) {
+      double s = 0, s2 = 0;
+      for (int ty = 0; ty < th; ++ty) {
+        if (span_x0[ty] > span_x1[ty]) continue;
+        const size_t at = size_t(y + ty) * width + x;
+        s += sum[at + span_x1[ty] + 1] - sum[at + span_x0[ty]];
+        s2 += square[at + span_x1[ty] + 1] - square[at + span_x0[ty]];
+      }
+      row[x] = Normalised(row[x], s, s2, std::max(1, n), t_norm);
+    }
+  }
+  return scores.colRange(0, columns);
+}
+
+cv::Mat Scores(const cv::Mat& image, const cv::Mat& templ, const cv::Point& corner, int columns, int rows,
+               double mask_radius) {
+  if (mask_radius > 0 && mask_radius < templ.cols / 2)
+    return MaskedNccScores(image, templ, corner, columns, rows, mask_radius);
+  return NccScores(image, templ, corner, columns, rows);
+}
+
 }  // namespace
 
-NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius) {
+NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& predicted, int radius,
+                   double mask_radius) {
   NccMatch match;
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(predicted.x())), cy = static_cast<int>(std::lround(predicted.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
+  const cv::Mat scores = Scores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1, mask_radius);
   double best = -2;
   cv::Point at;
   cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
@@ -278,12 +356,12 @@ NccMatch SearchNcc(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vect
 }
 
 std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& centre, int radius,
-                               double min_score, int max_count) {
+                               double min_score, int max_count, double mask_radius) {
   std::vector<NccMatch> peaks;
   const int half = templ.cols / 2;
   const int cx = static_cast<int>(std::lround(centre.x())), cy = static_cast<int>(std::lround(centre.y()));
   const cv::Rect region_rect(cx - radius - half, cy - radius - half, 2 * (radius + half) + 1, 2 * (radius + half) + 1);
-  const cv::Mat scores = NccScores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1);
+  const cv::Mat scores = Scores(image, templ, region_rect.tl(), 2 * radius + 1, 2 * radius + 1, mask_radius);
   for (int y = 0; y < scores.rows; ++y)
     for (int x = 0; x < scores.cols; ++x) {
       const float s = scores.at<float>(y, x);
@@ -323,22 +401,28 @@ std::vector<NccMatch> NccPeaks(const cv::Mat& image, const cv::Mat& templ, const
 }
 
 LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eigen::Vector2d& start, int max_iterations,
-                           double max_travel) {
+                           double max_travel, double mask_radius) {
   LkResult result;
   result.position = start;
   const int size = templ.cols, half = size / 2, n = size * size;
-  // The Gaussian weights depend on the size only (the border gets none): computed once per size.
+  // The Gaussian weights depend on the size and mask only (the border gets none): computed
+  // once per both. Masked, the weights are flat over the disc with a one-pixel soft edge (the
+  // part of the template that is the target, e.g. a marker, counts alike).
   thread_local int weights_size = -1;
+  thread_local double weights_mask = -1;
   thread_local std::vector<float> w;
-  if (weights_size != size) {
+  const bool masked = mask_radius > 0 && mask_radius < half;
+  if (weights_size != size || weights_mask != (masked ? mask_radius : 0)) {
     const double sigma = 0.6 * half;
     w.assign(n, 0.f);
     for (int y = 1; y < size - 1; ++y)
       for (int x = 1; x < size - 1; ++x) {
         const double r2 = (x - half) * (x - half) + (y - half) * (y - half);
-        w[y * size + x] = static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
+        w[y * size + x] = masked ? static_cast<float>(std::clamp(mask_radius + 0.5 - std::sqrt(r2), 0.0, 1.0))
+                                 : static_cast<float>(std::exp(-0.5 * r2 / (sigma * sigma)));
       }
     weights_size = size;
+    weights_mask = masked ? mask_radius : 0;
   }
   // Weighted template statistics and gradients (central differences).
   thread_local std::vector<float> gx, gy, t0;
@@ -372,9 +456,12 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   const double trace = hxx + hyy, det = hxx * hyy - hxy * hxy;
   result.min_eigen = 0.5 * (trace - std::sqrt(std::max(0.0, trace * trace - 4 * det))) / wsum;
   thread_local cv::Mat patch;
+  const auto score = [&](const Eigen::Vector2d& at) {
+    return masked ? NccInside(patch, templ, at, image.size(), mask_radius) : Ncc(patch, templ);
+  };
   if (det <= 1e-9 * trace * trace || t_std < 1e-6) {
     SamplePatchInto(image, start, half, patch);
-    result.ncc = Ncc(patch, templ);
+    result.ncc = score(start);
     return result;
   }
   Eigen::Vector2d p = start;
@@ -400,7 +487,7 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
     if ((p - start).norm() > max_travel) {
       result.position = p;
       SamplePatchInto(image, p, half, patch);
-      result.ncc = Ncc(patch, templ);
+      result.ncc = score(p);
       return result;
     }
     if (delta.norm() < 0.01) {
@@ -410,7 +497,7 @@ LkResult RefineLucasKanade(const cv::Mat& image, const cv::Mat& templ, const Eig
   }
   result.position = p;
   SamplePatchInto(image, p, half, patch);
-  result.ncc = Ncc(patch, templ);
+  result.ncc = score(p);
   return result;
 }
 
