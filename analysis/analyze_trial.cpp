@@ -53,9 +53,13 @@ MarkerMode MarkerModeOfTrial(const Trial& trial, MarkerMode fallback) {
 }
 
 // "seeds": "auto": the joint markers of the frame where all seven are seen and named.
-SeedPoints AutoSeedPoints(const FrameSource& source, int frames, const std::string& trial_file, const AnalyzeProgress& progress) {
+// The markers are named with the jump going where the calibration's world X points.
+SeedPoints AutoSeedPoints(const FrameSource& source, int frames, const std::string& trial_file, JumpDirection direction,
+                          const AnalyzeProgress& progress) {
   if (progress) progress("seeds", "looking for the frame where the seven joint markers are seen");
-  const SeedFrameSearch search = FindSeedFrame(source, frames);
+  SeedSearchOptions search_options;
+  search_options.jump_side = direction == JumpDirection::kLeft ? JumpSide::kLeft : JumpSide::kRight;
+  const SeedFrameSearch search = FindSeedFrame(source, frames, search_options);
   if (!search.seeds)
     throw InputError(trial_file, "field 'seeds'", "is \"auto\", but " + search.problem,
                      "name a seeds file (e.g. clicked with skjump digitize), or film with joint markers on the suit");
@@ -87,7 +91,8 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
                      "add \"landmarks\": \"landmarks.csv\" (digitised), \"seeds\": \"seeds.csv\" (one frame, to track from) "
                      "or \"seeds\": \"auto\" (a video with joint markers)");
   const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
-  const SeedPoints seeds = trial.auto_seeds ? AutoSeedPoints(source, frames, trial_file, progress)
+  const JumpDirection direction = ImageJumpDirection(analysis.calibration.calibration);
+  const SeedPoints seeds = trial.auto_seeds ? AutoSeedPoints(source, frames, trial_file, direction, progress)
                                             : ReadSeedPoints(*trial.seeds, -1, analysis.video_width, analysis.video_height, frames);
   int reported = -1;
   const auto on_progress = [&](int done, int total) {

@@ -28,7 +28,7 @@ struct AnalyzeCommandOptions {
   NewRecordingOptions recording;  // a new recording without a hand-written trial.json
   std::string cutoff = "auto";
   int slow_motion = 1;
-  std::string crop;
+  std::string crop, jump_direction;
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
 };
 
@@ -124,6 +124,7 @@ void Run(const AnalyzeCommandOptions& o) {
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
+  if (!o.jump_direction.empty()) options.calibrate.jump_direction = ParseJumpDirection(o.jump_direction, "--jump-direction");
   if (!o.crop.empty()) {
     int w = 0, h = 0;
     if (std::sscanf(o.crop.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) throw UsageError("--crop must be WxH in pixels, e.g. 320x240");
@@ -181,6 +182,9 @@ void AddAnalyzeCommand(CLI::App& app) {
   AddNewRecordingOptions(*cmd, o->recording);
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
                   "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
+  cmd->add_option("--jump-direction", o->jump_direction,
+                  "Where the jump goes in the image (world X): auto (default: the take-off edge's side of the calibration frame, "
+                  "or the trial's calibration.jump_direction), right or left (camera on the in-run's left side)");
   cmd->add_flag("--no-split", o->no_split, "Filter across the take-off (the study's method) instead of the in-run and the flight apart");
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");

@@ -54,7 +54,7 @@ void AddCalibrateCommand(CLI::App& app) {
       "calibration across the field of view.");
   struct Options {
     std::string input, trial, points, image_size, origin, frame_position, intrinsics, out, debug_image, distortion = "auto",
-                perspective = "auto";
+                perspective = "auto", jump_direction;
     int frame_position_tag = 0;
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
@@ -74,6 +74,9 @@ void AddCalibrateCommand(CLI::App& app) {
                                     "The tag --frame-position gives: 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left")
                         ->capture_default_str();
   auto* rotation = cmd->add_option("--rotation", o->rotation, "Frame tilt in degrees, counter-clockwise (0: bottom edge horizontal)");
+  cmd->add_option("--jump-direction", o->jump_direction,
+                  "Where the jump goes in the image, world X: auto (default: the take-off edge's side of the frame), right or left "
+                  "(camera on the in-run's left side)");
   auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
   auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
   auto* distortion = cmd->add_option("--distortion", o->distortion,
@@ -103,6 +106,7 @@ void AddCalibrateCommand(CLI::App& app) {
     if (frame_tag->count() && !options.frame_position) throw UsageError("--frame-position-tag needs --frame-position X,Y");
     options.frame_position_tag = o->frame_position_tag;
     if (rotation->count()) options.rotation_deg = o->rotation;
+    if (!o->jump_direction.empty()) options.jump_direction = ParseJumpDirection(o->jump_direction, "--jump-direction");
     if (tag_size->count()) options.tag_size = o->tag_size;
     if (frame_size->count()) options.frame_size = o->frame_size;
     if (plane_offset->count()) options.plane_offset = o->plane_offset;

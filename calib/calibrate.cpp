@@ -124,6 +124,24 @@ Eigen::Vector2d FrameTranslation(const std::vector<ControlPoint>& frame_points, 
   return -rot * FitToPlane(Fit(frame_points, fit_options, source), *options.origin_px);
 }
 
+// The jump direction: given, or auto from where the origin pixel lies relative to the frame
+// (the frame stands on the in-run before the edge, so the edge is ahead of it along the jump).
+JumpDirection ResolveJumpDirection(const std::vector<ControlPoint>& frame_points, const CalibrateOptions& options,
+                                   const PlaneFitOptions& fit_options, const std::string& source, Json& placement) {
+  const JumpDirection given = options.jump_direction.value_or(JumpDirection::kAuto);
+  placement["jump_direction_source"] = given != JumpDirection::kAuto ? "given" : "auto: right (no origin pixel to tell)";
+  if (given != JumpDirection::kAuto) return given;
+  if (!options.origin_px || frame_points.size() < 4) return JumpDirection::kRight;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : frame_points) centre += p.position;
+  centre /= static_cast<double>(frame_points.size());
+  const Eigen::Vector2d origin = FitToPlane(Fit(frame_points, fit_options, source), *options.origin_px);
+  // Frame system: x along the image's right (tag 0 to tag 1).
+  const Eigen::Vector2d along = Rotation(options.rotation_deg.value_or(0)) * Eigen::Vector2d::UnitX();
+  placement["jump_direction_source"] = "auto: the take-off edge's side of the frame";
+  return (origin - centre).dot(along) < 0 ? JumpDirection::kLeft : JumpDirection::kRight;
+}
+
 std::string IdList(const std::vector<int>& ids) {
   if (ids.empty()) return "none";
   std::string text;
@@ -132,6 +150,23 @@ std::string IdList(const std::vector<int>& ids) {
 }
 
 }  // namespace
+
+JumpDirection ParseJumpDirection(const std::string& value, const std::string& option) {
+  if (value == "auto") return JumpDirection::kAuto;
+  if (value == "right") return JumpDirection::kRight;
+  if (value == "left") return JumpDirection::kLeft;
+  throw UsageError(option + " must be auto, right or left (where the jump goes in the image), not '" + value + "'");
+}
+
+std::string JumpDirectionName(JumpDirection direction) {
+  return direction == JumpDirection::kLeft ? "left" : direction == JumpDirection::kRight ? "right" : "auto";
+}
+
+JumpDirection ImageJumpDirection(const PlaneCalibration& calibration) {
+  const Eigen::Vector2d centre = calibration.ToWorld({0.5 * (calibration.width() - 1), 0.5 * (calibration.height() - 1)});
+  const double du = calibration.ToPixel(centre + Eigen::Vector2d(0.5, 0)).x() - calibration.ToPixel(centre - Eigen::Vector2d(0.5, 0)).x();
+  return du < 0 ? JumpDirection::kLeft : JumpDirection::kRight;
+}
 
 Json CalibrationResult::ToJson() const {
   Json json = calibration.ToJson();
@@ -277,9 +312,12 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   fit_options.width = width;
   fit_options.height = height;
 
-  // Place the frame system in the world: world = R(rotation) * frame + T.
-  const Eigen::Matrix2d rot = Rotation(rotation);
+  // Place the frame system in the world: world = M R(rotation) * frame + T, M mirroring X when
+  // the jump goes to the image's left (the frame system's x runs to the image's right).
   Json placement = Json::object();
+  const JumpDirection direction = ResolveJumpDirection(frame_points, options, fit_options, source, placement);
+  const Eigen::Matrix2d rot =
+      Eigen::Vector2d(direction == JumpDirection::kLeft ? -1 : 1, 1).asDiagonal() * Rotation(rotation);
   if (!frame_points.empty()) {
     Eigen::Vector2d translation;
     if (!world_points.empty()) {
@@ -309,6 +347,8 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   PlaneCalibration calibration(fit.world_to_pixel, fit.distortion, width, height);
   const std::optional<Eigen::Vector2d> origin_px = CheckOrigin(fit, options, !frame_points.empty(), width, height, placement, report);
   placement["rotation_deg"] = rotation;
+  placement["jump_direction"] = JumpDirectionName(ImageJumpDirection(calibration));
+  placement["camera_side"] = placement["jump_direction"];  // SPEC: files record the side filmed
   placement["tag_size_m"] = options.tag_size.value_or(0.5);
   placement["frame_size_m"] = frame_size;
 
@@ -320,7 +360,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
     camera = SolvePlanePose(*intrinsics, plane, pixels, source);
     // Z points towards the camera (SPEC); the offset plane is on the camera's side.
     const double signed_offset = camera->Centre().z() >= 0 ? plane_offset : -plane_offset;
-    if (camera->Centre().z() < 0)
+    if (camera->Centre().z() < 0 && direction != JumpDirection::kLeft)
       report.warnings.push_back("the camera is on the -Z side of the plane (world X does not point to the image's right?); "
                                 "the athlete's plane is taken on the camera's side");
     calibration.SetCamera(*camera, signed_offset);
@@ -613,6 +653,16 @@ CalibrationResult CalibrateFromTrial(const Trial& trial, const CalibrateOptions&
     options.placement_file = file;
   }
   if (!options.rotation_deg) options.rotation_deg = c.rotation_deg;
+  if (!options.jump_direction && calibration_json.contains("jump_direction")) {
+    const Json& d = calibration_json.at("jump_direction");
+    try {
+      if (!d.is_string()) throw UsageError("not a string");
+      options.jump_direction = ParseJumpDirection(d.get<std::string>(), "jump_direction");
+    } catch (const UsageError&) {
+      throw InputError(file, "field 'calibration.jump_direction'", "must be \"auto\", \"right\" or \"left\"",
+                       "where the jump goes in the image; leave it out for auto (from the take-off edge's side of the frame)");
+    }
+  }
   if (!options.tag_size) options.tag_size = c.tag_size;
   if (!options.frame_size) options.frame_size = c.frame_size;
   if (!options.plane_offset) options.plane_offset = c.plane_offset;

@@ -30,6 +30,15 @@
 
 namespace skjump {
 
+// The jump's direction in the image: world X points there (SPEC's frames: X forward along the
+// jump). A camera on the in-run's left side sees the jump go to the image's left.
+enum class JumpDirection { kAuto, kRight, kLeft };
+// "auto" / "right" / "left"; UsageError naming `option` otherwise.
+JumpDirection ParseJumpDirection(const std::string& value, const std::string& option);
+std::string JumpDirectionName(JumpDirection direction);
+// Where the world's +X points in the image of a calibration: kLeft when to the image's left.
+JumpDirection ImageJumpDirection(const PlaneCalibration& calibration);
+
 // Options; the optional ones override what a trial says (CalibrateFromTrial), else defaults.
 struct CalibrateOptions {
   // The world frame's placement, exactly one of the two (or world-coordinate points):
@@ -38,7 +47,12 @@ struct CalibrateOptions {
   int frame_position_tag = 0;                     // 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left
   // The trial.json the placement came from (errors then name its fields), empty: the options.
   std::string placement_file;
-  std::optional<double> rotation_deg;        // frame tilt, counter-clockwise; default 0
+  std::optional<double> rotation_deg;        // frame tilt, counter-clockwise as seen; default 0
+  // World X along the image's right or left. auto (the default): the take-off edge (the origin
+  // pixel) lies in the jump direction from the frame, which stands on the in-run before it; with a
+  // frame position instead (the edge's pixel unknown), right. World-coordinate points without
+  // frame points orient the world themselves.
+  std::optional<JumpDirection> jump_direction;
   std::optional<double> tag_size;            // m, black-border edge of a tag; default 0.5
   std::optional<double> frame_size;          // m, tag centre to tag centre; default 2.0
   std::optional<double> plane_offset;        // m, athlete's plane nearer the camera; default 0

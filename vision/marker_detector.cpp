@@ -144,17 +144,43 @@ std::vector<MarkerFit> FindMarkers(const cv::Mat& image, double min_radius, doub
   return found;
 }
 
-std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs) {
-  const auto assignment = AssignMarkersWithCost(blobs);
+std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs, JumpSide side) {
+  const auto assignment = AssignMarkersWithCost(blobs, side);
   if (!assignment) return std::nullopt;
   return assignment->points;
 }
 
-std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs) {
+namespace {
+
+// The right-side view's assignment of the seven points p (mirrored ones for a left-side view).
+std::optional<MarkerAssignment> AssignRightSide(const std::vector<Eigen::Vector2d>& p);
+
+}  // namespace
+
+std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs, JumpSide side) {
   if (blobs.size() < 7) return std::nullopt;
   // Use the seven strongest blobs.
   std::vector<Eigen::Vector2d> p;
   for (size_t i = 0; i < 7; ++i) p.push_back(blobs[i].centre);
+  std::optional<MarkerAssignment> right, left;
+  if (side != JumpSide::kLeft) right = AssignRightSide(p);
+  if (side != JumpSide::kRight) {
+    // A left-side view is a right-side one mirrored: assign the mirrored points, mirror back.
+    std::vector<Eigen::Vector2d> mirrored = p;
+    for (auto& q : mirrored) q.x() = -q.x();
+    left = AssignRightSide(mirrored);
+    if (left) {
+      for (auto& q : left->points) q.x() = -q.x();
+      left->side = JumpSide::kLeft;
+    }
+  }
+  if (right && (!left || right->cost <= left->cost)) return right;
+  return left;
+}
+
+namespace {
+
+std::optional<MarkerAssignment> AssignRightSide(const std::vector<Eigen::Vector2d>& p) {
   int tip = 0, tail = 1;
   double longest = 0;
   for (int a = 0; a < 7; ++a)
@@ -210,5 +236,7 @@ std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFi
   named.points[6] = p[tail];
   return named;
 }
+
+}  // namespace
 
 }  // namespace skjump

@@ -29,13 +29,18 @@ MarkerFit FitMarker(const cv::Mat& image, const Eigen::Vector2d& near, double mi
 std::vector<MarkerFit> FindMarkers(const cv::Mat& image, double min_radius = 1.5, double max_radius = 12,
                                    double min_contrast = 50, int max_count = 40);
 
+// Where the jump goes in the image: to the right (the right-side view), to the left (a camera on
+// the in-run's other side), or auto: both tried, the more body-like assignment kept (the mirrored
+// one of a true view breaks the anatomy checks below, about +1 each).
+enum class JumpSide { kAuto, kRight, kLeft };
+
 // Names seven marker positions (kLandmarkNames order) from blobs found in one frame of the
 // right-side view: the two blobs farthest apart are the ski's ends (tip to the image's right,
-// the jump direction), and the remaining chain shoulder-hip-knee-ankle-toe is the ordering
+// the jump direction; to the left with JumpSide::kLeft, the whole test mirrored), and the remaining chain shoulder-hip-knee-ankle-toe is the ordering
 // whose segment lengths best match Winter's proportions scaled by the ski (1.46 x height), with
 // the toe ahead of the ankle, the knee bent forward and the trunk leaning forward at the hip.
 // Returns nothing when fewer than seven blobs or no plausible assignment.
-std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs);
+std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<MarkerFit>& blobs, JumpSide side = JumpSide::kRight);
 
 // The same with the assignment's misfit: the sum of squared relative deviations of the four
 // body segments from Winter's proportions plus the toe's distance from the ski's line (0 =
@@ -43,7 +48,8 @@ std::optional<std::vector<Eigen::Vector2d>> AssignMarkers(const std::vector<Mark
 struct MarkerAssignment {
   std::vector<Eigen::Vector2d> points;  // kLandmarkNames order
   double cost = 0;
+  JumpSide side = JumpSide::kRight;     // the direction assumed (kRight or kLeft)
 };
-std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs);
+std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs, JumpSide side = JumpSide::kRight);
 
 }  // namespace skjump

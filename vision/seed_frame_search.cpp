@@ -140,7 +140,7 @@ class Scan {
       ++why_.weak;
       return std::nullopt;
     }
-    std::optional<MarkerAssignment> assignment = AssignMarkersWithCost(blobs);
+    std::optional<MarkerAssignment> assignment = AssignMarkersWithCost(blobs, options_.jump_side);
     if (!assignment) {
       ++why_.unordered;
       return std::nullopt;
@@ -222,6 +222,7 @@ SeedFrameSearch FindSeedFrame(const FrameSource& frames, int frame_count, const 
       seeds.names.assign(kLandmarkNames.begin(), kLandmarkNames.end());
       seeds.points = best->assignment.points;
       seeds.cost = best->assignment.cost;
+      seeds.side = best->assignment.side;
       seeds.blobs = best->blobs;
       result.seeds = seeds;
       break;

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "vision/landmark_tracker.h"
+#include "vision/marker_detector.h"
 
 namespace skjump {
 
@@ -31,6 +32,9 @@ struct SeedSearchOptions {
   double stand_out = 1.3;   // the 7th strongest blob's contrast at least this times the 8th's
   double border = 3;        // px at 640 px width: markers this near the edge are not trusted
   double max_step = 0.25;   // the most a marker may move between neighbouring frames (x ski length)
+  // Where the jump goes in the image (e.g. from the calibration's world X); auto: each frame's
+  // markers named the more body-like way (marker_detector.h).
+  JumpSide jump_side = JumpSide::kAuto;
 };
 
 struct AutoSeeds {
@@ -39,6 +43,7 @@ struct AutoSeeds {
   std::vector<Eigen::Vector2d> points;  // px, the markers' centres on `frame`
   double cost = 0;                      // misfit of the proportions (AssignMarkersWithCost)
   int blobs = 0;                        // marker-like blobs on `frame`
+  JumpSide side = JumpSide::kRight;     // where the ski tip points (the jump direction in the image)
 };
 
 struct SeedFrameSearch {
