@@ -106,6 +106,9 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
   tracker.markers = MarkerModeOfTrial(trial, tracker.markers);
   analysis.tracking = TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, tracker, on_progress);
   analysis.landmark_source = "tracked from seeds";
+  if (progress) progress("track", "seed sensitivity: the seeds moved by 2 px, re-tracked around the seed frame");
+  analysis.seed_sensitivity =
+      MeasureSeedSensitivity(source, frames, seeds.frame, seeds.names, seeds.points, tracker, *analysis.tracking);
   return analysis.tracking->series;
 }
 
@@ -324,6 +327,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
       points.push_back({{"name", p.name}, {"frames_tracked", p.frames_tracked}, {"frames_flagged", p.frames_flagged},
                         {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}, {"seed_problem", p.seed_problem}});
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
+    if (analysis.seed_sensitivity) results["tracking"]["seed_sensitivity"] = SeedSensitivityJson(*analysis.seed_sensitivity);
   }
   results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();

@@ -20,6 +20,7 @@
 #include "sync/force_analysis.h"
 #include "sync/video_sync.h"
 #include "vision/landmark_tracker.h"
+#include "vision/seed_sensitivity.h"
 
 namespace skjump {
 
@@ -58,6 +59,8 @@ struct TrialAnalysis {
   std::string landmark_source;  // "landmarks file", "DeepLabCut", "tracked from seeds"
   LandmarkSeries pixels;        // the landmarks in the video's pixels
   std::optional<TrackResult> tracking;
+  // How far each tracked landmark moves when the seeds move by 2 px (vision/seed_sensitivity.h).
+  std::optional<SeedSensitivity> seed_sensitivity;
   int video_frames = 0;
   int video_width = 0, video_height = 0;
   KinematicsResult kinematics;

@@ -97,6 +97,18 @@ void TrackingItems(const TrackResult& tracking, Collector& out) {
   for (const std::string& warning : tracking.warnings) out.Add("tracking_warning", "tracking", "warning", warning);
 }
 
+// Landmarks whose track follows a seed error: a user sees which seeds to place with care.
+void SeedSensitivityItems(const SeedSensitivity& sensitivity, Collector& out) {
+  for (const LandmarkSensitivity& p : sensitivity.points)
+    if (p.samples > 0 && p.rms_px > kSeedSensitivityWarnPx)
+      out.Add("tracking_seed_sensitivity", "tracking", "warning",
+              StringPrintf("%s moves by %.1f px RMS (up to %.1f px) when the seeds move by %.0f px (frames %d-%d re-tracked): "
+                           "its track depends on where its seed was put; place it with care, or use joint markers",
+                           p.name.c_str(), p.rms_px, p.max_px, sensitivity.shift_px, sensitivity.first_frame,
+                           sensitivity.last_frame),
+              p.name);
+}
+
 // Frames without coordinates in landmarks that were not tracked here (a landmark file).
 void LandmarkFileItems(const LandmarkSeries& pixels, const std::string& source, Collector& out) {
   for (size_t i = 0; i < pixels.names.size(); ++i) {
@@ -187,9 +199,10 @@ std::string CalibrationWarningCode(const std::string& warning) {
 std::vector<QualityItem> QualityOf(const TrialAnalysis& analysis) {
   Collector out;
   CalibrationItems(analysis.calibration.report, out);
-  if (analysis.tracking)
+  if (analysis.tracking) {
     TrackingItems(*analysis.tracking, out);
-  else
+    if (analysis.seed_sensitivity) SeedSensitivityItems(*analysis.seed_sensitivity, out);
+  } else
     LandmarkFileItems(analysis.pixels, analysis.landmark_source.empty() ? "landmark file" : analysis.landmark_source, out);
   GeometryItems(analysis.kinematics, out);
   EventItems(analysis.kinematics, analysis.force.has_value(), out);

@@ -19,6 +19,8 @@
 //     tracking_lost              frames without coordinates (landmark, frames)
 //     tracking_flagged           frames tracked with quality < 0.5 (landmark, frames)
 //     tracking_warning           any other warning of the tracker
+//     tracking_seed_sensitivity  the landmark's track moves by more than 1 px RMS when the seeds
+//                                move by 2 px (vision/seed_sensitivity.h; landmark)
 //   stage "landmarks"
 //     landmark_missing           frames without coordinates in a landmark file (landmark, frames)
 //   stage "kinematics"

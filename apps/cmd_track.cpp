@@ -1,4 +1,6 @@
 // skjump track: the seven landmarks through a clip, from seed points on one frame (SPEC 3, 11).
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include "core/json_file.h"
 #include "core/landmarks.h"
 #include "core/output_files.h"
+#include "core/string_printf.h"
 #include "vision/landmark_file.h"
 #include "vision/image_window.h"
 #include "vision/landmark_tracker.h"
@@ -17,6 +20,7 @@
 #include "vision/seed_digitizer.h"
 #include "vision/seed_frame_search.h"
 #include "vision/seed_points.h"
+#include "vision/seed_sensitivity.h"
 #include "vision/video_reader.h"
 
 namespace skjump::apps {
@@ -132,7 +136,11 @@ void Run(const TrackOptions& o) {
     }
   };
   const FrameSource source = [&reader](int n) -> const cv::Mat& { return reader.Frame(n); };
+  const auto track_start = std::chrono::steady_clock::now();
   const TrackResult result = TrackLandmarks(source, frames, seed_frame, names, seeds, tracker, progress);
+  const double track_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - track_start).count();
+  if (!o.quiet) std::cerr << "track: seed sensitivity: the seeds moved by 2 px, re-tracked around the seed frame\n";
+  const SeedSensitivity sensitivity = MeasureSeedSensitivity(source, frames, seed_frame, names, seeds, tracker, result);
   WriteFileAtomically(o.out, LandmarkFileText(result.series, calibration ? &*calibration : nullptr), o.force);
   if (!o.seeds_out.empty()) WriteFileAtomically(o.seeds_out, seeds_csv, o.force);
 
@@ -147,16 +155,25 @@ void Run(const TrackOptions& o) {
                         {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}});
     Json out = {{"video", VideoJson(reader)}, {"seed_frame", seed_frame}, {"marked", result.marked},
                 {"rows", result.series.rows()}, {"flag_threshold", kFlaggedQuality}, {"points", points},
-                {"warnings", result.warnings}, {"out", o.out}, {"units", calibration ? "px+m" : "px"}};
+                {"warnings", result.warnings}, {"out", o.out}, {"units", calibration ? "px+m" : "px"},
+                {"seed_sensitivity", SeedSensitivityJson(sensitivity)}, {"track_seconds", track_seconds}};
     std::cout << DumpJson(out);
     return;
   }
   std::printf("tracked %zu frames of %s (seed frame %d, %s markers)\n", result.series.rows(), o.video.c_str(), seed_frame,
               result.marked ? "with" : "without");
-  std::printf("%-9s %8s %8s %8s %8s  %s\n", "landmark", "tracked", "flagged", "lost", "mean_q", "seed");
-  for (const auto& p : result.points)
-    std::printf("%-9s %8d %8d %8d %8.3f  %s\n", p.name.c_str(), p.frames_tracked, p.frames_flagged, p.frames_lost,
-                p.mean_quality, p.seed_problem.empty() ? "ok" : p.seed_problem.c_str());
+  std::printf("%-9s %8s %8s %8s %8s %12s  %s\n", "landmark", "tracked", "flagged", "lost", "mean_q", "seed_sens_px", "seed");
+  for (size_t i = 0; i < result.points.size(); ++i) {
+    const auto& p = result.points[i];
+    const LandmarkSensitivity& s = sensitivity.points[i];
+    std::printf("%-9s %8d %8d %8d %8.3f %12s  %s\n", p.name.c_str(), p.frames_tracked, p.frames_flagged, p.frames_lost,
+                p.mean_quality, s.samples ? StringPrintf("%.2f%s", s.rms_px, s.rms_px > kSeedSensitivityWarnPx ? " !" : "").c_str() : "-",
+                p.seed_problem.empty() ? "ok" : p.seed_problem.c_str());
+  }
+  std::printf("seed_sens_px: RMS movement of the track (frames %d-%d) when the seeds move by %.0f px, %d draws, %.2f s "
+              "(%.0f %% of the tracking); ! above %.1f px: the track depends on where the seed was put\n",
+              sensitivity.first_frame, sensitivity.last_frame, sensitivity.shift_px, sensitivity.draws, sensitivity.seconds,
+              100 * sensitivity.seconds / std::max(1e-9, track_seconds), kSeedSensitivityWarnPx);
   std::printf("written %s\n", o.out.c_str());
 }
 
