@@ -54,6 +54,7 @@ OverlayScene MakeOverlayScene(const KinematicsResult& kinematics, const PlaneCal
                               const std::optional<ForceAnalysis>& force, const std::string& title) {
   OverlayScene scene;
   scene.title = title;
+  scene.jump_to_left = calibration.ToPixel(Eigen::Vector2d(1, 0)).x() < calibration.ToPixel(Eigen::Vector2d(0, 0)).x();
   for (int d = 0; d <= 5; ++d)
     scene.ground_marks_px.emplace_back(d == 0 ? "edge" : std::to_string(d) + " m", calibration.ToPixel(Eigen::Vector2d(d, 0)));
   if (kinematics.frames.Has("CGx"))

@@ -8,14 +8,15 @@
 #
 # Usage: scripts/validate_seeds.sh [--skjump PATH] [--scenes N] [--draws K] [--size WxH]
 #          [--markers on|off|both] [--max-shift PX] [--first-seed S] [--scene-option "--scene random"]
-#          [--out DIR] [--assert-markers DEG] [--assert-nomarkers DEG]
+#          [--out DIR] [--assert-markers DEG] [--assert-nomarkers DEG] [--summarize-only]
+# --summarize-only: print the summary of an existing --out DIR (runs not made yet are skipped).
 # --assert-*: exit 1 when the worst change of any angle exceeds DEG (the CI subset's check,
 # tests/seed_perturbation_test.sh). The summary is also written to DIR/summary.json.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 SKJUMP=$SOURCE_DIR/build/apps/skjump
 SCENES=5 DRAWS=10 SIZE=640x360 MARKERS=both MAX_SHIFT=3 FIRST_SEED=101 OUT="" SCENE_OPTION=""
-ASSERT_MARKERS="" ASSERT_NOMARKERS=""
+ASSERT_MARKERS="" ASSERT_NOMARKERS="" SUMMARIZE_ONLY=0
 while [ $# -gt 0 ]; do
   case $1 in
     --skjump) SKJUMP=$2; shift 2 ;;
@@ -29,7 +30,8 @@ while [ $# -gt 0 ]; do
     --out) OUT=$2; shift 2 ;;
     --assert-markers) ASSERT_MARKERS=$2; shift 2 ;;
     --assert-nomarkers) ASSERT_NOMARKERS=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --summarize-only) SUMMARIZE_ONLY=1; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "validate_seeds.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +40,7 @@ case $MARKERS in on) modes=(on) ;; off) modes=(off) ;; both) modes=(on off) ;;
 [[ $SIZE =~ ^[0-9]+x[0-9]+$ ]] || { echo "validate_seeds.sh: --size must be WxH, e.g. 640x360" >&2; exit 2; }
 export SKJUMP_DATA=${SKJUMP_DATA:-$SOURCE_DIR/data}
 PY=/usr/bin/python3
+[ "$SUMMARIZE_ONLY" = 1 ] && [ -z "$OUT" ] && { echo "validate_seeds.sh: --summarize-only needs --out DIR" >&2; exit 2; }
 if [ -z "$OUT" ]; then OUT=$(mktemp -d); trap 'rm -rf "$OUT"' EXIT; fi
 mkdir -p "$OUT"
 W=${SIZE%x*} H=${SIZE#*x}
@@ -46,6 +49,7 @@ start=$SECONDS
 analyze() {  # TRIAL_JSON RESULTS_DIR: analyse, take-off posture only (a run without one is recorded)
   "$SKJUMP" analyze "$1" --out "$2" --no-overlay --no-report --quiet --force > "$2.txt" 2>&1 || echo "analyze failed" >> "$2.txt"
 }
+[ "$SUMMARIZE_ONLY" = 1 ] && modes=()
 for markers in "${modes[@]}"; do
   for ((i = 0; i < SCENES; i++)); do
     seed=$((FIRST_SEED + 2 * i))
@@ -100,7 +104,7 @@ def pct(values, q):
     return s[min(len(s) - 1, int(math.ceil(q * len(s))) - 1)] if s else float("nan")
 summary, failed = {}, False
 for mode in ("on", "off"):
-    scenes = sorted(glob.glob(f"{out}/m{mode}_s*/"))
+    scenes = sorted(d for d in glob.glob(f"{out}/m{mode}_s*/") if ".tmp-" not in d and os.path.exists(f"{d}draw_0.txt"))
     if not scenes:
         continue
     changes = {a: [] for a in angles}
@@ -111,6 +115,8 @@ for mode in ("on", "off"):
             base_missing += 1
             continue
         for d in range(draws):
+            if not os.path.exists(f"{scene}draw_{d}.txt"):
+                continue  # not run (yet)
             runs += 1
             p = posture(f"{scene}draw_{d}")
             if p is None or any(p[a] == "" for a in angles):

@@ -61,12 +61,16 @@ void AngleArc(cv::Mat& image, const Eigen::Vector2d& centre, const Eigen::Vector
 }
 
 // A segment's angle to the horizontal: a dashed horizontal reference from `base` and the value.
+// `forward` is +1 when the jump goes to the image's right, -1 to its left (text placed mirrored).
 void HorizontalReference(cv::Mat& image, const Eigen::Vector2d& base, double length, double value, const char* name,
-                         const cv::Scalar& colour, const Eigen::Vector2d& text_offset, const OverlayStyle& style) {
+                         const cv::Scalar& colour, const Eigen::Vector2d& text_offset, double forward, const OverlayStyle& style) {
   if (!Valid(base) || !std::isfinite(value)) return;
   for (double x = 0; x < length; x += 6 * style.scale)
-    Line(image, base + Eigen::Vector2d(x, 0), base + Eigen::Vector2d(std::min(x + 3 * style.scale, length), 0), colour, 1);
-  Label(image, Degrees(name, value), base + text_offset, colour, style.scale);
+    Line(image, base + Eigen::Vector2d(forward * x, 0), base + Eigen::Vector2d(forward * std::min(x + 3 * style.scale, length), 0),
+         colour, 1);
+  // Mirrored, the label ends where it started (about 40 px of text at scale 1).
+  const Eigen::Vector2d offset(forward > 0 ? text_offset.x() : -text_offset.x() - 40 * style.scale, text_offset.y());
+  Label(image, Degrees(name, value), base + offset, colour, style.scale);
 }
 
 void ForceInset(cv::Mat& image, const OverlayScene& scene, double t, const OverlayStyle& style) {
@@ -128,9 +132,11 @@ cv::Mat DrawOverlay(const cv::Mat& image, const OverlayFrame& frame, const Overl
   AngleArc(out, p[kKnee], p[kHip], p[kAnkle], frame.knee, "knee", cv::Scalar(120, 255, 120), style);
   AngleArc(out, p[kAnkle], p[kHip], p[kSkiTip], frame.theta, "theta", cv::Scalar(255, 200, 120), style);
   const double reference = 40 * style.scale;
-  HorizontalReference(out, p[kAnkle], reference, frame.tau, "tau", cv::Scalar(200, 200, 200), Eigen::Vector2d(reference + 4, 4), style);
-  HorizontalReference(out, p[kHip], reference, frame.kappa, "kappa", cv::Scalar(255, 255, 0), Eigen::Vector2d(reference + 4, -4), style);
-  HorizontalReference(out, p[kSkiTail], reference, frame.gamma, "gamma", cv::Scalar(0, 140, 255), Eigen::Vector2d(-10, 16 * style.scale), style);
+  const double forward = scene.jump_to_left ? -1 : 1;
+  HorizontalReference(out, p[kAnkle], reference, frame.tau, "tau", cv::Scalar(200, 200, 200), Eigen::Vector2d(reference + 4, 4), forward, style);
+  HorizontalReference(out, p[kHip], reference, frame.kappa, "kappa", cv::Scalar(255, 255, 0), Eigen::Vector2d(reference + 4, -4), forward, style);
+  HorizontalReference(out, p[kSkiTail], reference, frame.gamma, "gamma", cv::Scalar(0, 140, 255), Eigen::Vector2d(-10, 16 * style.scale),
+                      forward, style);
 
   if (Valid(frame.cog_px)) {
     cv::circle(out, Fixed(frame.cog_px), static_cast<int>(4 * style.scale * kSubPixel), cv::Scalar(0, 0, 0), -1, cv::LINE_AA, kShift);

@@ -33,6 +33,9 @@ struct OverlayScene {
   std::vector<double> force_t, force_value;                            // inset curve
   std::string force_label = "F (N/kg)";
   std::string title;
+  // The jump goes to the image's left (a left-side camera): the horizontal references of tau,
+  // kappa and gamma point forward, to the left.
+  bool jump_to_left = false;
 };
 
 struct OverlayStyle {
