@@ -2,7 +2,8 @@
 # The CI subset of the seed-perturbation validation (scripts/validate_seeds.sh): one generated
 # scene with joint markers at the default 1280x720, its seeds moved by up to 3 px in 3 fixed
 # draws; every run keeps a take-off posture and no take-off angle moves by more than 0.3 deg
-# (the full set, 5 scenes x 10 draws: worst 0.10 deg with markers; the goal is 1 deg).
+# (the full set, 5 scenes x 10 draws at 1280x720: median 0.01, worst 0.27 deg (knee) with
+# markers, no run without a posture; the goal is 1 deg).
 # Usage: tests/seed_perturbation_test.sh path/to/skjump
 set -euo pipefail
 SKJUMP=${1:?usage: seed_perturbation_test.sh path/to/skjump}
