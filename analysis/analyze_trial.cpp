@@ -54,9 +54,13 @@ MarkerMode MarkerModeOfTrial(const Trial& trial, MarkerMode fallback) {
 }
 
 // "seeds": "auto": the joint markers of the frame where all seven are seen and named.
-SeedPoints AutoSeedPoints(const FrameSource& source, int frames, const std::string& trial_file, const AnalyzeProgress& progress) {
+// The markers are named with the jump going where the calibration's world X points.
+SeedPoints AutoSeedPoints(const FrameSource& source, int frames, const std::string& trial_file, JumpDirection direction,
+                          const AnalyzeProgress& progress) {
   if (progress) progress("seeds", "looking for the frame where the seven joint markers are seen");
-  const SeedFrameSearch search = FindSeedFrame(source, frames);
+  SeedSearchOptions search_options;
+  search_options.jump_side = direction == JumpDirection::kLeft ? JumpSide::kLeft : JumpSide::kRight;
+  const SeedFrameSearch search = FindSeedFrame(source, frames, search_options);
   if (!search.seeds)
     throw InputError(trial_file, "field 'seeds'", "is \"auto\", but " + search.problem,
                      "name a seeds file (e.g. clicked with skjump digitize), or film with joint markers on the suit");
@@ -88,7 +92,8 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
                      "add \"landmarks\": \"landmarks.csv\" (digitised), \"seeds\": \"seeds.csv\" (one frame, to track from) "
                      "or \"seeds\": \"auto\" (a video with joint markers)");
   const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
-  const SeedPoints seeds = trial.auto_seeds ? AutoSeedPoints(source, frames, trial_file, progress)
+  const JumpDirection direction = ImageJumpDirection(analysis.calibration.calibration);
+  const SeedPoints seeds = trial.auto_seeds ? AutoSeedPoints(source, frames, trial_file, direction, progress)
                                             : ReadSeedPoints(*trial.seeds, -1, analysis.video_width, analysis.video_height, frames);
   int reported = -1;
   const auto on_progress = [&](int done, int total) {
@@ -102,6 +107,9 @@ LandmarkSeries TrialLandmarks(const Trial& trial, VideoReader& video, int frames
   tracker.markers = MarkerModeOfTrial(trial, tracker.markers);
   analysis.tracking = TrackLandmarks(source, frames, seeds.frame, seeds.names, seeds.points, tracker, on_progress);
   analysis.landmark_source = "tracked from seeds";
+  if (progress) progress("track", "seed sensitivity: the seeds moved by 2 px, re-tracked around the seed frame");
+  analysis.seed_sensitivity =
+      MeasureSeedSensitivity(source, frames, seeds.frame, seeds.names, seeds.points, tracker, *analysis.tracking);
   return analysis.tracking->series;
 }
 
@@ -324,6 +332,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
       points.push_back({{"name", p.name}, {"frames_tracked", p.frames_tracked}, {"frames_flagged", p.frames_flagged},
                         {"frames_lost", p.frames_lost}, {"mean_quality", p.mean_quality}, {"seed_problem", p.seed_problem}});
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
+    if (analysis.seed_sensitivity) results["tracking"]["seed_sensitivity"] = SeedSensitivityJson(*analysis.seed_sensitivity);
   }
   results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();

@@ -62,7 +62,7 @@ void AddCalibrateCommand(CLI::App& app) {
       "predicted 1-sigma position error over the picture.");
   struct Options {
     std::string input, trial, points, image_size, origin, frame_position, intrinsics, out, debug_image, distortion = "auto",
-                perspective = "auto", lines, error_map;
+                perspective = "auto", lines, error_map, jump_direction;
     int pose = 0;
     int frame_position_tag = 0;
     std::vector<std::string> views;
@@ -83,6 +83,9 @@ void AddCalibrateCommand(CLI::App& app) {
                                     "The tag --frame-position gives: 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left")
                         ->capture_default_str();
   auto* rotation = cmd->add_option("--rotation", o->rotation, "Frame tilt in degrees, counter-clockwise (0: bottom edge horizontal)");
+  cmd->add_option("--jump-direction", o->jump_direction,
+                  "Where the jump goes in the image, world X: auto (default: the take-off edge's side of the frame), right or left "
+                  "(camera on the in-run's left side)");
   auto* tag_size = cmd->add_option("--tag-size", o->tag_size, "Tag size in m (black border edge)")->capture_default_str();
   auto* frame_size = cmd->add_option("--frame-size", o->frame_size, "Frame size in m (tag centre to tag centre)")->capture_default_str();
   auto* distortion = cmd->add_option("--distortion", o->distortion,
@@ -119,6 +122,7 @@ void AddCalibrateCommand(CLI::App& app) {
     if (frame_tag->count() && !options.frame_position) throw UsageError("--frame-position-tag needs --frame-position X,Y");
     options.frame_position_tag = o->frame_position_tag;
     if (rotation->count()) options.rotation_deg = o->rotation;
+    if (!o->jump_direction.empty()) options.jump_direction = ParseJumpDirection(o->jump_direction, "--jump-direction");
     if (tag_size->count()) options.tag_size = o->tag_size;
     if (frame_size->count()) options.frame_size = o->frame_size;
     if (plane_offset->count()) options.plane_offset = o->plane_offset;

@@ -66,6 +66,11 @@ void DrawLegs(SampleCanvas& canvas, const CameraModel& camera, const InrunProfil
 
 }  // namespace
 
+Eigen::Matrix3d FrameFacing(const CameraModel& camera) {
+  if (SideOf(camera) == CameraSide::kRight) return Eigen::Matrix3d::Identity();
+  return Eigen::Vector3d(-1, 1, -1).asDiagonal();  // half a turn about the vertical: x along world -X, z towards -Z
+}
+
 CameraModel CameraInFrameCoordinates(const CameraModel& camera, const Eigen::Matrix3d& frame_to_world,
                                      const Eigen::Vector3d& frame_origin) {
   CameraModel c = camera;
@@ -93,8 +98,6 @@ void DrawCalibrationTarget(SampleCanvas& canvas, const CameraModel& frame_camera
       continue;
     }
     const TagBitmap tag = Tag36h11(id);
-    // The tag faces the camera: its columns run along the image's x, which is world -X on the left.
-    const double along = SideOf(camera) == CameraSide::kLeft ? -1 : 1;
     const double cell = target.tag_size / tag.width_at_border;
     const double half = 0.5 * cell * tag.total_width;
     fill(Rectangle(centre.x() - half - kPlateMargin, centre.y() - half - kPlateMargin, centre.x() + half + kPlateMargin,
@@ -103,9 +106,8 @@ void DrawCalibrationTarget(SampleCanvas& canvas, const CameraModel& frame_camera
     for (int r = 0; r < tag.total_width; ++r)
       for (int col = 0; col < tag.total_width; ++col)
         if (tag.black[r][col]) {
-          const double xa = centre.x() + along * (-half + col * cell), xb = xa + along * cell;
-          const double y1 = centre.y() + half - r * cell;
-          fill(Rectangle(std::min(xa, xb), y1 - cell, std::max(xa, xb), y1), kInk);
+          const double x0 = centre.x() - half + col * cell, y1 = centre.y() + half - r * cell;
+          fill(Rectangle(x0, y1 - cell, x0 + cell, y1), kInk);
         }
   }
 }
@@ -166,7 +168,7 @@ cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hi
   scene.style = render.style;
   scene.extra_supersampling = 16;
   const CameraModel frame_camera = CameraInFrameCoordinates(
-      camera, Eigen::Matrix3d::Identity(), Eigen::Vector3d(layout.corners_world[0].x(), layout.corners_world[0].y(), 0));
+      camera, FrameFacing(camera), Eigen::Vector3d(layout.corners_world[0].x(), layout.corners_world[0].y(), 0));
   SceneLayers layers = RenderScene(camera, hill, scene, [&](SampleCanvas& canvas) {
     DrawLegs(canvas, camera, hill, layout);
     DrawCalibrationTarget(canvas, frame_camera, target);

@@ -58,6 +58,10 @@ cv::Mat RenderCalibrationFrame(const CameraModel& camera, const InrunProfile& hi
 // tags) by `frame_camera`: the camera expressed in the frame's own axes (origin at tag 0's centre,
 // x along the bottom edge, y up, z out of the frame), see CameraInFrameCoordinates.
 void DrawCalibrationTarget(SampleCanvas& canvas, const CameraModel& frame_camera, const CalibrationTargetOptions& target);
+// The frame's rotation when it stands in the calibration plane facing `camera`: identity on the
+// right side; on the left, half a turn about the vertical (its x axis along world -X), so the
+// tags read as printed (render_camera.h, CameraSide).
+Eigen::Matrix3d FrameFacing(const CameraModel& camera);
 // `camera` seeing frame points: world = frame_to_world * frame + frame_origin (m).
 CameraModel CameraInFrameCoordinates(const CameraModel& camera, const Eigen::Matrix3d& frame_to_world,
                                      const Eigen::Vector3d& frame_origin);
