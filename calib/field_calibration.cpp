@@ -84,76 +84,19 @@ int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOption
   return -1;
 }
 
-// The frame-system corners of a pose, for the placed one in the world system when the frame
-// position places it.
-FramePose FramePoseOf(const StillPose& pose, const std::vector<TagDetection>& tags, bool placed, int index,
-                      const CalibrateOptions& base) {
-  const double tag_size = base.tag_size.value_or(0.5), frame_size = base.frame_size.value_or(2.0);
-  const double rotation = placed ? base.rotation_deg.value_or(0) : 0;
-  FramePose out;
-  out.corners = FrameTagControlPoints(tags, tag_size, frame_size, rotation);
-  out.first_frame = pose.first_frame == pose.last_frame ? -1 : pose.first_frame;
-  out.last_frame = pose.first_frame == pose.last_frame ? -1 : pose.last_frame;
-  out.placed = placed;
-  out.label = StringPrintf("pose %d (%s)", index + 1, FramesText(pose).c_str());
-  if (placed && base.frame_position) {
-    const double r = rotation * M_PI / 180;
-    Eigen::Matrix2d R;
-    R << std::cos(r), -std::sin(r), std::sin(r), std::cos(r);
-    const Eigen::Vector2d anchor = FrameTagCentre(base.frame_position_tag, frame_size);
-    for (auto& c : out.corners) {
-      c.position = *base.frame_position + R * (c.position - anchor);
-      c.system = PointSystem::kWorld;
-    }
-  }
-  return out;
-}
-
-FieldFitOptions FitOptionsOf(const CalibrateOptions& base) {
-  FieldFitOptions o;
-  o.distortion = base.distortion.value_or(DistortionModel::kAuto);
-  o.centre = base.centre;
-  o.plane_offset = base.plane_offset.value_or(0);
-  o.camera_distance = base.camera_distance;
-  o.robust_px = base.robust_px;
-  o.Check();
-  return o;
-}
-
-// The joint fit; with distortion fitted, the tags' corners are recomputed from their edges
-// straightened by it and the fit repeated once (as CalibrateFromTags does for one image).
-FieldFit JointFit(FieldCalibration& result, const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
+// The joint fit of calibrate.h's CalibrateField (corners recomputed with the fitted distortion,
+// the report's parameter table) on the still poses.
+FieldFit JointFit(const FieldCalibration& result, const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
                   int width, int height, const std::string& source) {
-  FieldFitInput input;
-  input.width = width, input.height = height;
-  input.lines = inputs.lines;
-  for (const auto& p : inputs.points)
-    if (p.system == PointSystem::kWorld) input.world_points.push_back(p);
-  if (options.base.origin_px && result.placed >= 0) input.origin_px = options.base.origin_px;
-  input.rotation_deg = options.base.rotation_deg.value_or(0);
-  auto poses_with = [&](const std::function<std::vector<TagDetection>(const StillPose&)>& tags_of) {
-    std::vector<FramePose> poses;
-    for (size_t i = 0; i < result.poses.size(); ++i)
-      poses.push_back(FramePoseOf(result.poses[i], tags_of(result.poses[i]), static_cast<int>(i) == result.placed,
-                                  static_cast<int>(i), options.base));
-    return poses;
-  };
-  input.poses = poses_with([](const StillPose& p) { return p.tags.tags; });
-  const FieldFitOptions fit_options = FitOptionsOf(options.base);
-  FieldFit fit = FitField(input, fit_options, source);
-  const PixelDistortion d = fit.calibration.distortion();
-  if (!d.IsIdentity()) {
-    input.poses = poses_with([&](const StillPose& p) {
-      std::vector<TagDetection> tags = p.tags.tags;
-      for (auto& tag : tags)
-        if (tag.refined)
-          RecomputeCorners(tag, [&](const Eigen::Vector2d& q) { return d.Undistort(q); },
-                           [&](const Eigen::Vector2d& q) { return d.Distort(q); });
-      return tags;
-    });
-    fit = FitField(input, fit_options, source);
+  std::vector<TagPose> poses;
+  for (const StillPose& pose : result.poses) {
+    const bool still_image = pose.first_frame == pose.last_frame;
+    poses.push_back({pose.tags.tags, still_image ? -1 : pose.first_frame, still_image ? -1 : pose.last_frame});
   }
-  return fit;
+  std::vector<ControlPoint> world_points;
+  for (const auto& p : inputs.points)
+    if (p.system == PointSystem::kWorld) world_points.push_back(p);
+  return *CalibrateField(poses, result.placed, world_points, inputs.lines, width, height, options.base, source).field;
 }
 
 std::string FallbackWarning(const StillPoseScan& scan, const fs::path& clip) {

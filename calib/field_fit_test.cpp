@@ -339,7 +339,7 @@ TEST(FieldFit, InputsThatCannotPlaceTheWorldAreRefused) {
 TEST(FieldFit, TenPosesFitQuickly) {
   const CameraModel truth = Truth(-0.05);
   std::vector<PoseSpec> specs = FieldPoses(true);
-  for (int i = 0; i < 5; ++i) specs.push_back({{-6.0 + 2.2 * i, 1.5 - 0.8 * i}, 0.1 * (i % 3 - 1), 10.0 * (i % 2 ? 1 : -1), 5.0 * i - 10, i});
+  for (int i = 0; i < 5; ++i) specs.push_back({{-6.0 + 2.2 * i, 1.5 - 0.8 * i}, 0.1 * (i % 3 - 1), 10.0 * (i % 2 ? 1 : -1), 5.0 * i - 10, static_cast<double>(i)});
   const FieldFitInput input = PosesInput(truth, specs, kCornerNoisePx, 12);
   const auto start = std::chrono::steady_clock::now();
   const int runs = 3;

@@ -28,7 +28,7 @@ expect_exit2() {
 
 # ---- skjump athlete init ----
 "$SKJUMP" athlete --help > /dev/null || fail "athlete --help"
-"$SKJUMP" athlete init --help | grep -q -- "--body-mass" || fail "athlete init --help does not list --body-mass"
+grep -q -- "--body-mass" <<<"$("$SKJUMP" athlete init --help)" || fail "athlete init --help does not list --body-mass"
 A="$TMP/kf.json"
 "$SKJUMP" athlete init "$A" --name "K.F." --height 1.75 --body-mass 61.6 > "$TMP/init.txt" || fail "athlete init: exit $?"
 cat "$TMP/init.txt"

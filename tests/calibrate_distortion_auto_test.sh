@@ -17,7 +17,7 @@ field() { $PY -c "import json, sys; d = json.load(open('$1'))
 for k in '$2'.split('.'): d = d[int(k)] if isinstance(d, list) else d[k]
 print(d)"; }
 
-if ! "$SKJUMP" synth --help 2>&1 | grep -q -- "--k1"; then
+if ! grep -q -- "--k1" <<<"$("$SKJUMP" synth --help 2>&1)"; then
   echo "skjump synth --k1 is not available in this build: nothing to check"
   exit 0
 fi

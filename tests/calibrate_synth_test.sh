@@ -28,7 +28,7 @@ le "$c_rms" 2 || fail "default: frame corners RMS $c_rms mm > 2 mm"
 le "$f_rms" 20 || fail "default: +-5 m RMS $f_rms mm > 20 mm"
 
 # Lens distortion in the synthetic camera.
-if "$SKJUMP" synth --help 2>&1 | grep -q -- "--k1"; then
+if grep -q -- "--k1" <<<"$("$SKJUMP" synth --help 2>&1)"; then
   "$SKJUMP" synth --out "$TMP/s1" --k1 -0.1 > /dev/null 2>&1 || fail "synth --k1"
   "$SKJUMP" calibrate --trial "$TMP/s1/trial.json" --distortion k1 --out "$TMP/c1.json" > "$TMP/c1.txt" || fail "calibrate k1"
   "$SKJUMP" calibrate --trial "$TMP/s1/trial.json" --distortion none --out "$TMP/c1n.json" > "$TMP/c1n.txt" || fail "calibrate k1 off"

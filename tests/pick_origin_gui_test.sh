@@ -18,7 +18,7 @@ IMAGE="$tmp/trial/calib.png"
 read -r TU TV < <($PY -c "import json, sys; print(*json.load(open(sys.argv[1]))['calibration']['origin_px'])" "$tmp/trial/trial.json")
 echo "true take-off edge pixel: ($TU, $TV)"
 W=$(jq -r '.image_size[0]' "$tmp/trial/truth/camera.json")  # image width (px): the side panel is right of it
-"$SKJUMP" calibrate --help | grep -q -- "--pick-origin" || fail "calibrate --help does not list --pick-origin"
+grep -q -- "--pick-origin" <<<"$("$SKJUMP" calibrate --help)" || fail "calibrate --help does not list --pick-origin"
 
 echo "no display, and --origin with --pick-origin: exit 2, nothing written"
 code=0

@@ -13,8 +13,8 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$SKJUMP" synth --help | grep -q -- "--scene" || fail "synth --help does not list --scene"
-"$SKJUMP" synth --help | grep -q "tape" || fail "synth --help does not list the marker styles"
+grep -q -- "--scene" <<<"$("$SKJUMP" synth --help)" || fail "synth --help does not list --scene"
+grep -q "tape" <<<"$("$SKJUMP" synth --help)" || fail "synth --help does not list the marker styles"
 
 # ---- a random scene with the size and rate given (the rest drawn) ----
 "$SKJUMP" synth --out "$TMP/random" --scene random --seed 11 --width 640 --height 480 --fps 120 > "$TMP/out.txt" 2> "$TMP/err.txt" ||

@@ -157,6 +157,8 @@ std::optional<MarkerAssignment> AssignRightSide(const std::vector<Eigen::Vector2
 
 }  // namespace
 
+constexpr double kMirroredMargin = 0.5;  // cost units (one broken anatomy check is 1)
+
 std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFit>& blobs, JumpSide side) {
   if (blobs.size() < 7) return std::nullopt;
   // Use the seven strongest blobs.
@@ -174,7 +176,9 @@ std::optional<MarkerAssignment> AssignMarkersWithCost(const std::vector<MarkerFi
       left->side = JumpSide::kLeft;
     }
   }
-  if (right && (!left || right->cost <= left->cost)) return right;
+  // Auto keeps the right-side view unless the mirrored one fits clearly better: a true view's
+  // mirror breaks at least one anatomy check (+1), while near-straight postures can tie.
+  if (right && (!left || right->cost <= left->cost + kMirroredMargin)) return right;
   return left;
 }
 
