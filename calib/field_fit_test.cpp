@@ -231,11 +231,16 @@ TEST(FieldFit, OnePosePredictedErrorMatchesTheMeasuredError) {
     }
     if (predicted[0].size() < 20) continue;
     for (int i = 0; i < 3; ++i) {
-      const double measured = std::sqrt(sum2[i] / predicted[i].size()) * 1000, median = Quantile(predicted[i], 0.5) * 1000;
-      std::printf("  X %+.0f m: measured RMS %.2f mm, predicted 1-sigma median %.2f mm (ratio %.2f)\n", xs[i], measured, median,
-                  median / measured);
-      EXPECT_GT(median, measured / 2) << "k1 " << k1 << " X " << xs[i];
-      EXPECT_LT(median, measured * 2) << "k1 " << k1 << " X " << xs[i];
+      // The RMS error a draw's 1-sigma predicts is the root mean square of the sigmas (a draw
+      // with a chance k1 predicts, and makes, a larger error than the median draw).
+      double sigma2 = 0;
+      for (double sigma : predicted[i]) sigma2 += sigma * sigma;
+      const double measured = std::sqrt(sum2[i] / predicted[i].size()) * 1000;
+      const double expected = std::sqrt(sigma2 / predicted[i].size()) * 1000, median = Quantile(predicted[i], 0.5) * 1000;
+      std::printf("  X %+.0f m: measured RMS %.2f mm, predicted RMS %.2f mm (ratio %.2f; 1-sigma median %.2f mm)\n", xs[i],
+                  measured, expected, expected / measured, median);
+      EXPECT_GT(expected, measured / 2) << "k1 " << k1 << " X " << xs[i];
+      EXPECT_LT(expected, measured * 2) << "k1 " << k1 << " X " << xs[i];
     }
   }
 }

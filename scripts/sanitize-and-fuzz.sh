@@ -32,7 +32,11 @@ if [[ "$what" == unit || "$what" == all ]]; then
   cmake --build "$build" --parallel "$jobs" --target $unit_targets
   echo "sanitize: unit tests built in $((SECONDS - start)) s"
   start=$SECONDS
-  (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 600 -E '^e2e\.')
+  # Left out: the end-to-end scripts, and the markerless tracking tests that take 20-110 s each
+  # under the sanitizers (ten times their Release time); the same tracker and limb-model code
+  # runs under the sanitizers in the remaining LandmarkTracker, LimbModel and LimbSeeds tests.
+  slow='^(e2e|validate)\.|^LimbSeeds\.TrackingFromPerturbedSeeds|^LimbModelFit\.TracksAClip|^FindSeedFrame\.(EveryFrame|NoMarkers|FindsAFrame|SkipsCluttered|SetsTheStatic)|^LandmarkTracker\.(LimbsOnly|WithoutMarkers|SeedOffBody)'
+  (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 600 -E "$slow")
   echo "sanitize: unit tests ran in $((SECONDS - start)) s"
 fi
 

@@ -327,7 +327,7 @@ CogState SynthMotion::Cog(double t) const {
   const auto& b = flight_state_[i + 1];
   // Exact derivatives at both nodes of this step (the step's own areas).
   const auto [sl, sd] = aero_.At(i * flight_dt_ + flight_dt_ / 2);
-  auto deriv = [&](const std::array<double, 4>& st) {
+  auto deriv = [&, sl = sl, sd = sd](const std::array<double, 4>& st) {
     const auto r = flight::FlightDerivative({st[0], st[1], st[2], st[3]}, sl, sd, mass_, flight::kStudyRho, g_);
     return std::array<double, 4>{r.dx, r.dy, r.dVx, r.dVy};
   };

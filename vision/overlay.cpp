@@ -80,17 +80,18 @@ void ForceInset(cv::Mat& image, const OverlayScene& scene, double t, const Overl
   cv::Mat roi = image(box);
   cv::Mat shade(roi.size(), roi.type(), cv::Scalar(30, 30, 30));
   cv::addWeighted(shade, 0.7, roi, 0.3, 0, roi);
-  const auto [tmin, tmax] = std::minmax_element(scene.force_t.begin(), scene.force_t.end());
+  const auto t_range = std::minmax_element(scene.force_t.begin(), scene.force_t.end());
+  const double tmin = *t_range.first, tmax = *t_range.second;
   double fmin = 0, fmax = 1;
   for (double f : scene.force_value)
     if (std::isfinite(f)) fmax = std::max(fmax, f), fmin = std::min(fmin, f);
   auto to_px = [&](double tt, double f) {
-    return Eigen::Vector2d(box.x + 4 + (tt - *tmin) / (*tmax - *tmin) * (w - 8), box.y + h - 12 - (f - fmin) / (fmax - fmin) * (h - 22));
+    return Eigen::Vector2d(box.x + 4 + (tt - tmin) / (tmax - tmin) * (w - 8), box.y + h - 12 - (f - fmin) / (fmax - fmin) * (h - 22));
   };
   for (size_t i = 1; i < scene.force_t.size(); ++i)
     Line(image, to_px(scene.force_t[i - 1], scene.force_value[i - 1]), to_px(scene.force_t[i], scene.force_value[i]),
          cv::Scalar(80, 220, 255), 1);
-  if (t >= *tmin && t <= *tmax) Line(image, to_px(t, fmin), to_px(t, fmax), cv::Scalar(255, 255, 255), 1);
+  if (t >= tmin && t <= tmax) Line(image, to_px(t, fmin), to_px(t, fmax), cv::Scalar(255, 255, 255), 1);
   Label(image, scene.force_label, Eigen::Vector2d(box.x + 4, box.y + 10 * style.scale), cv::Scalar(230, 230, 230), style.scale * 0.9);
 }
 
