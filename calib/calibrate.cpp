@@ -584,12 +584,10 @@ void FillFieldReport(const FieldFit& fit, const FieldFitInput& input, const Cali
   covered.insert(covered.end(), world_points.begin(), world_points.end());
   FillCoverage(fit.calibration, PlaneFit(), covered, report);
   double worst = 0;
-  for (int i = 0; i <= 16; ++i)
-    for (const Eigen::Vector2d pixel : {Eigen::Vector2d(i * (input.width - 1) / 16.0, 0), Eigen::Vector2d(i * (input.width - 1) / 16.0, input.height - 1),
-                                        Eigen::Vector2d(0, i * (input.height - 1) / 16.0), Eigen::Vector2d(input.width - 1, i * (input.height - 1) / 16.0)}) {
-      const double sigma = std::hypot(fit.WorldSigmaAt(pixel), fit.UndeterminedErrorAt(pixel));
-      if (std::isfinite(sigma)) worst = std::max(worst, sigma);
-    }
+  for (const Eigen::Vector2d& pixel : ImageBorderPixels(input.width, input.height)) {
+    const double sigma = std::hypot(fit.WorldSigmaAt(pixel), fit.UndeterminedErrorAt(pixel));
+    if (std::isfinite(sigma)) worst = std::max(worst, sigma);
+  }
   report.coverage.predicted_edge_error_mm = fit.has_covariance ? worst * 1000 : NAN;
   report.distortion = DistortionModelName(fit.distortion);
   report.distortion_requested = DistortionModelName(options.distortion.value_or(DistortionModel::kAuto));

@@ -109,6 +109,16 @@ ScaleErrorReport ComputeScaleError(const CameraModel& camera, const Eigen::Vecto
   return report;
 }
 
+std::vector<Eigen::Vector2d> ImageBorderPixels(int width, int height, int steps) {
+  std::vector<Eigen::Vector2d> pixels;
+  for (int i = 0; i <= steps; ++i) {
+    const double f = static_cast<double>(i) / steps;
+    pixels.insert(pixels.end(), {Eigen::Vector2d(f * (width - 1), 0), Eigen::Vector2d(f * (width - 1), height - 1),
+                                 Eigen::Vector2d(0, f * (height - 1)), Eigen::Vector2d(width - 1, f * (height - 1))});
+  }
+  return pixels;
+}
+
 void FillResiduals(const PlaneCalibration& calibration, const std::vector<ControlPoint>& world_points, CalibrationReport& report) {
   report.residuals.clear();
   double sum_px = 0, sum_mm = 0;
@@ -153,22 +163,17 @@ void FillCoverage(const PlaneCalibration& calibration, const PlaneFit& fit, cons
   c.field_world = {1e18, -1e18, 1e18, -1e18};
   double worst_sigma = 0;
   bool have_sigma = false;
-  const int steps = 16;
-  for (int i = 0; i <= steps; ++i) {
-    const double f = static_cast<double>(i) / steps;
-    for (const Eigen::Vector2d pixel : {Eigen::Vector2d(f * (w - 1), 0), Eigen::Vector2d(f * (w - 1), h - 1),
-                                        Eigen::Vector2d(0, f * (h - 1)), Eigen::Vector2d(w - 1, f * (h - 1))}) {
-      const Eigen::Vector2d world = PlanePoint(calibration, pixel);
-      if (!world.allFinite()) continue;
-      c.field_world(0) = std::min(c.field_world(0), world.x());
-      c.field_world(1) = std::max(c.field_world(1), world.x());
-      c.field_world(2) = std::min(c.field_world(2), world.y());
-      c.field_world(3) = std::max(c.field_world(3), world.y());
-      const double sigma = PlaneFitWorldSigma(fit, pixel);
-      if (std::isfinite(sigma)) {
-        worst_sigma = std::max(worst_sigma, sigma);
-        have_sigma = true;
-      }
+  for (const Eigen::Vector2d& pixel : ImageBorderPixels(w, h)) {
+    const Eigen::Vector2d world = PlanePoint(calibration, pixel);
+    if (!world.allFinite()) continue;
+    c.field_world(0) = std::min(c.field_world(0), world.x());
+    c.field_world(1) = std::max(c.field_world(1), world.x());
+    c.field_world(2) = std::min(c.field_world(2), world.y());
+    c.field_world(3) = std::max(c.field_world(3), world.y());
+    const double sigma = PlaneFitWorldSigma(fit, pixel);
+    if (std::isfinite(sigma)) {
+      worst_sigma = std::max(worst_sigma, sigma);
+      have_sigma = true;
     }
   }
   c.predicted_edge_error_mm = have_sigma ? worst_sigma * 1000 : NAN;

@@ -85,6 +85,10 @@ ScaleErrorReport ComputeScaleError(const CameraModel& camera, const Eigen::Vecto
                                    const std::string& distance_source);
 
 // Residuals, RMS/max and coverage of a calibration at its control points (world positions).
+// The image border sampled at steps + 1 points per edge (top, bottom, left, right), where a
+// mapping's extrapolation error is largest.
+std::vector<Eigen::Vector2d> ImageBorderPixels(int width, int height, int steps = 16);
+
 void FillResiduals(const PlaneCalibration& calibration, const std::vector<ControlPoint>& world_points, CalibrationReport& report);
 void FillCoverage(const PlaneCalibration& calibration, const PlaneFit& fit, const std::vector<ControlPoint>& world_points,
                   CalibrationReport& report);
