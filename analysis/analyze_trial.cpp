@@ -226,7 +226,7 @@ void ForceKinematicsAndSync(TrialAnalysis& analysis, const AnalyzeOptions& optio
       kinematics.photocell_time = 0.0;  // the trial clock's origin is the 0 m photocell
       analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
     } else {
-      // Without a force recording, t = 0 is the video's take-off instant (SPEC 2).
+      // Without a force recording, t = 0 is the video's take-off instant (docs/frames_and_time.md §6).
       kinematics.t0 = 0;
       analysis.kinematics = ComputeKinematics(world, trial.fps, trial.athlete, kinematics);
       if (analysis.kinematics.takeoff) {

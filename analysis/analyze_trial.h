@@ -100,10 +100,10 @@ TrialAnalysis AnalysisFromResults(const Trial& trial, const std::filesystem::pat
 // neither exists.
 std::filesystem::path TrialOfResults(const std::filesystem::path& dir);
 
-// results.json (SPEC names as keys; schema in data/schema/results.schema.json).
+// results.json (the documented names as keys; schema in data/schema/results.schema.json).
 Json ResultsDocument(const TrialAnalysis& analysis);
 
-// Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):
+// Writes every output of docs/file_formats.md into `dir` (a staging folder: the caller commits it):
 // results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
 // landmarks.csv, calib.json, force.json and force_curve.csv (with a force file), overlay.mp4,
 // report.html. Stage times are appended to `analysis.times`. Returns results.json's document.

@@ -22,7 +22,7 @@ struct Collector {
 
 bool Contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
 
-// The landmark a kinematics message is about: the first SPEC landmark named in its reason (after
+// The landmark a kinematics message is about: the first of the seven landmarks named in its reason (after
 // "where" or "undefined:", so that neither the ankle's X of the crossing nor the knee and hip
 // angles count), else in the whole message.
 std::string LandmarkNamedIn(const std::string& text) {

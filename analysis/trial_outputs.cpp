@@ -1,4 +1,4 @@
-// WriteTrialOutputs: every file of SPEC section 11 for one analysed trial.
+// WriteTrialOutputs: every file of docs/file_formats.md for one analysed trial.
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>

@@ -1,5 +1,5 @@
 // skjump analyze: one command from a recorded trial to the take-off posture, the annotated video
-// and the report (SPEC 11). A thin wrapper over analysis/analyze_trial.h.
+// and the report (docs/file_formats.md). A thin wrapper over analysis/analyze_trial.h.
 #include <chrono>
 #include <cstdio>
 #include <iostream>

@@ -1,5 +1,5 @@
 // skjump calibrate: the image <-> athlete-plane calibration from the 2 m frame's AprilTags (still
-// image or clip), clicked corners and extra control points (SPEC section 4); writes calib.json.
+// image or clip), clicked corners and extra control points (docs/calibration.md); writes calib.json.
 #include <cstdio>
 #include <iostream>
 

@@ -1,4 +1,4 @@
-// skjump force: the force-plate and photocell analysis of one jump (SPEC sections 8 and 9):
+// skjump force: the force-plate and photocell analysis of one jump (docs/force_metrics.md, docs/synchronisation.md):
 // photocell instants, in-run speeds, the metrics of both experiments of the study, and the
 // check of the video's clock against the 0 m photocell.
 #include <cmath>
@@ -217,7 +217,7 @@ void AddForceCommand(CLI::App& app) {
   cmd->add_option("--athlete", o->athlete, "Athlete file (total_mass with equipment normalises the forces), instead of --trial");
   cmd->add_option("--hill", o->hill, "In-run geometry (name in data/hills or a file); default the trial's, else hakuba_k90_takeoff");
   cmd->add_option("--protocol", o->protocol, "exp1 (6-0 m window, 50 Hz), exp2 (take-off study, 20 Hz) or both")->capture_default_str();
-  cmd->add_flag("--json", o->json, "Print the results as one JSON document (SPEC names)");
+  cmd->add_flag("--json", o->json, "Print the results as one JSON document (the metrics' names as keys)");
   cmd->add_option("--out", o->out, "Write force.json here");
   cmd->add_option("--curve", o->curve, "Write the per-sample force_curve.csv here");
   cmd->add_flag("--force", o->force, "Overwrite existing outputs");

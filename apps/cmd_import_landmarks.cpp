@@ -1,5 +1,5 @@
 // skjump import-landmarks: landmarks digitised elsewhere (DeepLabCut CSV, or one frame,x,y CSV
-// per point) written as a skjump landmark file (SPEC 11), optionally with metres.
+// per point) written as a skjump landmark file (docs/file_formats.md §4), optionally with metres.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>

@@ -1,5 +1,5 @@
 // skjump kinematics: landmarks (+ calibration) -> every kinematic quantity of the study
-// (SPEC 5-7): kinematics.csv, by_distance.csv, takeoff_posture.csv and kinematics.json.
+// (docs/kinematic_quantities.md): kinematics.csv, by_distance.csv, takeoff_posture.csv and kinematics.json.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -117,7 +117,7 @@ void Run(const KinematicsCommandOptions& o) {
   if (o.photocell_time) k.photocell_time = *o.photocell_time;
   if (o.photocell_frame) k.photocell_time = k.t0 + *o.photocell_frame / o.fps;
   k.source = o.landmarks;
-  // A mapped custom landmark set (other markers renamed to SPEC names) is not the ski group
+  // A mapped custom landmark set (other markers renamed to the landmark names) is not the ski group
   // the rigid geometry assumes: no completion.
   k.complete_landmarks = !o.no_complete && o.mapping.empty();
 
@@ -232,7 +232,7 @@ void AddKinematicsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "kinematics",
       "Filtered world landmarks, centre of gravity, velocities, the study's angles, the take-off event and the\n"
-      "by-distance samples (SPEC 5-7). Writes --out (kinematics.csv) and, next to it, by_distance.csv,\n"
+      "by-distance samples (docs/kinematic_quantities.md). Writes --out (kinematics.csv) and, next to it, by_distance.csv,\n"
       "takeoff_posture.csv and kinematics.json.");
   auto o = std::make_shared<KinematicsCommandOptions>();
   cmd->add_option("landmarks", o->landmarks, "Landmark file (frame,<name>_u,<name>_v[,_q] or <name>_x,<name>_y)")
@@ -276,7 +276,7 @@ void AddKinematicsCommand(CLI::App& app) {
                 "Write the outputs even when the take-off posture cannot be computed (long gaps)");
   cmd->add_flag("--no-complete", o->no_complete,
                 "Do not complete hidden ankle and ski tail from rigid geometry (knee-toe circles, rigid ski group); "
-                "completion is on by default for the seven SPEC landmarks and off with --mapping");
+                "completion is on by default for the seven landmarks and off with --mapping");
   cmd->add_flag("--json", o->json, "Print kinematics.json to stdout");
   cmd->add_flag("--force", o->force, "Overwrite existing outputs");
   cmd->callback([o] { Run(*o); });

@@ -1,4 +1,4 @@
-// skjump track: the seven landmarks through a clip, from seed points on one frame (SPEC 3, 11).
+// skjump track: the seven landmarks through a clip, from seed points on one frame (docs/landmarks.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
 // skjump: the single executable; every sub-command is a thin wrapper over library calls.
-// Exit codes (SPEC 11): 0 success, 2 bad usage or bad input, 1 internal error.
+// Exit codes (README, "Usage"): 0 success, 2 bad usage or bad input, 1 internal error.
 #include <cstdlib>
 #include <iostream>
 #include <string>

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace skjump {
 namespace {
 
-constexpr double kDefaultCameraDistance = 10.0;  // m, SPEC section 1: "about 10 m away"
+constexpr double kDefaultCameraDistance = 10.0;  // m, the study's camera "about 10 m away" (thesis 4.2.2)
 
 Eigen::Matrix2d Rotation(double deg) {
   const double r = deg * M_PI / 180;
@@ -349,7 +349,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   const std::optional<Eigen::Vector2d> origin_px = CheckOrigin(fit, options, !frame_points.empty(), width, height, placement, report);
   placement["rotation_deg"] = rotation;
   placement["jump_direction"] = JumpDirectionName(ImageJumpDirection(calibration));
-  placement["camera_side"] = placement["jump_direction"];  // SPEC: files record the side filmed
+  placement["camera_side"] = placement["jump_direction"];  // docs/frames_and_time.md §3: files record the side filmed
   placement["tag_size_m"] = options.tag_size.value_or(0.5);
   placement["frame_size_m"] = frame_size;
 
@@ -359,7 +359,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
     std::vector<Eigen::Vector2d> plane, pixels;
     for (const auto& p : points) plane.push_back(p.position), pixels.push_back(p.pixel);
     camera = SolvePlanePose(*intrinsics, plane, pixels, source);
-    // Z points towards the camera (SPEC); the offset plane is on the camera's side.
+    // Z points towards the camera (docs/frames_and_time.md §2); the offset plane is on the camera's side.
     const double signed_offset = camera->Centre().z() >= 0 ? plane_offset : -plane_offset;
     if (camera->Centre().z() < 0 && direction != JumpDirection::kLeft)
       report.warnings.push_back("the camera is on the -Z side of the plane (world X does not point to the image's right?); "

@@ -1,5 +1,5 @@
 #pragma once
-// Calibration of the athlete's plane (SPEC section 4), as `skjump calibrate` and the analyze
+// Calibration of the athlete's plane (docs/calibration.md), as `skjump calibrate` and the analyze
 // pipeline run it:
 //   1. control points: the frame's AprilTag corners found in a still image or a clip (frames
 //      averaged), and/or a points file (clicked corners, photocell posts, the edge);
@@ -31,7 +31,7 @@
 
 namespace skjump {
 
-// The jump's direction in the image: world X points there (SPEC's frames: X forward along the
+// The jump's direction in the image: world X points there (docs/frames_and_time.md §3: X forward along the
 // jump). A camera on the in-run's left side sees the jump go to the image's left.
 enum class JumpDirection { kAuto, kRight, kLeft };
 // "auto" / "right" / "left"; UsageError naming `option` otherwise.
@@ -63,7 +63,7 @@ struct CalibrateOptions {
   CentreMode centre = CentreMode::kAuto;
   PerspectiveMode perspective = PerspectiveMode::kAuto;
   // Perpendicular camera distance (m) assumed for the scale-error estimate when neither
-  // intrinsics nor an oblique view measure it; default 10 m (the study's set-up, SPEC 1).
+  // intrinsics nor an oblique view measure it; default 10 m (the study's set-up, thesis 4.2.2).
   std::optional<double> camera_distance;
   double scale_error_offset = 0.5;  // m, "0.5 m in front of the plane" of the study
   double robust_px = 1.0;

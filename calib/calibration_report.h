@@ -1,5 +1,5 @@
 #pragma once
-// What a calibration tells the user about its own accuracy (SPEC section 4): residuals at the
+// What a calibration tells the user about its own accuracy (docs/calibration.md §6): residuals at the
 // control points in px and mm, the out-of-plane scale error, how far the field of view reaches
 // beyond the control points, and warnings. Stored in calib.json under "report".
 #include <optional>

@@ -1,12 +1,12 @@
 #pragma once
 // Control points: pixels with known coordinates on the calibration plane.
 //
-// Two coordinate systems are used (SPEC section 4):
+// Two coordinate systems are used (docs/calibration.md §2):
 //  - "frame": the 2 m frame's own axes, metres, origin at the centre of tag 0 (the frame's
 //    bottom-left corner), x along the bottom edge towards tag 1, y up towards tag 3. Tag corners
 //    and clicked frame corners are known in this system; the world frame is then placed by the
 //    take-off edge's pixel (origin) and the frame's tilt (rotation, 0 = bottom edge horizontal).
-//  - "world": the take-off frame of SPEC section 2 (origin at the edge, X forward, Y up).
+//  - "world": the take-off frame of docs/frames_and_time.md §2 (origin at the edge, X forward, Y up).
 //    Photocell posts at known s, the edge itself, or points surveyed in the world frame.
 //
 // Points file (CSV, header row, '#' comment lines): `u,v,x,y` in pixels (u right, v down, pixel

@@ -1,5 +1,5 @@
 #pragma once
-// The image <-> athlete-plane mapping that every metre of skjump goes through (SPEC section 4):
+// The image <-> athlete-plane mapping that every metre of skjump goes through (docs/calibration.md §3):
 // a homography from the world plane to undistorted pixels, with optional radial distortion
 // about a centre, and the world frame placed at the take-off edge. Optionally a full camera
 // model (when intrinsics are known), which maps points in planes parallel to the calibration

@@ -1,5 +1,5 @@
 #pragma once
-// Detection of the calibration frame's AprilTags (family tag36h11, SPEC section 4) with
+// Detection of the calibration frame's AprilTags (family tag36h11, docs/calibration.md §1) with
 // libapriltag, and sub-pixel refinement of each tag's outer corners by fitting straight lines to
 // its four black-border edges.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Landmarks from pixels to the world frame (metres) through the plane calibration (SPEC 4).
+// Landmarks from pixels to the world frame (metres) through the plane calibration (docs/calibration.md).
 #include <string>
 
 #include "calib/plane_calibration.h"

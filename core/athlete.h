@@ -1,5 +1,5 @@
 #pragma once
-// The athlete and the equipment carried (SPEC sections 6 and 11).
+// The athlete and the equipment carried (docs/segment_model.md, docs/file_formats.md §2).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -44,7 +44,7 @@ std::vector<EquipmentItem> ParseEquipment(const Json& json, const std::string& f
 std::vector<EquipmentItem> LoadEquipment(const std::filesystem::path& path);
 
 // An athlete object; `equipment` may be a list or a file name relative to `base_dir` and is
-// required (the equipment is about 10 kg on the segments, SPEC 6): a file without it is refused
+// required (the equipment is about 10 kg on the segments, docs/segment_model.md §3): a file without it is refused
 // naming the fix (`skjump athlete init`, or "equipment": [] for a deliberate no-equipment
 // trial). Validates ranges (height 1.2-2.3 m, body mass 30-150 kg, total >= body).
 Athlete ParseAthlete(const Json& json, const std::filesystem::path& base_dir, const std::string& file);

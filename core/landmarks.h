@@ -11,7 +11,7 @@
 
 namespace skjump {
 
-// The seven right-side landmarks of SPEC section 3, in this order.
+// The seven right-side landmarks of docs/landmarks.md §1, in this order.
 inline constexpr std::array<std::string_view, 7> kLandmarkNames = {
     "shoulder", "hip", "knee", "ankle", "toe", "ski_tip", "ski_tail"};
 
@@ -35,7 +35,7 @@ struct LandmarkSeries {
 
 bool IsStandardLandmark(std::string_view name);
 
-// Reads a landmark file of SPEC section 11: `frame,<name>_u,<name>_v[,<name>_q]` in pixels,
+// Reads a landmark file of docs/file_formats.md §4: `frame,<name>_u,<name>_v[,<name>_q]` in pixels,
 // or `<name>_x,<name>_y` in metres (`unit` chooses which columns are read). Unknown landmark
 // names are refused unless `allow_any_names`; frames must be strictly increasing.
 LandmarkSeries ReadLandmarkCsv(const std::string& path, LandmarkUnit unit, bool allow_any_names = false);

@@ -1,5 +1,5 @@
 #pragma once
-// trial.json: one recorded (or synthetic) jump and everything needed to analyse it (SPEC 11).
+// trial.json: one recorded (or synthetic) jump and everything needed to analyse it (docs/file_formats.md §1).
 // Paths inside are relative to the trial file and are returned resolved.
 //
 // {
@@ -42,8 +42,8 @@ struct ForceSource {
   std::filesystem::path file;
   double sample_rate = 0;  // Hz; 0 = take it from the file's t column
   std::string protocol = "experiment_2";
-  std::map<std::string, std::string> columns;  // SPEC name (t, Fa, pc12, ...) -> file column
-  std::map<std::string, double> factors;       // SPEC name -> factor to SI (e.g. N per V)
+  std::map<std::string, std::string> columns;  // channel name (t, Fa, pc12, ...) -> file column
+  std::map<std::string, double> factors;       // channel name -> factor to SI (e.g. N per V)
 };
 
 struct Trial {

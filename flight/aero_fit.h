@@ -1,5 +1,5 @@
 // aero_fit.h — least-squares fit of the study's polynomial form (equations 7-9) to a wind-tunnel
-// table, as the study did for its 4857 postures (seed 1224-1231, 1405-1414).
+// table, as the study did for its 4857 postures (thesis 5.2.2, 5.3.2.a).
 //
 // Conditioning: raw-degree monomials up to alpha^4 theta^5 sigma^5 lambda^4 phi are hopeless
 // as regressors (columns spanning 1 .. 1e22), so the fit is done in scaled variables

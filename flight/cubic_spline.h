@@ -1,5 +1,5 @@
 // cubic_spline.h — interpolating cubic spline with MATLAB's not-a-knot end conditions (the
-// study interpolated its posture knots with MATLAB 7.1's spline, 5.2.3.c, seed 1317).
+// study interpolated its posture knots with MATLAB 7.1's spline, thesis 5.2.3.c).
 // Three knots give the parabola through them, two the straight line, one a constant.
 // Outside [t_first, t_last] the end value is held (not extrapolated): the study froze the
 // posture after its last knot until the landing.

@@ -1,5 +1,5 @@
-// densify.h — the study's interpolation of measured wind-tunnel series (appendix A.1,
-// seed 1789-1800): within an experimental case (all angles fixed but alpha, alpha -5..40 in
+// densify.h — the study's interpolation of measured wind-tunnel series (thesis appendix
+// A.1): within an experimental case (all angles fixed but alpha, alpha -5..40 in
 // 5 deg steps) values between angles of attack come from piecewise cubic Hermite interpolation
 // (PCHIP, Fritsch & Carlson 1980, as MATLAB's pchip); between cases that differ in one angle
 // only, two cases are interpolated linearly and three or more by PCHIP across that angle.

@@ -1,4 +1,4 @@
-// flight_equations.h — the right-hand side of the study's flight equations (seed 1250-1275,
+// flight_equations.h — the right-hand side of the study's flight equations (thesis 5.2.3.a,
 // equations 10-15): planar motion of the jumper-ski centre of gravity under gravity, lift and
 // drag. Rotation is ignored, as in the study (Mueller 1996; Schmoelzer 2002/2005), so the
 // pitching moment does not enter.
@@ -9,7 +9,7 @@
 //   dVy/dt = (-D sin(beta) + L cos(beta)) / m - g (11)
 //   L = rho V^2 S_L / 2,  D = rho V^2 S_D / 2     (12, 13)
 //
-// beta is the angle of the CoG velocity to the horizontal (SPEC section 7), V = |(Vx, Vy)|.
+// beta is the angle of the CoG velocity to the horizontal (docs/kinematic_quantities.md §2), V = |(Vx, Vy)|.
 // World frame: origin at the take-off edge, X forward, Y up (m).
 //
 // Pure header: no I/O, no state. The simulator (flight/flight_simulator.h) and the synthetic
@@ -20,7 +20,7 @@
 
 namespace skjump::flight {
 
-/// The study's constants (seed 1262-1268): total mass with equipment, air density, gravity.
+/// The study's constants (thesis 5.2.3.a, Table 6): total mass with equipment, air density, gravity.
 inline constexpr double kStudyMass = 72.1;     // kg
 inline constexpr double kStudyRho = 1.225;     // kg/m^3
 inline constexpr double kStudyGravity = 9.81;  // m/s^2

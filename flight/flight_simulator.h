@@ -47,7 +47,7 @@ struct SimulationOptions {
   double rounding_step = 0.5;  ///< m, the rules' distance step
 };
 
-/// One row of the output (SPEC names). beta in degrees.
+/// One row of the output (docs/kinematic_quantities.md names). beta in degrees.
 struct TrajectoryPoint {
   double t = 0, CGx = 0, CGy = 0, DCGx = 0, DCGy = 0, Vx = 0, Vy = 0, V = 0, beta = 0;
   double S_L = 0, S_D = 0, Q_M = 0, L = 0, D = 0;

@@ -1,6 +1,6 @@
 // hill_profile.h — a landing-hill profile y(x) in the world frame (origin at the take-off edge,
 // X forward, Y up), made of pieces as in the study's equation 16 for Okurayama K120
-// (seed 1285-1303; data/hills/okurayama_k120.json): cubics, straight lines and circular arcs
+// (thesis 5.2.3.b; data/hills/okurayama_k120.json): cubics, straight lines and circular arcs
 // y = -(sqrt(R^2 - (x - xc)^2) - c).
 //
 // The landing is where the CoG path meets the profile (the study, 5.3.3.c, after Tani 1971 and

@@ -1,4 +1,4 @@
-// posture.h — the flight posture of the study's aerodynamic model (seed 1190-1196, Fig. 30) and
+// posture.h — the flight posture of the study's aerodynamic model (thesis 5.2.1, Fig. 30) and
 // its validity domain.
 //
 //   alpha  angle of attack: skis to the CoG velocity (deg)
@@ -8,7 +8,7 @@
 //   phi    arm angle (deg)
 //
 // The wind-tunnel postures covered alpha -5..60, theta 0..90, sigma 0..90, lambda 0..20 and
-// phi 170..201 (seed 1195); a regression model is only valid there, so every evaluation is checked
+// phi 170..201 (thesis 5.2.1); a regression model is only valid there, so every evaluation is checked
 // against a PostureDomain and a posture outside it is an error, never an extrapolation.
 #pragma once
 
@@ -27,7 +27,7 @@ struct Posture {
   double phi = 170.0;
 };
 
-/// Number of posture variables and their SPEC names in model order (alpha, theta, sigma, lambda, phi).
+/// Number of posture variables and their names in model order (alpha, theta, sigma, lambda, phi).
 inline constexpr int kPostureVariables = 5;
 const std::array<std::string, kPostureVariables>& PostureVariableNames();
 /// Index of a variable name ("alpha".."phi"); -1 when unknown.
@@ -45,7 +45,7 @@ struct PostureDomain {
   std::array<double, kPostureVariables> max{60.0, 90.0, 90.0, 20.0, 201.0};
 };
 
-/// The wind-tunnel ranges of the study (seed 1195).
+/// The wind-tunnel ranges of the study (thesis 5.2.1).
 PostureDomain StudyDomain();
 
 /// One variable outside its range.

@@ -1,5 +1,5 @@
 // posture_polynomial.h — a polynomial in the five posture variables of the study's form
-// (equations 7-9, seed 1224-1231):
+// (equations 7-9, thesis 5.2.2):
 //
 //   P(x0..x4) = sum_{i<=d0} sum_{j<=d1} sum_{k<=d2} sum_{l<=d3} sum_{m<=d4} c_ijklm x0^i x1^j x2^k x3^l x4^m
 //

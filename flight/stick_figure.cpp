@@ -6,7 +6,7 @@
 namespace skjump::flight {
 namespace {
 
-// Table 6 (seed 1266-1277): length (m), mass (kg), centre of mass from the proximal end (m).
+// Table 6 (thesis 5.2.3.a): length (m), mass (kg), centre of mass from the proximal end (m).
 constexpr double kSkiLength = 2.56, kSkiMass = 6.1, kSkiCom = 1.08;  // proximal end: the tail
 constexpr double kFootMass = 4.0;
 constexpr double kShank = 0.43, kShankMass = 6.0, kShankCom = 0.19;  // from the knee

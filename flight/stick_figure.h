@@ -5,7 +5,7 @@
 // angle of the skis to the CoG velocity), the straight leg (ankle -> hip) at theta above the
 // skis, the trunk (hip -> shoulder) bent by sigma = 180 - epsilon towards the skis, the head
 // continuing the trunk, the arms at phi from the trunk. Segment lengths and masses are the
-// study's Table 6 (seed 1266-1277); the figure is placed so that its own centre of mass is the
+// study's Table 6 (thesis 5.2.3.a); the figure is placed so that its own centre of mass is the
 // simulated CoG.
 #pragma once
 

@@ -1,5 +1,5 @@
 // wind_tunnel_table.h — a table of measured postures and their aerodynamic coefficients, the
-// input of the regression fit (seed 1197-1214: S_L = L / (rho U^2 / 2), S_D, Q_M likewise).
+// input of the regression fit (thesis 5.2.1: S_L = L / (rho U^2 / 2), S_D, Q_M likewise).
 //
 // CSV columns: alpha,theta,sigma,lambda,phi,S_L,S_D[,Q_M][,origin]   (deg, m^2, m^3)
 // `origin` is "measured" or says how a row was interpolated; it is optional on input.

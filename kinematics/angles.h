@@ -1,5 +1,5 @@
 #pragma once
-// Angles of SPEC section 7, in degrees, counter-clockwise positive in the right-side view
+// Angles of docs/kinematic_quantities.md, in degrees, counter-clockwise positive in the right-side view
 // (X right, Y up), and the unwrapping that keeps angle series free of 360-degree jumps.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Zero-lag Butterworth low-pass filtering (SPEC section 5), written to give the same numbers as
+// Zero-lag Butterworth low-pass filtering (docs/filtering.md §1), written to give the same numbers as
 // scipy.signal.butter + scipy.signal.filtfilt (checked to 1e-9 against vectors made by
 // tests/data/kinematics/make_filter_vectors.py).
 #include <vector>
@@ -17,7 +17,7 @@ ButterworthCoefficients ButterworthLowPass(int order, double cutoff_hz, double s
 
 // Per-pass cutoff that puts the -3 dB point of the forward-backward (two-pass) filter at
 // `cutoff_hz` (Winter's correction): f_pass = (fs/pi) atan(tan(pi fc/fs) / C) with
-// C = (2^(1/2) - 1)^(1/(2 order)); for order 2, C = (sqrt(2)-1)^(1/4) = 0.802 as in SPEC 5.
+// C = (2^(1/2) - 1)^(1/(2 order)); for order 2, C = (sqrt(2)-1)^(1/4) = 0.802 (docs/filtering.md §3).
 // Throws std::invalid_argument when the corrected cutoff reaches fs/2.
 double DualPassCorrectedCutoff(double cutoff_hz, double sample_rate_hz, int order = 2);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Derivatives of uniformly sampled (filtered) series by finite differences (SPEC section 5).
+// Derivatives of uniformly sampled (filtered) series by finite differences (docs/filtering.md §4).
 // Each contiguous run of finite samples is differentiated on its own: central differences
 // inside, second-order one-sided differences at the run's two ends (flagged, since they are
 // less accurate and more sensitive to the filter's edge behaviour).

@@ -1,6 +1,6 @@
 #pragma once
 // Missing samples in a uniformly sampled series (NaN = missing): contiguous runs of valid
-// samples, and short interior gaps bridged by a cubic before filtering (SPEC sections 3, 5).
+// samples, and short interior gaps bridged by a cubic before filtering (docs/landmarks.md §3).
 #include <cstddef>
 #include <vector>
 

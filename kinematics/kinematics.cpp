@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Quantities of the per-frame table after the landmark columns, in SPEC order.
+// Quantities of the per-frame table after the landmark columns, in the order of docs/kinematic_quantities.md §2.
 const std::vector<std::string> kQuantityOrder = {"CGx",   "CGy",   "Vx",    "Vy",      "V",     "beta",
                                                  "gamma", "alpha", "tau",   "kappa",   "theta", "epsilon",
                                                  "sigma", "knee",  "hip",   "thigh",   "shank", "foot",
@@ -50,7 +50,7 @@ double PerPass(double cutoff, double sample_rate, const KinematicsOptions& o) {
   return o.dual_pass_correction ? DualPassCorrectedCutoff(cutoff, sample_rate, o.order) : cutoff;
 }
 
-// Landmark names in SPEC order first, then any others in file order.
+// Landmark names in kLandmarkNames order first, then any others in file order.
 std::vector<int> OrderedLandmarks(const LandmarkSeries& series) {
   std::vector<int> order;
   for (const auto& name : kLandmarkNames)

@@ -1,5 +1,5 @@
 #pragma once
-// From world landmarks to every kinematic quantity of the study (SPEC sections 5-7), in one
+// From world landmarks to every kinematic quantity of the study (docs/kinematic_quantities.md, docs/filtering.md), in one
 // call: gap filling, zero-lag Butterworth filtering per contiguous run, the five-segment centre
 // of gravity, velocities, the angles and their angular velocities, the take-off event, the
 // 0 m photocell instant and the by-distance samples.
@@ -8,7 +8,7 @@
 //   if (!k.takeoff) std::cerr << k.takeoff_problem;
 //   k.frames.Column("tau")[i], k.takeoff->values.at("epsilon"), k.by_distance[5].values.at("dVx")
 //
-// Quantities are named as in SPEC section 7 (CGx, CGy, Vx, Vy, V, beta, gamma, alpha, tau,
+// Quantities are named as in docs/kinematic_quantities.md §2 (CGx, CGy, Vx, Vy, V, beta, gamma, alpha, tau,
 // kappa, theta, epsilon, sigma, knee, hip, thigh, shank, foot, kappa_dot, tau_dot). A quantity
 // whose landmarks are not in the series is omitted (e.g. gamma, alpha, theta without the skis,
 // as for a walking trial); the take-off event and the by-distance rows need the ski landmarks.
@@ -38,7 +38,7 @@ struct KinematicsOptions {
   CutoffMode cutoff_mode = CutoffMode::kFixed;
   double cutoff_hz = 6.0;             // overall -3 dB point with dual_pass_correction, else per pass
   int order = 2;                      // per pass; run forward and backward
-  bool dual_pass_correction = false;  // SPEC 5: raise the per-pass cutoff so the overall one is fc
+  bool dual_pass_correction = false;  // docs/filtering.md §3: raise the per-pass cutoff so the overall one is fc
   EdgeHandling edge = EdgeHandling::kQuadratic;  // how runs are extended (zero_lag_filter.h)
   int max_gap = 5;                    // frames; longer gaps stay gaps
   // s: near the ends of the CoG's run, Vx and Vy are the slopes of the quadratic fitted over
@@ -63,7 +63,7 @@ struct KinematicsOptions {
   ResidualAnalysisOptions residual;   // for kAuto (order and correction are taken from above)
   std::string source = "landmarks";   // named in messages (the landmark file)
   // Hidden ankle and ski tail placed from rigid-body geometry before gap filling
-  // (landmark_completion.h); only when all seven SPEC landmarks are in the series.
+  // (landmark_completion.h); only when all seven landmarks (docs/landmarks.md §1) are in the series.
   // completion.min_quality also decides which samples are trusted at all: one with a lower
   // quality is treated as missing (a gap), with or without completion.
   bool complete_landmarks = true;
@@ -101,7 +101,7 @@ struct DroppedRun {
 struct KinematicsTable {
   std::vector<int> frames;
   std::vector<double> t;
-  std::vector<std::string> columns;  // kinematics.csv columns after frame,t, in SPEC order
+  std::vector<std::string> columns;  // kinematics.csv columns after frame,t, in docs/kinematic_quantities.md §2 order
   std::map<std::string, std::vector<double>> values;  // every column, plus thigh_dot, shank_dot,
                                                       // foot_dot, Ax, Ay (CoG acceleration)
   std::vector<bool> one_sided;  // a derivative in this frame used a one-sided difference
@@ -139,7 +139,7 @@ struct KinematicsResult {
   int frame_step = 1;       // frames between rows (2 when every second frame was digitised)
   double sample_rate = 0;   // fps / frame_step
   std::optional<int> split_frame;  // split_at_takeoff: the first frame of the flight side
-  std::vector<std::string> landmarks;  // names in the series, SPEC order first
+  std::vector<std::string> landmarks;  // names in the series, kLandmarkNames order first
   bool ski_trial = false;   // all seven landmarks: ski quantities, events and by-distance rows
   KinematicsTable frames;
   std::vector<CoordinateFilter> filter;

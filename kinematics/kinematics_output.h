@@ -1,5 +1,5 @@
 #pragma once
-// The files of SPEC section 11 for a KinematicsResult, as text (apps/ writes them atomically):
+// The files of docs/file_formats.md §7 for a KinematicsResult, as text (apps/ writes them atomically):
 // kinematics.csv (per frame), by_distance.csv (rows at 0..5 m), takeoff_posture.csv (one row per
 // trial; many trials can be appended to one file) and kinematics.json (everything else: filter,
 // gaps, events, problems).
@@ -23,7 +23,7 @@ std::string TakeoffPostureHeader();
 // Throws InputError with the reason when the trial has no take-off.
 std::string TakeoffPostureCsvRow(const KinematicsResult& result, const std::string& label);
 
-// kinematics.json: the summary (SPEC names as keys; NaN as null).
+// kinematics.json: the summary (the quantities' names as keys; NaN as null).
 Json KinematicsJson(const KinematicsResult& result);
 
 }  // namespace skjump

@@ -25,7 +25,7 @@ LandmarkMapping LoadLandmarkMapping(const std::filesystem::path& path) {
   if (!(mapping.scale > 0)) throw InputError(file, "field 'scale'", "must be positive");
   if (json.contains("frame")) mapping.frame_column = RequireString(json, "frame", file);
   if (!json.contains("landmarks") || !json.at("landmarks").is_object() || json.at("landmarks").empty())
-    throw InputError(file, "field 'landmarks'", "is missing or empty", "map SPEC names to columns, e.g. {\"hip\": \"RGT\"}");
+    throw InputError(file, "field 'landmarks'", "is missing or empty", "map the landmark names to columns, e.g. {\"hip\": \"RGT\"}");
   const bool px = mapping.unit == LandmarkUnit::kPixels;
   for (const auto& [name, value] : json.at("landmarks").items()) {
     if (!IsStandardLandmark(name))

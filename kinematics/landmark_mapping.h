@@ -1,6 +1,6 @@
 #pragma once
 // Landmark files with other column names (public biomechanics data, a walking trial with hip,
-// knee, ankle and toe markers, DeepLabCut-style names): a mapping file names, for each SPEC
+// knee, ankle and toe markers, DeepLabCut-style names): a mapping file names, for each skjump
 // landmark, the columns that hold it.
 //
 // mapping.json:
@@ -24,13 +24,13 @@ struct LandmarkMapping {
   LandmarkUnit unit = LandmarkUnit::kMetres;
   double scale = 1;
   std::string frame_column = "frame";
-  std::map<std::string, std::pair<std::string, std::string>> columns;  // SPEC name -> (x, y) columns
+  std::map<std::string, std::pair<std::string, std::string>> columns;  // landmark name -> (x, y) columns
 };
 
-// Throws InputError naming the file and the field (unknown SPEC landmark names, bad unit).
+// Throws InputError naming the file and the field (unknown landmark names, bad unit).
 LandmarkMapping LoadLandmarkMapping(const std::filesystem::path& path);
 
-// Reads a landmark CSV through a mapping; the series carries the SPEC names. Frames must be
+// Reads a landmark CSV through a mapping; the series carries the landmark names. Frames must be
 // whole numbers, strictly increasing; cells numeric or empty (InputError with file, line, column).
 LandmarkSeries ReadMappedLandmarks(const std::string& csv_path, const LandmarkMapping& mapping);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The segment model of SPEC section 6: Winter's (1990) segment table plus the equipment.
+// The segment model of docs/segment_model.md: Winter's (1990) segment table plus the equipment.
 // The flight model's Table 6 (skis, foot, shank, thigh, trunk, head_neck, arms) and the video
 // model of chapter 4 (five rigid segments HAT, thigh, shank, foot, skis between the seven
 // landmarks) come from the same table, so both agree on the masses.

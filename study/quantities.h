@@ -1,5 +1,5 @@
 #pragma once
-// The names of the stored quantities, as in the SPEC (sections 7 and 8) and results.json.
+// The names of the stored quantities, as in docs/kinematic_quantities.md, docs/force_metrics.md and results.json.
 // The schema, the store and the study's metric catalogue are all built from these lists,
 // so a name is spelled in one place only.
 #include <array>

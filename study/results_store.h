@@ -4,7 +4,7 @@
 // every result of that trial (no duplicates) and keeps what the document does not say (e.g. the
 // distance registered from a competition's trial table).
 //
-// results.json (SPEC names as keys; every number may be null):
+// results.json (the documented names as keys; every number may be null):
 //   {"software_version", "trial": {"id", "file", "athlete": {"name", "height", "body_mass", "total_mass"},
 //    "session": {"date", "hill", "conditions"}, "round", "distance", "speed"},
 //    "inputs": {"video": {"path", "sha256"}, "force": {...}, "calibration": {...}, "landmarks": {...}},

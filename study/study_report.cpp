@@ -424,7 +424,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
     Table table;
     table.name = "force_curves";
     table.title = "Force curves on the normalised take-off time";
-    table.note = "0 % where the force rises through body weight, 100 % where it falls back (SPEC 8)";
+    table.note = "0 % where the force rises through body weight, 100 % where it falls back (docs/force_metrics.md §7)";
     table.header = {"athlete", "trial", "round", "normalised_time_pct", "relative_force"};
     auto chosen = Split(options.curve_athletes);
     for (const auto& name : chosen)

@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// experiment3_chapter4.per_metre_0_5m keys -> SPEC quantity names.
+// experiment3_chapter4.per_metre_0_5m keys -> quantity names (docs/kinematic_quantities.md).
 const std::map<std::string, std::string> kReferenceKeys = {
     {"hip_angle_eps_deg", "epsilon"}, {"leg_ski_angle_theta_deg", "theta"}, {"attack_angle_alpha_deg", "alpha"},
     {"ski_angle_gamma_deg", "gamma"}, {"leg_angle_tau_deg", "tau"}, {"leg_angular_velocity_tau_dot_deg_s", "tau_dot"},

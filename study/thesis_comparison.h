@@ -16,7 +16,7 @@ namespace skjump::study {
 
 // One printed value: a group's mean +-SD at a distance (group "all12" for the 12 jumpers together).
 struct ThesisValue {
-  std::string quantity;  // SPEC name: epsilon, theta, alpha, gamma, tau, tau_dot, kappa, kappa_dot, Vx, Vy, dVy, beta, DCGy
+  std::string quantity;  // quantity name: epsilon, theta, alpha, gamma, tau, tau_dot, kappa, kappa_dot, Vx, Vy, dVy, beta, DCGy
   int distance = 0;      // m after the edge
   std::string group;     // Hip_Large, Hip_Small or all12
   double mean = 0;

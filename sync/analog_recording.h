@@ -1,11 +1,11 @@
 #pragma once
-// Analog recordings of the force plate and its photocells (SPEC sections 8 and 11): force.csv
+// Analog recordings of the force plate and its photocells (docs/force_metrics.md, docs/file_formats.md §6): force.csv
 // with a header `t,Fa,pc12,pc10,pc6,pc0` (s, N, V) at any constant rate, other column names
 // mapped, per-channel units and calibration factors (volts to newtons).
 //
-// Channel names are the SPEC's: `t`, `Fa` and `pc<s>` for the photocell at s metres before the
+// Channel names are the documented ones: `t`, `Fa` and `pc<s>` for the photocell at s metres before the
 // edge (pc12, pc10, pc6, pc0; pc13 in experiment 1). A file column is found by the mapping
-// (SPEC name -> file column) or else by the SPEC name itself; every header column named
+// (channel name -> file column) or else by the channel name itself; every header column named
 // `pc<number>` is read as a photocell.
 #include <map>
 #include <string>
@@ -16,10 +16,10 @@
 namespace skjump {
 
 // How a file's columns become SI channels; filled from trial.json's "force" object or options.
-//   columns: SPEC name -> file column (e.g. {"Fa": "Fz_total", "pc0": "cell_edge"})
-//   units:   SPEC name -> unit of the file column: Fa in "N" (default), "kN", "V" or "mV";
+//   columns: channel name -> file column (e.g. {"Fa": "Fz_total", "pc0": "cell_edge"})
+//   units:   channel name -> unit of the file column: Fa in "N" (default), "kN", "V" or "mV";
 //            photocells in "V" (default) or "mV"; t in "s" (default) or "ms"
-//   factors: SPEC name -> calibration factor applied after the unit: N per V for a force
+//   factors: channel name -> calibration factor applied after the unit: N per V for a force
 //            recorded in volts (required then), a gain correction otherwise (default 1)
 struct AnalogImport {
   std::map<std::string, std::string> columns;
@@ -63,7 +63,7 @@ struct AnalogRecording {
   int PhotocellIndex(const std::string& name) const;
 };
 
-// The SPEC name of the photocell at `s` m before the edge: "pc" + s ("pc0", "pc12", "pc6.2").
+// The channel name of the photocell at `s` m before the edge: "pc" + s ("pc0", "pc12", "pc6.2").
 std::string PhotocellName(double s);
 
 // Builds a recording from a parsed table. Throws InputError naming the file and line for

@@ -1,6 +1,6 @@
 #pragma once
-// Force-plate analysis of the take-off (SPEC section 8, thesis equations 1 and 2, seed 460-470
-// and 615-640): photocell instants, in-run speeds, the along-track position s(t), the net force
+// Force-plate analysis of the take-off (docs/force_metrics.md; thesis 2.2.4 and 3.2.3.a,
+// equations 1 and 2): photocell instants, in-run speeds, the along-track position s(t), the net force
 // the athlete produces and every metric of both experiments of the study.
 //
 // Time base: t = 0 at the 0 m photocell (its cut edge by default); the recorder clock is kept as
@@ -62,7 +62,7 @@ struct ForceOptions {
   double g = 9.81;
 };
 
-// Experiment 1 (competition study, seed 320-330, 540): the 6 m to 0 m window.
+// Experiment 1 (competition study, thesis 2.2.4): the 6 m to 0 m window.
 struct Experiment1Metrics {
   double F_mean_6_0 = 0;  // N/kgBw
   double Fz_peak = 0;     // N/kgBw
@@ -72,7 +72,7 @@ struct Experiment1Metrics {
   double cutoff = 0;            // Hz
 };
 
-// Experiment 2 (take-off study, seed 615-640).
+// Experiment 2 (take-off study, thesis 3.2.3.a).
 struct Experiment2Metrics {
   double Fmax1 = 0, Fmax1_t = 0, Fmax1_s = 0;  // N/kgBw on the curved part, its time and s
   double Fmax2 = 0, Fmax2_t = 0, Fmax2_s = 0;  // on the straight part

@@ -106,7 +106,7 @@ TEST(ForceAnalysis, PhotocellTimesWithinOneSampleOfTheExactInstants) {
   }
 }
 
-// The method against the physics it measures: its biases, stated (SPEC 8) and bounded here.
+// The method against the physics it measures: its biases, stated (docs/force_metrics.md §8) and bounded here.
 TEST(ForceAnalysis, MethodBiasesAgainstThePhysicalTruth) {
   const ForceAnalysis a = Analyze("force_2000.csv");
   const Json& phys = Reference().at("physical");

@@ -1,5 +1,5 @@
 #pragma once
-// force.json and force_curve.csv (SPEC sections 8 and 11): the metrics under the SPEC's names
+// force.json and force_curve.csv (docs/file_formats.md §8): the metrics under their names (docs/force_metrics.md)
 // at the top level (F_mean_6_0, Fz_peak, I_6_0, Fmax1, Fmax2, F2_F1, Vmax, DCG_min, T1, DCG_0m,
 // Ts_s, Ts_t), with the photocell instants, in-run speeds, filters, rate check, warnings and,
 // when checked, the video sync.

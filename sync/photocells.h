@@ -1,5 +1,5 @@
 #pragma once
-// Photocell edge detection (SPEC section 8, PREAMBLE): a light curtain's voltage sits at an idle
+// Photocell edge detection (docs/force_metrics.md §2): a light curtain's voltage sits at an idle
 // level (5 V) and moves to another (~0 V) while the beam is cut. Noise and contact bouncing are
 // handled by a Schmitt trigger (two thresholds) and a minimum pulse width; the edge time is the
 // sub-sample instant where the signal crosses the middle between the two levels (linear

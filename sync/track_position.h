@@ -1,5 +1,5 @@
 #pragma once
-// The athlete's along-track position s(t) from the photocell instants (SPEC section 8): the
+// The athlete's along-track position s(t) from the photocell instants (docs/force_metrics.md §2): the
 // in-run speed between two photocells is their distance over their time difference, and s(t)
 // runs linearly between them with that speed; before the first and after the last photocell
 // the nearest segment's speed is continued.

@@ -1,5 +1,5 @@
 #pragma once
-// Video and force on one clock (SPEC section 9). The trigger photocell (12 m) starts the camera:
+// Video and force on one clock (docs/synchronisation.md). The trigger photocell (12 m) starts the camera:
 // video frame n is at t_trigger + latency + n / fps on the trial time base (t = 0 at the 0 m
 // photocell). The sync is checked, not trusted: the video time at which the ankle passes a
 // photocell's position (the take-off, ankle X = 0, for the 0 m cell) must agree with that

@@ -38,7 +38,7 @@ struct BodyGeometry {
   static BodyGeometry ForAthlete(const AnthropometricTable& table, const Athlete& athlete);
 };
 
-// The five angles of the planar chain, degrees, SPEC section 7 conventions (counter-clockwise
+// The five angles of the planar chain, degrees, docs/kinematic_quantities.md conventions (counter-clockwise
 // positive in the right-side view).
 struct BodyAngles {
   double gamma = 0;      // ski, ang(ski_tip - ski_tail)

@@ -1,16 +1,16 @@
 #pragma once
-// The force metrics of SPEC section 8 for a synthetic trial, twice:
+// The force metrics of docs/force_metrics.md for a synthetic trial, twice:
 //  - physical: from the generated motion itself (the true maximum CoG velocity normal to the
 //    in-run, the true displacement, the noise-free force's maxima without filtering, the exact
 //    inflection of the loading ramp);
-//  - method: SPEC section 8's procedure applied to the noise-free recording (Fa_clean), written
+//  - method: the study's procedure (docs/force_metrics.md) applied to the noise-free recording (Fa_clean), written
 //    here independently of sync/: 2nd-order Butterworth zero-lag at 20 Hz (50 Hz for the
-//    experiment-1 window metrics, SPEC section 5), Ts = the inflection of the filtered loading
+//    experiment-1 window metrics, docs/filtering.md §1), Ts = the inflection of the filtered loading
 //    ramp after the 10 m photocell, F = Fa - m g cos(slope(s)) - m v^2/r on the curve
 //    (F = Fa - m g cos(slope) on the table) with s(t) the ankle's true along-track position and
 //    v the photocell speed over the curve, (10 - 6) m / (t6 - t10), integrated (trapezoids)
 //    from Ts with v(Ts) = 0 up to the 0 m photocell.
-// The difference between the two measures the method (SPEC 8: the ramp's missed deficit, the
+// The difference between the two measures the method (docs/force_metrics.md §8: the ramp's missed deficit, the
 // filter's smoothing of the centrifugal step); implementations of the method are held to the
 // method values.
 #include <string>

@@ -33,7 +33,7 @@ double Lerp(double x, double x0, double x1, double y0, double y1) {
 
 // The force style: the net normal acceleration held on the transition curve. Low F2/F1 (K.F.,
 // 1.04-1.09) pushes already on the curve; high F2/F1 (N.K., 1.50) lets the centrifugal load sink
-// him a little and pushes late (Fig. 15, seed 726-736).
+// him a little and pushes late (thesis 3.3.5, Fig. 15).
 double CurveLevelForStyle(double f2_f1) {
   if (f2_f1 <= 1.28) return Lerp(f2_f1, 1.05, 1.28, 2.5, -0.3);
   return Lerp(f2_f1, 1.28, 1.5, -0.3, -0.9);

@@ -16,7 +16,7 @@
 //     on (ending on the flight's angles and angular velocities); the knee and
 //     the skis' place along the track are solved so that the segment-model CoG is exactly the
 //     CoG above (knees and hips extend as h rises).
-//   - The contact force normal to the in-run is SPEC section 8's model on these coordinates:
+//   - The contact force normal to the in-run is the net-force model of docs/force_metrics.md §3 on these coordinates:
 //     N = m (h'' + g cos(slope(s_c)) + v^2 / r(s_c)) with v = -ds_c/dt, r = 85 m on the
 //     transition (infinite on the table). The force plate carries the share PlateFraction(t) of
 //     it (0 before the skis reach it, a 10 ms loading ramp, then 1).
@@ -90,7 +90,7 @@ class SynthMotion {
   double HoldHeight() const { return h_hold_; }
   double CrouchKnee() const { return crouch_knee_; }  // knee when the plate takes the load
 
-  // Normal contact force on the skis (N): SPEC section 8's model above; 0 from the edge on.
+  // Normal contact force on the skis (N): the model above (docs/force_metrics.md §3); 0 from the edge on.
   double ContactForce(double t) const;
   // Share of the contact force on the force plate (0 before the load arrives, 1 after the ramp).
   double PlateFraction(double t) const;

@@ -242,7 +242,7 @@ TEST(SynthMotion, SubjectMHReproducesTheChapterFiveFlightModel) {
     EXPECT_NEAR(s.posture.sigma, sigma[i], 1.5) << "t=" << times[i];
   }
   EXPECT_NEAR(SampleTruth(m, 0).posture.epsilon, knots.at("eps_at_takeoff_MH_deg").at("value").get<double>(), 1e-6);
-  // M.H. flexes the hip again after its maximum extension near 0.09 s (seed 1311): epsilon peaks
+  // M.H. flexes the hip again after its maximum extension near 0.09 s (thesis 5.2.3.c): epsilon peaks
   // between 0.07 and 0.11 s.
   double best_t = 0, best = -1;
   for (double t = 0; t < 0.2; t += 0.001) {

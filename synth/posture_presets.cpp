@@ -7,7 +7,7 @@ namespace {
 
 PostureKnot Knot(double at) { return PostureKnot{at, {}, {}, {}, {}, {}, {}}; }
 
-// Chapter 4, Hip_Large group (n = 6), by the ankle's X (seed 901-932, 967-980, 1008).
+// Chapter 4, Hip_Large group (n = 6), by the ankle's X (thesis 4.3.1, 4.3.2, 4.4.1.a).
 PosturePreset HipLarge() {
   PosturePreset p;
   p.name = "hip_large";
@@ -33,7 +33,7 @@ PosturePreset HipLarge() {
   p.notes = {
       "kappa at 3 and 4 m (21.5, 18.9 deg) integrated from the trunk angular velocities of Fig. 19d "
       "(-17.9, -64.8, -58.4 deg/s at 2, 3, 4 m); the thesis prints no kappa there",
-      "epsilon, theta, alpha, gamma at 5 m are the means of all 12 jumpers (seed 1008)",
+      "epsilon, theta, alpha, gamma at 5 m are the means of all 12 jumpers (thesis 4.4.1.a)",
       "knee 116 deg at the 0 m photocell so that the chapter-3 hip angle stays below 95 deg",
       "F2/F1 1.32 and Vmax 2.38 m/s: large hip angles go with a late force (Hip-0m vs F2/F1, r = 0.60) "
       "and the group's high take-off (Vy -1.88 m/s at 1 m)"};
@@ -66,7 +66,7 @@ PosturePreset HipSmall() {
   p.notes = {
       "gamma at take-off -9.1 deg: the thesis gives only the mean of all 12 jumpers (about -9 for the group)",
       "kappa at 3 and 4 m (19.0, 18.7 deg) integrated from Fig. 19d (43.8, 2.1, -15.3 deg/s at 2, 3, 4 m)",
-      "epsilon, theta, alpha, gamma at 5 m are the means of all 12 jumpers (seed 1008)",
+      "epsilon, theta, alpha, gamma at 5 m are the means of all 12 jumpers (thesis 4.4.1.a)",
       "edge speed 23.7 m/s: the group was faster (Vx 23.84 vs 23.49 m/s at 4 m)",
       "F2/F1 1.18 and Vmax 2.25 m/s: small hip angles go with an early force (Hip-0m vs F2/F1, r = 0.60)"};
   return p;
@@ -97,12 +97,12 @@ PosturePreset MH() {
   p.vmax = 2.37;
   p.f2_f1 = 1.28;
   p.notes = {
-      "epsilon 133.0 deg at take-off (seed 1751) and sigma 29.7/32.8/36.3/36.2 deg at 0.10/0.15/0.20/0.30 s, "
-      "theta 66.7/60.4/53.2/45.6 and alpha -2.2/2.9/9.5/15.8 deg (seed 1593-1605, shared by all chapter-5 models)",
-      "maximum hip extension at 0.09 s (seed 1311) with sigma 29.6 deg (the case study's limit)",
+      "epsilon 133.0 deg at take-off (thesis 6.1) and sigma 29.7/32.8/36.3/36.2 deg at 0.10/0.15/0.20/0.30 s, "
+      "theta 66.7/60.4/53.2/45.6 and alpha -2.2/2.9/9.5/15.8 deg (thesis 5.4.3.a, shared by all chapter-5 models)",
+      "maximum hip extension at 0.09 s (thesis 5.2.3.c) with sigma 29.6 deg (the case study's limit)",
       "theta 83.4 and gamma -9.1 deg at take-off: the thesis is silent for M.H.; the Hip_Large mean and the "
       "all-12 mean are used",
-      "knee 121.1 deg, Vmax 2.37 m/s, F2/F1 1.28, 23.31 m/s from chapter 3 (Fig. 15, seed 726-740); with "
+      "knee 121.1 deg, Vmax 2.37 m/s, F2/F1 1.28, 23.31 m/s from chapter 3 (thesis 3.3.5, Fig. 15); with "
       "epsilon 133 the chapter-3 hip angle comes out near 103 deg, not the 91.3 deg of Fig. 15d: the thesis's "
       "chapters 3 and 4 disagree for M.H. and the chapter 4/5 hip angle is kept"};
   return p;

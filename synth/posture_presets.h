@@ -1,10 +1,10 @@
 #pragma once
 // The take-off and early-flight postures the synthetic athlete reproduces (`--posture`): the
-// chapter-4 group means Hip_Large and Hip_Small along 0-5 m (seed 888-1010, Figs. 18-24) and the
-// chapter-5 flight model of subject M.H. (seed 1290-1340, 1593-1605, Table 7), with the in-run
-// speed and force style of the chapter-3 jumpers (seed 725-746, Table 5).
+// chapter-4 group means Hip_Large and Hip_Small along 0-5 m (thesis 4.3, Figs. 18-24) and the
+// chapter-5 flight model of subject M.H. (thesis 5.2.3.c, 5.4.3.a, Table 7), with the in-run
+// speed and force style of the chapter-3 jumpers (thesis 3.3.5, Table 5).
 //
-// A knot gives target angles (SPEC section 7, degrees) at a place: the ankle's X in metres
+// A knot gives target angles (docs/kinematic_quantities.md, degrees) at a place: the ankle's X in metres
 // (chapter 4's by-distance values) or the time after take-off (chapter 5's spline knots). Only
 // the angles the thesis gives (or that follow from its other values) are set; the motion model
 // derives the ski, leg and trunk angles from them (gamma from alpha and the simulated beta,

@@ -1,12 +1,12 @@
 #pragma once
 // calib.png of a synthetic trial: the trial's camera viewing the 2 m x 2 m calibration frame that
 // stands in the calibration plane Z = 0 over the in-run near the edge, with a tag36h11 AprilTag
-// centred on each corner (SPEC section 4: id 0 bottom-left, 1 bottom-right, 2 top-right,
+// centred on each corner (docs/calibration.md §1: id 0 bottom-left, 1 bottom-right, 2 top-right,
 // 3 top-left as seen by the camera), the frame's bars (their centre lines meet at the corners) and
 // the scene with the take-off edge (world origin) visible.
 //
-// Pixel convention: corners_px and origin_px use SPEC's (pixel centres at integer coordinates).
-// libapriltag reports tag centres with pixel centres at +0.5, i.e. (0.5, 0.5) more than SPEC's:
+// Pixel convention: corners_px and origin_px use skjump's (pixel centres at integer coordinates).
+// libapriltag reports tag centres with pixel centres at +0.5, i.e. (0.5, 0.5) more than skjump's:
 // subtract 0.5 from its u and v (measured in render_calibration_test.cpp: without the shift the
 // centres are off by about (+0.45, +0.4) px, with it within 0.33 px).
 #include <array>

@@ -1,4 +1,4 @@
-// calib.png is faithful: libapriltag finds the four tag36h11 tags with the SPEC's ids at the
+// calib.png is faithful: libapriltag finds the four tag36h11 tags with the documented ids (docs/calibration.md §1) at the
 // projected frame corners, and the layout reports where the frame stands and where the edge images.
 #include "synth/render_calibration.h"
 
@@ -42,7 +42,7 @@ std::vector<Detection> DetectTags(const cv::Mat& bgr) {
   for (int i = 0; i < zarray_size(found); ++i) {
     apriltag_detection_t* d;
     zarray_get(found, i, &d);
-    // libapriltag puts pixel centres at +0.5 (pixel (0, 0) spans [0, 1]); SPEC's pixel centres
+    // libapriltag puts pixel centres at +0.5 (pixel (0, 0) spans [0, 1]); skjump's pixel centres
     // are at integer coordinates. Measured here: without this shift every centre is off by
     // about (+0.45, +0.4) px.
     out.push_back({d->id, {d->c[0] - 0.5, d->c[1] - 0.5}});

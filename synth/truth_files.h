@@ -1,7 +1,7 @@
 #pragma once
 // The truth files of a synthetic trial (PREAMBLE "Shared formats"):
 //   truth/frames.csv   per video frame: frame,t, <name>_u,_v,_x,_y,_visible for the seven
-//                      landmarks, CGx,CGy,Vx,Vy,V, the SPEC section-7 angles, kappa_dot,tau_dot
+//                      landmarks, CGx,CGy,Vx,Vy,V, the angles of docs/kinematic_quantities.md, kappa_dot,tau_dot
 //   truth/takeoff.json the posture at the ankle's X = 0 crossing and at the 0 m photocell, the
 //                      by-distance values at 0..5 m, the force metrics (method and physical),
 //                      the photocell times and the sync offset

@@ -1,5 +1,5 @@
 #pragma once
-// SPEC section 7's quantities computed from exact (unfiltered) landmarks and the exact CoG
+// The quantities of docs/kinematic_quantities.md computed from exact (unfiltered) landmarks and the exact CoG
 // velocity: the synthetic truth. Written independently of kinematics/ so that the two can be
 // compared.
 #include <array>
@@ -18,7 +18,7 @@ struct TruthPosture {
 // Landmarks in kLandmarkNames order (m), CoG velocity (m/s).
 TruthPosture ComputeTruthPosture(const std::array<Eigen::Vector2d, 7>& landmarks, const Eigen::Vector2d& velocity);
 
-// Names and values in SPEC order: beta, gamma, alpha, tau, kappa, theta, epsilon, sigma, knee,
+// Names and values in the documented order: beta, gamma, alpha, tau, kappa, theta, epsilon, sigma, knee,
 // hip, thigh, shank, foot.
 const std::vector<std::string>& TruthPostureNames();
 std::vector<double> TruthPostureValues(const TruthPosture& posture);

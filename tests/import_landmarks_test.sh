@@ -74,7 +74,7 @@ assert set(d["points"]) == {"shoulder", "hip", "knee", "ankle", "toe", "ski_tip"
 assert d["points"]["hip"] == frames and d["points"]["knee"] == frames - len(range(0, frames, 17)), d["points"]
 print(f"  summary: {frames} frames, skipped {d['skipped']}")
 PY
-# The imported file is a landmark file (SPEC 11) with the landmarks in the standard order.
+# The imported file is a landmark file (docs/file_formats.md §4) with the landmarks in the standard order.
 head -n 2 "$tmp/dlc_imported.csv" >"$tmp/seed_row.csv"
 grep -q "^frame,shoulder_u,shoulder_v,shoulder_q,hip_u" "$tmp/seed_row.csv" || fail "imported header: $(head -n1 "$tmp/seed_row.csv")"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Writing landmark files (SPEC 11): `frame,<name>_u,<name>_v,<name>_q` in pixels and, when a
+// Writing landmark files (docs/file_formats.md §4): `frame,<name>_u,<name>_v,<name>_q` in pixels and, when a
 // calibration is given, `<name>_x,<name>_y` in metres in the athlete's plane (through
 // WorldLandmarks of calib/world_landmarks.h), in one file that core/landmarks.h reads in either unit.
 #include <string>

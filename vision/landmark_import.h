@@ -1,5 +1,5 @@
 #pragma once
-// Landmarks digitised elsewhere, brought into skjump's landmark series (pixels, SPEC 11).
+// Landmarks digitised elsewhere, brought into skjump's landmark series (pixels, docs/file_formats.md §4).
 //
 // DeepLabCut CSV: header rows `scorer`, optionally `individuals` (multi-animal projects),
 // `bodyparts` and `coords` (x, y, likelihood per body part), then one row per frame whose first

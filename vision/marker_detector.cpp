@@ -195,7 +195,7 @@ std::optional<MarkerAssignment> AssignRightSide(const std::vector<Eigen::Vector2
         tail = b;
       }
   if (p[tip].x() < p[tail].x()) std::swap(tip, tail);
-  const double height = longest / 1.46;  // ski length = 1.46 x height (SPEC 6)
+  const double height = longest / 1.46;  // ski length = 1.46 x height (thesis Table 6)
   // Winter's segment lengths as fractions of height: trunk (hip-shoulder) 0.288, thigh 0.245,
   // shank 0.246, foot (ankle-toe) about 0.11.
   const std::array<double, 4> expected = {0.288, 0.245, 0.246, 0.11};

@@ -1,5 +1,5 @@
 #pragma once
-// Drawing of the annotated video (SPEC 11 overlay.mp4): the stick figure of the seven landmarks,
+// Drawing of the annotated video (overlay.mp4): the stick figure of the seven landmarks,
 // the hip and knee angle arcs, tau/kappa/theta/gamma against the horizontal, the CoG and its
 // path, the velocity vector, the take-off edge and 0..5 m marks, frame number and time, and an
 // inset of the force curve with a cursor. Everything arrives in pixels already; this file only

@@ -3,7 +3,7 @@
 // sub-pixel point, a normalised cross-correlation (NCC) search with a parabola fit of the peak,
 // and a Lucas-Kanade refinement (translation, with gain and offset normalised away).
 //
-// Pixel centres are at integer coordinates (SPEC 11): a patch of half-size h sampled at (u, v)
+// Pixel centres are at integer coordinates (docs/frames_and_time.md §5): a patch of half-size h sampled at (u, v)
 // has its centre element exactly at (u, v). Images may be grey (CV_8UC1) or BGR (CV_8UC3);
 // only the small regions needed are converted, so a call costs microseconds, not a frame.
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Seed points for the tracker: the landmarks' pixels on one frame, read from a landmark file
-// (SPEC 11) and checked against the video they are for.
+// (docs/file_formats.md §4) and checked against the video they are for.
 #include <filesystem>
 #include <string>
 #include <vector>

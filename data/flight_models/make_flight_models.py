@@ -14,14 +14,14 @@ import os
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 SHARED_CHOICES = [
-    "theta, lambda, alpha and phi are the same in all four models (M.H.'s posture, 5.2.3.c, seed 1313); only sigma differs (Fig. 33b).",
-    "theta, lambda, alpha at 0.10/0.15/0.20 s: printed in 5.4.3.a (seed 1593); at 0.30 s: printed in 5.4.3.a (seed 1605).",
-    "theta at 0 s: 86.1 deg, the 12 jumpers' mean leg-ski angle at 0 m (4.4.3.a, seed 1094); M.H.'s own value is not printed.",
-    "alpha at 0 s: -3.8 deg = ski angle gamma at 0 m (-9.1 deg, 4.3.1.a, seed 909) minus the take-off beta (-5.3 deg, Table 7). The spline then dips to about -4.6 deg near 0.04 s, as chapter 4 describes alpha falling slightly from 0 to 1 m.",
+    "theta, lambda, alpha and phi are the same in all four models (M.H.'s posture, 5.2.3.c); only sigma differs (Fig. 33b).",
+    "theta, lambda, alpha at 0.10/0.15/0.20 s: printed in 5.4.3.a; at 0.30 s: printed in 5.4.3.a.",
+    "theta at 0 s: 86.1 deg, the 12 jumpers' mean leg-ski angle at 0 m (4.4.3.a); M.H.'s own value is not printed.",
+    "alpha at 0 s: -3.8 deg = ski angle gamma at 0 m (-9.1 deg, 4.3.1.a) minus the take-off beta (-5.3 deg, Table 7). The spline then dips to about -4.6 deg near 0.04 s, as chapter 4 describes alpha falling slightly from 0 to 1 m.",
     "lambda knots start at 0.10 s (0.1 deg) and the value is held before: a knot lambda = 0 at 0 s makes the spline undershoot below 0 deg (outside the wind-tunnel range) before the opening of the skis.",
-    "0.7 and 1.0 s: the study used Schmoelzer et al. (2002) angle data that our copy does not print. Reconstructed from the stable-flight reference quoted in 4.4.1.a (Schmoelzer 2005: eps about 160 deg, theta about 20 deg, transition to stable flight 0.4-0.8 s) and 5.3.2.b (alpha passes about 30 deg after about 1 s): alpha 27 / 30 deg, theta 25 / 20 deg, sigma 22 / 20 deg (all models, 'sigma almost the same after 0.7 s', seed 1315), lambda 14 / 15 deg.",
-    "phi = 170 deg constant (5.2.3.c, seed 1315).",
-    "Interpolation: MATLAB-style not-a-knot cubic spline through the knots (5.2.3.c, seed 1317), the posture held after 1.0 s until the landing (5.3.3.c, seed 1527).",
+    "0.7 and 1.0 s: the study used Schmoelzer et al. (2002) angle data that our copy does not print. Reconstructed from the stable-flight reference quoted in 4.4.1.a (Schmoelzer 2005: eps about 160 deg, theta about 20 deg, transition to stable flight 0.4-0.8 s) and 5.3.2.b (alpha passes about 30 deg after about 1 s): alpha 27 / 30 deg, theta 25 / 20 deg, sigma 22 / 20 deg (all models, 'sigma almost the same after 0.7 s', 5.2.3.c), lambda 14 / 15 deg.",
+    "phi = 170 deg constant (5.2.3.c).",
+    "Interpolation: MATLAB-style not-a-knot cubic spline through the knots (5.2.3.c), the posture held after 1.0 s until the landing (5.3.3.c).",
 ]
 
 COMMON = {
@@ -52,7 +52,7 @@ MODELS = {
     "mh": {
         "name": "M.H.", "reference": "M.H.", "implied": "MH", "CGx": 0.40, "CGy": 0.74,
         "sigma": {"t": [0.0, 0.09, 0.10, 0.15, 0.20, 0.30, 0.70, 1.00], "value": [47.0, 29.6, 29.7, 32.8, 36.3, 36.2, 22.0, 20.0],
-                  "source": "0 s: 180 - M.H.'s epsilon 133.0 deg (6.1, seed 1751); 0.09 s: maximum hip extension (5.2.3.c), taken equal to the case study's 29.6 deg; 0.1-0.3 s: 5.4.3.a; 0.7, 1.0 s: reconstructed"},
+                  "source": "0 s: 180 - M.H.'s epsilon 133.0 deg (6.1); 0.09 s: maximum hip extension (5.2.3.c), taken equal to the case study's 29.6 deg; 0.1-0.3 s: 5.4.3.a; 0.7, 1.0 s: reconstructed"},
         "choices": ["M.H. sigma at 0.09 s (the maximum hip extension, after which M.H. flexes the hip temporarily, 5.2.3.c): 29.6 deg, the case study's value that holds from then on."],
     },
     "mh_case_study": {
@@ -71,11 +71,11 @@ def main():
         doc = {
             "name": m["name"],
             "id": key,
-            "source": "thesis 5.2.3.c (seed 1305-1340), Fig. 33, Table 7 (seed 1325-1331), postures of 5.4.3.a (seed 1593, 1605) and chapter 4; knots reconstructed where the thesis copy prints none (see reconstruction); written by make_flight_models.py",
+            "source": "thesis 5.2.3.c, Fig. 33, Table 7, postures of 5.4.3.a and chapter 4; knots reconstructed where the thesis copy prints none (see reconstruction); written by make_flight_models.py",
             "thesis_reference_name": m["reference"],
             "implied_areas_model": m["implied"],
             "initial_state": {"CGx": m["CGx"], "CGy": m["CGy"], "Vx": 25.02, "Vy": -2.32, "beta_deg": -5.3,
-                              "source": "Table 7 (seed 1325-1331): CoG with the ankle at x = 0; take-off speed 25 m/s parallel and 2.5 m/s normal to the in-run"},
+                              "source": "Table 7 (thesis 5.2.3.c): CoG with the ankle at x = 0; take-off speed 25 m/s parallel and 2.5 m/s normal to the in-run"},
             "posture": posture,
             "reconstruction": SHARED_CHOICES + m["choices"],
         }

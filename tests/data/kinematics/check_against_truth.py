@@ -128,7 +128,7 @@ def tracked(kin_dir, truth_dir, mode="--check"):
     k, t, _, _ = load(kin_dir, truth_dir)
     rows = [("take-off", k["takeoff"], t["takeoff"])]
     truth_rows = {b["distance"]: b for b in t["by_distance"]}
-    # SPEC 1's view ends 5 m after the edge: the ski tip leaves it when the ankle is at about 3.3 m,
+    # A view ending 5 m after the edge (the study's wording, thesis 4.2.2): the ski tip leaves it when the ankle is at about 3.3 m,
     # so rows past 3 m carry a problem instead of numbers; rows 0..3 m must be there.
     measured = [a for a in k["by_distance"] if not a.get("problem")]
     rows += [("%d m" % a["distance"], a, truth_rows[a["distance"]]) for a in measured]

@@ -6,7 +6,7 @@ Writes next to itself:
   force_2000.csv, force_1000.csv              noise-free recordings (t,Fa,pc12,pc10,pc6,pc0)
   force_2000_noisy.csv, force_1000_noisy.csv  the same with load-cell noise, ski vibration,
                                               photocell noise and contact bounce
-  reference.json                              per rate: "method" = the SPEC 8 method applied
+  reference.json                              per rate: "method" = the docs/force_metrics.md method applied
                                               to the noise-free recording (scipy filtfilt),
                                               "physical" = from the generated motion,
                                               "photocells_exact" = the true switch instants
@@ -20,7 +20,7 @@ zero over the last 35 ms before the edge (the take-off); the plate sees N times 
 ramp as the skis come onto it (raised cosine, 15 ms, from s = 9.65 m).
 
 This is an independent implementation (Python, scipy) of the definitions in
-sync/force_analysis.h, written from the SPEC, used to check the C++ code.
+sync/force_analysis.h, written from docs/force_metrics.md, used to check the C++ code.
 """
 import json
 import math
@@ -150,7 +150,7 @@ def read_csv(path):
     return {name: np.asarray(data[name], dtype=float) for name in data.dtype.names}
 
 
-# ---- the method of SPEC section 8, on a recording -------------------------------------------
+# ---- the method of docs/force_metrics.md, on a recording -----------------------------------------
 
 def detect_cut(t, v):
     idle = np.median(v)
