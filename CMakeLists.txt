@@ -71,3 +71,13 @@ endif()
 if(SKJUMP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/skjump finds its data and the report's
+# plotting libraries in PREFIX/share/skjump (core/data_path.h, docs/install.md), so the
+# installed folder can be moved as a whole.
+install(TARGETS skjump RUNTIME DESTINATION bin)
+install(DIRECTORY data/ DESTINATION share/skjump/data)
+foreach(library vega vega-lite vega-embed)
+  install(DIRECTORY "${SKJUMP_JS_DIR}/${library}/build/" DESTINATION "share/skjump/js/${library}/build"
+          FILES_MATCHING PATTERN "${library}.min.js")
+endforeach()

@@ -10,6 +10,7 @@
 #include "apps/option_parsing.h"
 #include "core/data_path.h"
 #include "core/error.h"
+#include "core/report_page.h"
 #include "vision/click_points.h"
 
 namespace {
@@ -33,7 +34,11 @@ int main(int argc, char** argv) {
                ": ski-jumping take-off and early-flight analysis from video and force-plate data.\n"
                "Run 'skjump <command> --help' for the options of a command."};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", skjump::SoftwareVersion());
+  // The folders in use are part of the version: an installed copy shows it uses its own files.
+  app.set_version_flag("--version", [] {
+    return "skjump " + skjump::SoftwareVersion() + "\ndata: " + skjump::DataDirectory().string() +
+           "\nplotting libraries: " + skjump::JavaScriptLibraryDirectory().string();
+  });
   auto* help = app.add_subcommand("help", "Show the list of commands");
   // app.help() would describe the selected subcommand (this one): ask the formatter for the top level.
   help->callback([&app] {

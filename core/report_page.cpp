@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/data_path.h"
 #include "core/error.h"
 
 namespace fs = std::filesystem;
@@ -98,8 +99,7 @@ const char* kRunner =
 }  // namespace
 
 fs::path JavaScriptLibraryDirectory() {
-  if (const char* env = std::getenv("SKJUMP_JS"); env && *env) return env;
-  return SKJUMP_JS_DIR;
+  return LocateRuntimeFolder(std::getenv("SKJUMP_JS"), RunningExecutable(), "js", SKJUMP_JS_DIR);
 }
 
 std::string Base64OfFile(const fs::path& path) {

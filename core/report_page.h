@@ -23,7 +23,8 @@
 namespace skjump {
 
 // The folder holding vega/, vega-lite/ and vega-embed/ (npm's node_modules): $SKJUMP_JS when
-// set, else the build's third_party/node_modules.
+// set, else PREFIX/share/skjump/js beside an installed executable, else the source tree's
+// third_party/node_modules (core/data_path.h, LocateRuntimeFolder).
 std::filesystem::path JavaScriptLibraryDirectory();
 
 // Base64 of a file's bytes (for inlining a video). InputError when the file cannot be read.
