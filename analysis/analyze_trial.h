@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/export_table.h"
 #include "analysis/stage_timer.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
@@ -44,6 +45,8 @@ struct AnalyzeOptions {
   bool report = true;         // write report.html
   int overlay_slow_motion = 1;  // overlay's container rate = fps / this
   std::optional<cv::Size> overlay_crop;  // crop around the athlete (px of the input video)
+  CsvStyle csv_style = CsvStyle::kPlain;   // every CSV written (--csv-dialect)
+  std::string label;                       // the trial's name in the export rows (TrialLabel's default when empty)
 };
 
 // One line of progress, e.g. "tracking 40 %".
@@ -105,8 +108,9 @@ Json ResultsDocument(const TrialAnalysis& analysis);
 
 // Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):
 // results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
-// landmarks.csv, calib.json, force.json and force_curve.csv (with a force file), overlay.mp4,
-// report.html. Stage times are appended to `analysis.times`. Returns results.json's document.
+// landmarks.csv, calib.json, force.json, force_curve.csv and force_metrics.csv (with a force
+// file), trial.xlsx (posture, by_distance, force_metrics sheets), overlay.mp4 (and
+// overlay_layout.json), report.html. Stage times are appended to `analysis.times`. Returns results.json's document.
 Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
                        const AnalyzeProgress& progress = {});
 

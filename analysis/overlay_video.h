@@ -21,6 +21,9 @@ struct OverlayVideoOptions {
   // x264 preset (vision/h264_encoder.h). "veryfast" takes about half the CPU time of x264's
   // default "medium" on a 200-frame 640x480 clip; still H.264 High, yuv420p, which browsers play.
   std::string encoder_preset = "veryfast";
+  // overlay_layout.json: every frame's drawn strings and their boxes (vision/overlay.h's
+  // OverlayLayout), for tests and tools that check the layout; empty: not written.
+  std::filesystem::path layout_file;
 };
 
 // The drawing inputs of one frame: tracked pixels as they are, the quantities of the kinematics
@@ -31,7 +34,8 @@ OverlayFrame OverlayFrameAt(int frame, const LandmarkSeries& pixels, const Kinem
 OverlayScene MakeOverlayScene(const KinematicsResult& kinematics, const PlaneCalibration& calibration,
                               const std::optional<ForceAnalysis>& force, const std::string& title);
 
-// Reads `video`, draws every frame and writes `out` (H.264 'avc1'). Returns the frames written.
+// Reads `video`, draws every frame and writes `out` (H.264 'avc1') and options.layout_file.
+// Returns the frames written.
 int WriteOverlayVideo(const std::filesystem::path& video, double fps, const LandmarkSeries& pixels,
                       const KinematicsResult& kinematics, const PlaneCalibration& calibration,
                       const std::optional<ForceAnalysis>& force, const OverlayVideoOptions& options,

@@ -6,8 +6,10 @@
 #include "analysis/analyze_trial.h"
 #include "analysis/overlay_video.h"
 #include "analysis/report_html.h"
+#include "analysis/trial_label.h"
 #include "analysis/calibration_error.h"
 #include "calib/debug_image.h"
+#include "core/export_table.h"
 #include "core/output_files.h"
 #include "kinematics/kinematics_output.h"
 #include "sync/force_report.h"
@@ -72,18 +74,26 @@ Json ReportSeries(const TrialAnalysis& analysis) {
 Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const fs::path& dir, const AnalyzeProgress& progress) {
   const KinematicsResult& k = analysis.kinematics;
   auto write = [&dir](const std::string& name, const std::string& text) { WriteFileAtomically(dir / name, text, true); };
-  write("kinematics.csv", KinematicsCsvText(k));
-  write("by_distance.csv", ByDistanceCsvText(k));
+  const CsvStyle style = options.csv_style;
+  const std::string label = TrialLabel(analysis.trial, options.label);
+  write("kinematics.csv", KinematicsCsvText(k, style));
+  std::vector<ExportTable> sheets;
+  if (k.takeoff) sheets.push_back(TakeoffPostureTable(k, label));
+  sheets.push_back(ByDistanceTable(k, label));
+  write("by_distance.csv", ExportCsvText(sheets.back(), style));
   write("kinematics.json", DumpJson(KinematicsJson(k)));
-  if (k.takeoff) write("takeoff_posture.csv", TakeoffPostureHeader() + "\n" + TakeoffPostureCsvRow(k, analysis.trial.athlete.name));
-  write("landmarks.csv", LandmarkFileText(analysis.pixels, &analysis.calibration.calibration));
+  if (k.takeoff) write("takeoff_posture.csv", ExportCsvText(sheets.front(), style));
+  write("landmarks.csv", ConvertCsvText(LandmarkFileText(analysis.pixels, &analysis.calibration.calibration), style));
   write("calib.json", DumpJson(analysis.calibration.ToJson()));
   if (analysis.force) {
     Json force = ForceAnalysisToJson(*analysis.force, *analysis.recording, analysis.force_options);
     if (analysis.sync) force["sync"] = SyncCheckToJson(*analysis.sync, false);
     write("force.json", DumpJson(force));
-    write("force_curve.csv", ForceCurveCsv(*analysis.force));
+    write("force_curve.csv", ConvertCsvText(ForceCurveCsv(*analysis.force), style));
+    sheets.push_back(ForceMetricsTable(*analysis.force, label));
+    write("force_metrics.csv", ExportCsvText(sheets.back(), style));
   }
+  WriteXlsxWorkbook(sheets, dir / "trial.xlsx");  // dir is the staging folder: committed with the rest
   std::string overlay_base64;
   if (options.overlay) {
     StageTimer timer(analysis.times, "overlay");
@@ -91,7 +101,8 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     OverlayVideoOptions overlay;
     overlay.slow_motion = options.overlay_slow_motion;
     overlay.crop = options.overlay_crop;
-    overlay.title = analysis.trial.athlete.name;
+    overlay.title = analysis.trial.athlete.name + "   " + label;
+    overlay.layout_file = dir / "overlay_layout.json";
     WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
                       analysis.force, overlay, dir / "overlay.mp4");
   }

@@ -10,6 +10,7 @@
 #include "apps/commands.h"
 #include "apps/new_recording.h"
 #include "core/error.h"
+#include "core/export_table.h"
 #include "core/output_files.h"
 #include "core/trial.h"
 #include "study/database.h"
@@ -28,7 +29,7 @@ struct AnalyzeCommandOptions {
   NewRecordingOptions recording;  // a new recording without a hand-written trial.json
   std::string cutoff = "auto";
   int slow_motion = 1;
-  std::string crop, jump_direction;
+  std::string crop, jump_direction, csv_dialect = "plain";
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
 };
 
@@ -124,6 +125,8 @@ void Run(const AnalyzeCommandOptions& o) {
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
+  options.csv_style = ParseCsvStyle(o.csv_dialect);
+  options.label = o.recording.label;  // --label: also the trial's id of a new recording
   if (!o.jump_direction.empty()) options.calibrate.jump_direction = ParseJumpDirection(o.jump_direction, "--jump-direction");
   if (!o.crop.empty()) {
     int w = 0, h = 0;
@@ -164,8 +167,8 @@ void Run(const AnalyzeCommandOptions& o) {
     return;
   }
   PrintSummary(results, analysis);
-  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv%s%s%s%s\n", o.out.c_str(), seconds,
-              analysis.kinematics.takeoff ? ", takeoff_posture.csv" : "", analysis.force ? ", force.json" : "", options.overlay ? ", overlay.mp4" : "",
+  std::printf("Results in %s (%.1f s): results.json, kinematics.csv, by_distance.csv, trial.xlsx%s%s%s%s\n", o.out.c_str(), seconds,
+              analysis.kinematics.takeoff ? ", takeoff_posture.csv" : "", analysis.force ? ", force.json, force_metrics.csv" : "", options.overlay ? ", overlay.mp4" : "",
               options.report ? ", report.html" : "");
   if (options.report) std::printf("Report: %s\n", (fs::absolute(o.out) / "report.html").lexically_normal().c_str());
   PrintQuality(results.at("quality"));
@@ -189,6 +192,9 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");
+  cmd->add_option("--csv-dialect", o->csv_dialect,
+                  "CSV files written: plain (comma, decimal point) or excel-de (semicolon, decimal comma, CRLF, UTF-8 BOM)")
+      ->capture_default_str();
   cmd->add_flag("--no-report", o->no_report, "Skip report.html");
   cmd->add_flag("--json", o->json, "Print results.json instead of the summary");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");

@@ -7,11 +7,13 @@
 #include <memory>
 #include <optional>
 
+#include "analysis/trial_label.h"
 #include "apps/commands.h"
 #include "apps/option_parsing.h"
 #include "core/athlete.h"
 #include "core/data_path.h"
 #include "core/error.h"
+#include "core/export_table.h"
 #include "core/inrun_profile.h"
 #include "core/json_file.h"
 #include "core/output_files.h"
@@ -27,7 +29,7 @@ namespace {
 struct ForceCommandOptions {
   std::string force_file, trial, athlete, hill, protocol = "both";
   bool json = false, force = false;
-  std::string out, curve;
+  std::string out, curve, metrics, csv_dialect = "plain", label;
   double cutoff_exp1 = 50, cutoff_exp2 = 20;
   int order = 2;
   bool dual_pass = false;
@@ -186,11 +188,15 @@ void Run(const ForceCommandOptions& o) {
   }
 
   // Outputs: checked together first, so an error leaves nothing written.
-  CheckOutputs({o.out, o.curve}, o.force);
+  CheckOutputs({o.out, o.curve, o.metrics}, o.force);
+  const CsvStyle style = ParseCsvStyle(o.csv_dialect);
+  const std::string label =
+      trial ? TrialLabel(*trial, o.label) : o.label.empty() ? std::filesystem::path(force_file).stem().string() : o.label;
   const std::string json_text = DumpJson(json);
   OutputFiles outputs(o.force);
   if (!o.out.empty()) outputs.Add(o.out, json_text);
-  if (!o.curve.empty()) outputs.Add(o.curve, ForceCurveCsv(analysis));
+  if (!o.curve.empty()) outputs.Add(o.curve, ConvertCsvText(ForceCurveCsv(analysis), style));
+  if (!o.metrics.empty()) outputs.Add(o.metrics, ExportCsvText(ForceMetricsTable(analysis, label), style));
   outputs.Commit();
 
   for (const auto& warning : analysis.warnings) std::cerr << "skjump: warning: " << warning << "\n";
@@ -220,6 +226,11 @@ void AddForceCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print the results as one JSON document (SPEC names)");
   cmd->add_option("--out", o->out, "Write force.json here");
   cmd->add_option("--curve", o->curve, "Write the per-sample force_curve.csv here");
+  cmd->add_option("--metrics", o->metrics, "Write force_metrics.csv here (one row: the trial's label and the metrics, units row)");
+  cmd->add_option("--label", o->label, "Trial name in the --metrics row (default: the trial file's name and recording time, else the force file's name)");
+  cmd->add_option("--csv-dialect", o->csv_dialect,
+                  "CSV files written: plain (comma, decimal point) or excel-de (semicolon, decimal comma, CRLF, UTF-8 BOM)")
+      ->capture_default_str();
   cmd->add_flag("--force", o->force, "Overwrite existing outputs");
   cmd->add_option("--cutoff-exp1", o->cutoff_exp1, "Low-pass cutoff for experiment 1 (Hz)")->capture_default_str();
   cmd->add_option("--cutoff-exp2", o->cutoff_exp2, "Low-pass cutoff for experiment 2 (Hz)")->capture_default_str();

@@ -12,6 +12,7 @@
 #include "core/athlete.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/export_table.h"
 #include "core/json_file.h"
 #include "core/landmarks.h"
 #include "core/output_files.h"
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 
 struct KinematicsCommandOptions {
   std::string landmarks, calib, athlete, cutoff = "6", edge = "quadratic", out, append_posture, label, mapping,
-      image_size, video;
+      image_size, video, csv_dialect = "plain";
   bool world = false, no_complete = false, dual_pass = false, split_at_takeoff = false, json = false, force = false, allow_missing_takeoff = false;
   double fps = 240, cg_end_fit = 0.1;
   int order = 2, max_gap = 5;
@@ -165,8 +166,9 @@ void Run(const KinematicsCommandOptions& o) {
                      "the rest");
 
   const std::string label = o.label.empty() ? o.landmarks : o.label;
+  const CsvStyle style = ParseCsvStyle(o.csv_dialect);
   std::string posture_row;
-  if (result.takeoff) posture_row = TakeoffPostureCsvRow(result, label);
+  if (result.takeoff) posture_row = TakeoffPostureCsvRow(result, label, style);
   if (!o.append_posture.empty() && result.takeoff) {
     // Refuse a file of another format before anything is written.
     std::error_code ec;
@@ -177,18 +179,24 @@ void Run(const KinematicsCommandOptions& o) {
       if (header != TakeoffPostureHeader())
         throw InputError(o.append_posture, "line 1", "is not a takeoff_posture.csv of this version (its header differs)",
                          "append to a file written by skjump kinematics, or start a new one");
+      if (existing.dialect().delimiter != (style == CsvStyle::kExcelDe ? ';' : ','))
+        throw InputError(o.append_posture, "line 1", "is " + existing.dialect().Describe() + ", not --csv-dialect " + o.csv_dialect,
+                         "give the --csv-dialect the file was written with, or start a new file");
     }
   }
   Json json = KinematicsJson(result);
   const CsvDialect dialect = ReadCsvDialect(o.landmarks);
   json["landmarks_file_dialect"] = dialect.Describe();
   OutputFiles outputs(o.force);
-  outputs.Add(out, KinematicsCsvText(result));
-  if (result.ski_trial) outputs.Add(by_distance, ByDistanceCsvText(result));
-  if (result.takeoff) outputs.Add(posture, TakeoffPostureHeader() + "\n" + posture_row);
+  outputs.Add(out, KinematicsCsvText(result, style));
+  if (result.ski_trial) outputs.Add(by_distance, ByDistanceCsvText(result, label, style));
+  if (result.takeoff) outputs.Add(posture, ExportCsvText(TakeoffPostureTable(result, label), style));
   outputs.Add(summary, DumpJson(json));
+  const std::string line_end = style == CsvStyle::kExcelDe ? "\r\n" : "\n";
+  const std::string new_posture_file = (style == CsvStyle::kExcelDe ? "\xEF\xBB\xBF" : "") + TakeoffPostureHeader(style) +
+                                       line_end + TakeoffPostureUnits(style) + line_end;
   if (!o.append_posture.empty() && result.takeoff)
-    outputs.Add(o.append_posture, AppendedCsvText(o.append_posture, TakeoffPostureHeader(), posture_row), true);
+    outputs.Add(o.append_posture, AppendedCsvText(o.append_posture, TakeoffPostureHeader(style), posture_row, new_posture_file), true);
   outputs.Commit();
 
   for (const auto& g : result.gaps)
@@ -271,7 +279,10 @@ void AddKinematicsCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output kinematics.csv (the other files go next to it)")->required();
   cmd->add_option("--append-posture", o->append_posture, "Also append the take-off posture as a row to this CSV");
-  cmd->add_option("--label", o->label, "Trial name in the posture row (default: the landmark file's path)");
+  cmd->add_option("--label", o->label, "Trial name in every row of takeoff_posture.csv and by_distance.csv (default: the landmark file's path)");
+  cmd->add_option("--csv-dialect", o->csv_dialect,
+                  "CSV files written: plain (comma, decimal point) or excel-de (semicolon, decimal comma, CRLF, UTF-8 BOM)")
+      ->capture_default_str();
   cmd->add_flag("--allow-missing-takeoff", o->allow_missing_takeoff,
                 "Write the outputs even when the take-off posture cannot be computed (long gaps)");
   cmd->add_flag("--no-complete", o->no_complete,

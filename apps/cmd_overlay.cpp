@@ -16,7 +16,7 @@ namespace skjump::apps {
 void AddOverlayCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("overlay", "Write the annotated video of a trial (stick figure, angles, CoG, force inset)");
   struct Options {
-    std::string trial, out, crop, results;
+    std::string trial, out, crop, results, layout;
     int slow_motion = 1;
     bool force = false;
   };
@@ -26,6 +26,7 @@ void AddOverlayCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output video (H.264 .mp4)")->required();
   cmd->add_option("--slow-motion", o->slow_motion, "Played K times slower (every frame kept)")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Crop to WxH pixels around the athlete");
+  cmd->add_option("--layout", o->layout, "Also write the layout record: every frame's text boxes and strings (JSON)");
   cmd->add_flag("--force", o->force, "Replace an existing output");
   cmd->callback([o] {
     if (o->slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
@@ -37,6 +38,8 @@ void AddOverlayCommand(CLI::App& app) {
       overlay.crop = cv::Size(w, h);
     }
     CheckWritable(o->out, o->force);
+    if (!o->layout.empty()) CheckWritable(o->layout, o->force);
+    overlay.layout_file = o->layout;
     if (o->trial.empty() && o->results.empty()) throw UsageError("give the trial (TRIAL.json) or an analysis folder (--results DIR)");
     const Trial trial = LoadTrial(o->trial.empty() ? TrialOfResults(o->results) : fs::path(o->trial));
     const AnalyzeProgress progress = [](const std::string& stage, const std::string& message) {

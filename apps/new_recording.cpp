@@ -208,7 +208,9 @@ void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o) {
   add("--trigger", o.trigger, "The photocell that triggers the camera, e.g. pc12 (default: the hill file's)");
   add("--protocol", o.protocol, "Force metrics: experiment_1, experiment_2 (default) or both");
   add("--hill", o.hill, "In-run geometry: a name in data/hills or a file (default hakuba_k90_takeoff)");
-  add("--label", o.label, "The trial's id in results.json and the study database (default: the results' trial.json path)");
+  add("--label", o.label, "The trial's name in every row of takeoff_posture.csv, by_distance.csv, force_metrics.csv and trial.xlsx "
+      "(default: the trial file's name and recording time) and, for a new recording, its id in results.json and the study database "
+      "(default: the results' trial.json path)");
 }
 
 void CheckNewRecording(const NewRecordingOptions& o) {

@@ -205,7 +205,8 @@ void WriteFileAtomically(const fs::path& path, const std::string& contents, bool
   staged.Commit();
 }
 
-std::string AppendedCsvText(const fs::path& path, const std::string& header_line, const std::string& rows) {
+std::string AppendedCsvText(const fs::path& path, const std::string& header_line, const std::string& rows,
+                            const std::string& new_file_start) {
   std::string existing;
   if (fs::exists(path)) {
     std::ifstream in(path, std::ios::binary);
@@ -213,8 +214,10 @@ std::string AppendedCsvText(const fs::path& path, const std::string& header_line
     buffer << in.rdbuf();
     existing = buffer.str();
   }
-  if (existing.empty()) return header_line + "\n" + rows;
-  const std::string first_line = existing.substr(0, existing.find('\n'));
+  if (existing.empty()) return (new_file_start.empty() ? header_line + "\n" : new_file_start) + rows;
+  std::string first_line = existing.substr(0, existing.find('\n'));
+  if (first_line.rfind("\xEF\xBB\xBF", 0) == 0) first_line.erase(0, 3);
+  if (!first_line.empty() && first_line.back() == '\r') first_line.pop_back();
   if (first_line != header_line)
     throw InputError(path.string(), "line 1", "its header differs from the rows to append",
                      "append to a file written by the same command, or start a new file");

@@ -29,8 +29,11 @@ void CheckAppendable(const std::filesystem::path& path);
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents, bool force);
 
 // The text of the CSV `path` with `rows` appended (the header written when the file is new or
-// empty). Throws InputError when an existing header differs from `header_line`.
-std::string AppendedCsvText(const std::filesystem::path& path, const std::string& header_line, const std::string& rows);
+// empty; `new_file_start` instead, when given: e.g. a byte-order mark, the header and a units
+// row). Throws InputError when an existing header (without a byte-order mark or CR) differs
+// from `header_line`.
+std::string AppendedCsvText(const std::filesystem::path& path, const std::string& header_line, const std::string& rows,
+                            const std::string& new_file_start = "");
 // AppendedCsvText, written back atomically.
 void AppendCsvAtomically(const std::filesystem::path& path, const std::string& header_line,
                          const std::string& rows);

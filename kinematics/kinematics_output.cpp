@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/csv.h"
+#include "core/quantity_columns.h"
 
 namespace skjump {
 namespace {
@@ -11,6 +12,8 @@ namespace {
 const std::vector<std::string> kSampleQuantities = {"CGx",  "CGy",   "Vx",    "Vy",        "V",      "beta",  "gamma",
                                                     "alpha", "tau",  "kappa", "theta",     "epsilon", "sigma", "knee",
                                                     "hip",  "thigh", "shank", "foot",      "kappa_dot", "tau_dot"};
+
+const ExportCell kNoValue = std::nan("");
 
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
@@ -25,7 +28,7 @@ Json SampleJson(const EventSample& s, const std::vector<std::string>& extra = {}
 
 }  // namespace
 
-std::string KinematicsCsvText(const KinematicsResult& result) {
+std::string KinematicsCsvText(const KinematicsResult& result, CsvStyle style) {
   const KinematicsTable& table = result.frames;
   std::vector<std::string> header = {"frame", "t"};
   header.insert(header.end(), table.columns.begin(), table.columns.end());
@@ -39,46 +42,56 @@ std::string KinematicsCsvText(const KinematicsResult& result) {
     for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[i];
     writer.AddRow(row);
   }
-  return writer.ToString();
+  return ConvertCsvText(writer.ToString(), style);
 }
 
-std::string ByDistanceCsvText(const KinematicsResult& result) {
-  std::vector<std::string> header = {"distance", "frame", "t"};
+ExportTable ByDistanceTable(const KinematicsResult& result, const std::string& label) {
   std::vector<std::string> quantities;
   for (const std::string& q : kSampleQuantities)
     if (result.frames.Has(q)) quantities.push_back(q);
   quantities.insert(quantities.end(), {"dVx", "dVy", "DCGy"});
-  header.insert(header.end(), quantities.begin(), quantities.end());
-  CsvWriter writer(header);
+  ExportTable table;
+  table.name = "by_distance";
+  table.columns = {{"trial", "", -1}, QuantityColumn("distance"), QuantityColumn("frame"), QuantityColumn("t")};
+  for (const std::string& q : quantities) table.columns.push_back(QuantityColumn(q));
   for (const DistanceSample& d : result.by_distance) {
-    std::vector<double> row(header.size(), std::nan(""));
-    row[0] = d.distance;
+    std::vector<ExportCell> row(table.columns.size(), kNoValue);
+    row[0] = label;
+    row[1] = d.distance;
     if (d.sample) {
-      row[1] = d.sample->frame;
-      row[2] = d.sample->t;
-      for (size_t q = 0; q < quantities.size(); ++q) {
-        const auto it = d.sample->values.find(quantities[q]);
-        if (it != d.sample->values.end()) row[q + 3] = it->second;
-      }
+      row[2] = d.sample->frame;
+      row[3] = d.sample->t;
+      for (size_t q = 0; q < quantities.size(); ++q)
+        if (const auto it = d.sample->values.find(quantities[q]); it != d.sample->values.end()) row[q + 4] = it->second;
     }
-    writer.AddRow(row);
+    table.rows.push_back(std::move(row));
   }
-  return writer.ToString();
+  return table;
 }
 
-std::string TakeoffPostureHeader() {
-  std::string line = "trial";
-  for (const std::string& c : TakeoffPostureColumns()) line += "," + c;
-  return line;
+std::string ByDistanceCsvText(const KinematicsResult& result, const std::string& label, CsvStyle style) {
+  return ExportCsvText(ByDistanceTable(result, label), style);
 }
 
-std::string TakeoffPostureCsvRow(const KinematicsResult& result, const std::string& label) {
-  std::string name = label;
-  for (char& ch : name)
-    if (ch == ',' || ch == '"' || ch == '\n' || ch == '\r') ch = '_';
-  std::string line = name;
-  for (const double v : TakeoffPostureRow(result)) line += "," + (std::isfinite(v) ? FormatNumber(v) : std::string());
-  return line + "\n";
+ExportTable TakeoffPostureTable(const KinematicsResult& result, const std::string& label) {
+  ExportTable table;
+  table.name = "posture";
+  table.columns = {{"trial", "", -1}};
+  for (const std::string& c : TakeoffPostureColumns()) table.columns.push_back(QuantityColumn(c));
+  if (!result.takeoff) return table;
+  std::vector<ExportCell> row = {label};
+  for (const double v : TakeoffPostureRow(result)) row.emplace_back(v);
+  table.rows.push_back(std::move(row));
+  return table;
+}
+
+std::string TakeoffPostureHeader(CsvStyle style) { return ExportHeaderLine(TakeoffPostureTable(KinematicsResult{}, ""), style); }
+
+std::string TakeoffPostureUnits(CsvStyle style) { return ExportUnitsLine(TakeoffPostureTable(KinematicsResult{}, ""), style); }
+
+std::string TakeoffPostureCsvRow(const KinematicsResult& result, const std::string& label, CsvStyle style) {
+  TakeoffPostureRow(result);  // throws the reason when there is no take-off
+  return ExportRowsText(TakeoffPostureTable(result, label), style);
 }
 
 Json KinematicsJson(const KinematicsResult& r) {

@@ -176,8 +176,11 @@ TEST(Kinematics, TakeoffByDistanceAndPhotocellAreInterpolatedBetweenFrames) {
             "frame,t,shoulder_x,shoulder_y,hip_x,hip_y,knee_x,knee_y,ankle_x,ankle_y,toe_x,toe_y,ski_tip_x,ski_tip_y,"
             "ski_tail_x,ski_tail_y,CGx,CGy,Vx,Vy,V,beta,gamma,alpha,tau,kappa,theta,epsilon,sigma,knee,hip,thigh,shank,"
             "foot,kappa_dot,tau_dot");
-  const std::string by = ByDistanceCsvText(r);
-  EXPECT_EQ(std::count(by.begin(), by.end(), '\n'), 7);
+  const std::string by = ByDistanceCsvText(r, "jump 1");
+  EXPECT_EQ(std::count(by.begin(), by.end(), '\n'), 8);  // header, units row, 0..5 m
+  EXPECT_EQ(by.substr(0, by.find(',', by.find('\n'))), "trial,distance,frame,t,CGx,CGy,Vx,Vy,V,beta,gamma,alpha,tau,kappa,theta,"
+            "epsilon,sigma,knee,hip,thigh,shank,foot,kappa_dot,tau_dot,dVx,dVy,DCGy\n# units");
+  EXPECT_NE(by.find("\njump 1,0.000,"), std::string::npos);
   const Json json = KinematicsJson(r);
   EXPECT_NEAR(json.at("takeoff").at("epsilon").get<double>(), r.takeoff->values.at("epsilon"), 0);
   EXPECT_EQ(json.at("by_distance").size(), 6u);

@@ -1,15 +1,15 @@
 #pragma once
-// Export of study tables to an .xlsx workbook (libxlsxwriter), one sheet per table, for the
-// spreadsheets users already keep. Numbers stay numbers; NaN cells are left empty.
+// Export of study tables to an .xlsx workbook, one sheet per table, for the spreadsheets users
+// already keep (core/export_table.h writes it). Numbers stay numbers; NaN cells are left empty.
 #include <filesystem>
 #include <vector>
 
+#include "core/export_table.h"
 #include "study/study_report.h"
 
 namespace skjump::study {
 
-// A valid, unique sheet name (at most 31 characters, none of []:*?/\).
-std::string SheetName(const std::string& name, const std::vector<std::string>& taken);
+using skjump::SheetName;
 
 // Writes the workbook to `path` (the caller makes it atomic). Throws InputError when the file
 // cannot be written.

@@ -4,6 +4,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/quantity_columns.h"
 
 namespace skjump {
 namespace {
@@ -115,6 +116,27 @@ Json SyncCheckToJson(const SyncCheck& check, bool latency_estimated) {
     json["latency_estimate_spread"] = check.latency_estimate_spread;
   }
   return json;
+}
+
+ExportTable ForceMetricsTable(const ForceAnalysis& a, const std::string& label) {
+  const double none = std::nan("");
+  const auto& e1 = a.exp1;
+  const auto& e2 = a.exp2;
+  const std::vector<std::pair<const char*, double>> metrics = {
+      {"F_mean_6_0", e1 ? e1->F_mean_6_0 : none}, {"Fz_peak", e1 ? e1->Fz_peak : none}, {"I_6_0", e1 ? e1->I_6_0 : none},
+      {"Fmax1", e2 ? e2->Fmax1 : none},           {"Fmax2", e2 ? e2->Fmax2 : none},     {"F2_F1", e2 ? e2->F2_F1 : none},
+      {"Vmax", e2 ? e2->Vmax : none},             {"DCG_min", e2 ? e2->DCG_min : none}, {"T1", e2 ? e2->T1 : none},
+      {"DCG_0m", e2 ? e2->DCG_0m : none},         {"Ts_s", e2 ? e2->Ts_s : none}};
+  ExportTable table;
+  table.name = "force_metrics";
+  table.columns = {{"trial", "", -1}};
+  std::vector<ExportCell> row = {label};
+  for (const auto& [name, value] : metrics) {
+    table.columns.push_back(QuantityColumn(name));
+    row.emplace_back(value);
+  }
+  table.rows.push_back(std::move(row));
+  return table;
 }
 
 std::string ForceCurveCsv(const ForceAnalysis& a) {

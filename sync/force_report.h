@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/export_table.h"
 #include "core/inrun_profile.h"
 #include "core/json_file.h"
 #include "core/trial.h"
@@ -22,6 +23,11 @@ Json ForceAnalysisToJson(const ForceAnalysis& analysis, const AnalogRecording& r
 Json SyncCheckToJson(const SyncCheck& check, bool latency_estimated);
 
 std::string ForceCurveCsv(const ForceAnalysis& analysis);
+
+// force_metrics.csv / the workbook's force sheet: one row, the trial's `label` and the SPEC's
+// metrics (empty where the protocol does not give them), units and rounding of
+// core/quantity_columns.h.
+ExportTable ForceMetricsTable(const ForceAnalysis& analysis, const std::string& label);
 
 // The import settings of a trial's force object: columns, factors, units ("units" is read from
 // the raw trial.json, {"Fa": "V", ...}), sample_rate.
