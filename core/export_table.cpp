@@ -158,7 +158,8 @@ void WriteSheet(lxw_workbook* workbook, lxw_worksheet* sheet, const ExportTable&
   for (size_t c = 0; c < table.columns.size(); ++c) {
     const auto col = static_cast<lxw_col_t>(c);
     worksheet_write_string(sheet, 0, col, table.columns[c].name.c_str(), bold);
-    if (table.units_row) worksheet_write_string(sheet, 1, col, table.columns[c].unit.c_str(), italic);
+    const std::string unit = c == 0 && table.columns[c].unit.empty() ? "units" : table.columns[c].unit;
+    if (table.units_row && !unit.empty()) worksheet_write_string(sheet, 1, col, unit.c_str(), italic);
   }
   const lxw_row_t first = table.units_row ? 2 : 1;
   for (size_t r = 0; r < table.rows.size() && r + first < LXW_ROW_MAX; ++r)

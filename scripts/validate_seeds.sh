@@ -94,10 +94,10 @@ import csv, glob, json, math, os, sys
 out, draws, shift, size = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
 limits = {"on": float(sys.argv[5]), "off": float(sys.argv[6])}
 angles = ["epsilon", "theta", "tau", "kappa", "gamma", "alpha", "beta", "sigma", "knee", "hip"]
-def posture(d):
+def posture(d):  # full precision (takeoff_posture.csv rounds angles to 0.1 deg)
     try:
-        return next(csv.DictReader(open(f"{d}/takeoff_posture.csv")))
-    except (OSError, StopIteration):
+        return json.load(open(f"{d}/results.json"))["takeoff_posture"]
+    except (OSError, KeyError, ValueError):
         return None
 def pct(values, q):
     s = sorted(values)

@@ -74,8 +74,8 @@ $PY - "$TMP" <<'PY' || fail "the left-side take-off posture differs from the rig
 import csv, json, sys
 root = sys.argv[1]
 angles = ["beta", "gamma", "alpha", "tau", "kappa", "theta", "epsilon", "sigma", "knee", "hip", "thigh", "shank", "foot"]
-def posture(name):
-    return next(csv.DictReader(open(f"{root}/{name}/takeoff_posture.csv")))
+def posture(name):  # full precision (takeoff_posture.csv rounds angles to 0.1 deg)
+    return json.load(open(f"{root}/{name}/results.json"))["takeoff_posture"]
 def side(name):
     return json.load(open(f"{root}/{name}/results.json"))["calibration"]["report"]["world_frame"]["jump_direction"]
 for name in ("right_trial", "right_new"):

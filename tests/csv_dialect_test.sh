@@ -62,7 +62,11 @@ def walk(x, y, where):
 if a.endswith(".csv"):
     ra, rb = list(csv.reader(open(a))), list(csv.reader(open(b)))
     assert ra[0] == rb[0] and len(ra) == len(rb), "headers or row counts differ"
-    to = lambda c: float(c) if c else float("nan")
+    def to(c):  # numbers as numbers; a label or the units row ("# units", "deg") as text
+        try:
+            return float(c) if c else float("nan")
+        except ValueError:
+            return c
     n = sum(close(to(p), to(q), f"line {i + 1}") for i, (x, y) in enumerate(zip(ra[1:], rb[1:]), 1) for p, q in zip(x, y))
 else:
     n = walk(json.load(open(a)), json.load(open(b)), "")
@@ -104,9 +108,9 @@ grep -qx "file dialect: $EU" "$TMP/force_table.txt" || fail "force table does no
 $PY "$TMP/convert.py" "$S/truth/frames.csv" "$TMP/frames_eu.csv" semicolon --decimal-comma --bom --crlf
 t0=$(jq '.sync.frame0_time' "$S/truth/takeoff.json")
 mkdir -p "$TMP/k_plain" "$TMP/k_eu"
-"$SKJUMP" kinematics "$S/truth/frames.csv" --world --athlete "$S/trial.json" --t0 "$t0" --photocell-time 0 \
+"$SKJUMP" kinematics "$S/truth/frames.csv" --world --athlete "$S/trial.json" --t0 "$t0" --photocell-time 0 --label truth \
   --out "$TMP/k_plain/kinematics.csv" > /dev/null 2> "$TMP/k_plain.err" || fail "kinematics, plain: exit $?"
-"$SKJUMP" kinematics "$TMP/frames_eu.csv" --world --athlete "$S/trial.json" --t0 "$t0" --photocell-time 0 \
+"$SKJUMP" kinematics "$TMP/frames_eu.csv" --world --athlete "$S/trial.json" --t0 "$t0" --photocell-time 0 --label truth \
   --out "$TMP/k_eu/kinematics.csv" > /dev/null 2> "$TMP/k_eu.err" || fail "kinematics, $EU: exit $?: $(cat "$TMP/k_eu.err")"
 for f in kinematics.csv by_distance.csv; do
   echo -n "kinematics $f: "

@@ -38,8 +38,8 @@ head -1 "$TMP/world/kinematics.csv" | grep -qx \
   "frame,t,shoulder_x,shoulder_y,hip_x,hip_y,knee_x,knee_y,ankle_x,ankle_y,toe_x,toe_y,ski_tip_x,ski_tip_y,ski_tail_x,ski_tail_y,CGx,CGy,Vx,Vy,V,beta,gamma,alpha,tau,kappa,theta,epsilon,sigma,knee,hip,thigh,shank,foot,kappa_dot,tau_dot" \
   || fail "kinematics.csv header: $(head -1 "$TMP/world/kinematics.csv")"
 [ "$(wc -l < "$TMP/world/kinematics.csv")" -eq 182 ] || fail "kinematics.csv rows"
-[ "$(wc -l < "$TMP/world/by_distance.csv")" -eq 7 ] || fail "by_distance.csv rows"
-head -1 "$TMP/world/by_distance.csv" | grep -q "^distance,.*,dVx,dVy,DCGy$" || fail "by_distance.csv header"
+[ "$(wc -l < "$TMP/world/by_distance.csv")" -eq 8 ] || fail "by_distance.csv rows (header, units, 0..5 m)"
+head -1 "$TMP/world/by_distance.csv" | grep -q "^trial,distance,.*,dVx,dVy,DCGy$" || fail "by_distance.csv header"
 $PY - "$TMP/world.json" "$IN/expected.json" "$TMP/world/takeoff_posture.csv" <<'PYEOF' || fail "world: values"
 import csv, json, sys
 k = json.load(open(sys.argv[1])); e = json.load(open(sys.argv[2]))
@@ -50,8 +50,8 @@ assert worst < 1e-3, worst
 assert k["photocell_0m"]["frame"] == 81 and abs(k["photocell_0m"]["minus_takeoff_frames"] - 0.7) < 1e-6
 assert [round(r["distance"]) for r in k["by_distance"]] == [0, 1, 2, 3, 4, 5]
 assert abs(k["by_distance"][0]["dVx"]) < 1e-12 and k["delta_kappa"] is not None
-rows = list(csv.DictReader(open(sys.argv[3])))
-assert len(rows) == 1 and abs(float(rows[0]["epsilon"]) - e["takeoff"]["epsilon"]) < 1e-3
+rows = [r for r in csv.DictReader(open(sys.argv[3])) if not r["trial"].startswith("#")]  # not the units row
+assert len(rows) == 1 and abs(float(rows[0]["epsilon"]) - e["takeoff"]["epsilon"]) < 0.05 + 1e-3  # rounded to 0.1 deg
 assert rows[0]["knee_0m"] != "" and rows[0]["trial"].endswith("world.csv")
 print("ok  world landmarks: take-off frame %.6f, worst angle error %.2g deg" % (t["frame"], worst))
 PYEOF
@@ -67,7 +67,7 @@ import csv, json, sys
 w, p, f = (json.load(open(a))["takeoff"] for a in sys.argv[1:4])
 worst = max(abs(w[q] - p[q]) for q in w if isinstance(w[q], float))
 assert worst < 1e-6, worst
-rows = list(csv.DictReader(open(sys.argv[4])))
+rows = [r for r in csv.DictReader(open(sys.argv[4])) if not r["trial"].startswith("#")]
 assert [r["trial"] for r in rows] == ["px", "f6"], rows
 bias = {q: f[q] - w[q] for q in ("tau", "kappa", "epsilon", "theta", "gamma", "alpha", "knee", "hip")}
 print("ok  pixel landmarks = world (%.1g); 6 Hz filter moves the posture by " % worst +

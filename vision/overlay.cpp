@@ -22,9 +22,9 @@ struct PanelRow {
   cv::Scalar colour;
 };
 const std::array<PanelRow, kOverlayPostureQuantities.size()> kPanelRows = {{
-    {"epsilon", "epsilon hip (S-H-A)", cv::Scalar(60, 200, 255)},
-    {"hip", "hip (S-H-K)", cv::Scalar(255, 120, 255)},
-    {"knee", "knee (H-K-A)", cv::Scalar(120, 255, 120)},
+    {"epsilon", "epsilon S-H-A", cv::Scalar(60, 200, 255)},
+    {"hip", "hip S-H-K", cv::Scalar(255, 120, 255)},
+    {"knee", "knee H-K-A", cv::Scalar(120, 255, 120)},
     {"tau", "tau leg", cv::Scalar(220, 220, 220)},
     {"kappa", "kappa trunk", cv::Scalar(255, 255, 0)},
     {"theta", "theta leg-ski", cv::Scalar(255, 200, 120)},
@@ -148,23 +148,43 @@ double PathCover(const cv::Rect& box, const OverlayScene& scene, double body_px)
   return cover;
 }
 
-// The corner (of four, inside `margin`) for a box of `size`: free of the boxes placed, then the
-// least of the athlete's path covered; the first free corner in order on a tie.
-std::optional<cv::Rect> PlaceInCorner(const cv::Size& size, const cv::Rect& area, const Placed& placed, const OverlayScene& scene,
-                                      double body_px, const std::vector<int>& order) {
-  const cv::Point corners[4] = {{area.x, area.y},
-                                {area.x + area.width - size.width, area.y},
-                                {area.x, area.y + area.height - size.height},
-                                {area.x + area.width - size.width, area.y + area.height - size.height}};
+// The place for a box of `size` inside `area`: free of the boxes placed, then covering the least
+// of the athlete's path. The corners come first (in `order`, kept on a tie); then places along
+// the left and right edges, and along the top and bottom, at a small penalty.
+std::optional<cv::Rect> PlaceBox(const cv::Size& size, const cv::Rect& area, const Placed& placed, const OverlayScene& scene,
+                                 double body_px, const std::vector<int>& order) {
+  const int right = area.x + area.width - size.width, bottom = area.y + area.height - size.height;
+  if (right < area.x || bottom < area.y) return std::nullopt;
+  const cv::Point corners[4] = {{area.x, area.y}, {right, area.y}, {area.x, bottom}, {right, bottom}};
+  std::vector<std::pair<cv::Point, double>> candidates;  // place, penalty
+  for (int k : order) candidates.push_back({corners[k], 0.0});
+  for (int i = 1; i < 12; ++i) {
+    const int y = area.y + (bottom - area.y) * i / 12, x = area.x + (right - area.x) * i / 12;
+    for (const cv::Point& p : {cv::Point(right, y), cv::Point(area.x, y), cv::Point(x, area.y), cv::Point(x, bottom)})
+      candidates.push_back({p, 0.5});
+  }
   std::optional<cv::Rect> best;
-  double best_cover = 0;
-  for (int k : order) {
-    const cv::Rect box(corners[k], size);
-    if (box.x < area.x || box.y < area.y || !placed.Free(box)) continue;
-    const double cover = PathCover(box, scene, body_px);
-    if (!best || cover < best_cover) best = box, best_cover = cover;
+  double best_cost = 0;
+  for (const auto& [at, penalty] : candidates) {
+    const cv::Rect box(at, size);
+    if (!placed.Free(box)) continue;
+    const double cost = PathCover(box, scene, body_px) + penalty;
+    if (!best || cost < best_cost) best = box, best_cost = cost;
   }
   return best;
+}
+
+// The box around this frame's athlete (landmarks, CoG, velocity arrow), `pad` px wider.
+cv::Rect FigureBox(const OverlayFrame& frame, double pad) {
+  std::vector<cv::Point2f> points;
+  for (const Eigen::Vector2d& p : frame.landmarks_px)
+    if (Valid(p)) points.emplace_back(p.x(), p.y());
+  for (const Eigen::Vector2d& p : {frame.cog_px, frame.velocity_tip_px})
+    if (Valid(p)) points.emplace_back(p.x(), p.y());
+  if (points.empty()) return {};
+  const cv::Rect box = cv::boundingRect(points);
+  const int d = static_cast<int>(std::lround(pad));
+  return {box.x - d, box.y - d, box.width + 2 * d, box.height + 2 * d};
 }
 
 // ---- Figure ---------------------------------------------------------------------------------
@@ -331,32 +351,35 @@ void DrawForceInset(cv::Mat& out, const cv::Rect& box, const OverlayScene& scene
   const double f_step = NiceStep(f_hi, 2);
   f_hi = std::ceil(f_hi / f_step) * f_step;
   const int axis_w = Measure(TickText(f_hi, f_step), font).width + 2 * font.thickness + 6;
-  const cv::Rect plot(box.x + axis_w, box.y + text_h + 4, box.width - axis_w - 8, box.height - 2 * text_h - 8);
+  // The force ticks' values sit centred on their ticks: half a line of room under the title.
+  const cv::Rect plot(box.x + axis_w, box.y + text_h + text_h / 2 + 2, box.width - axis_w - 8,
+                      box.height - 2 * text_h - text_h / 2 - 6);
   auto to_px = [&](double tt, double f) {
     return Eigen::Vector2d(plot.x + (tt - t_lo) / (t_hi - t_lo) * plot.width, plot.y + plot.height - f / f_hi * plot.height);
   };
   const cv::Scalar axis(200, 200, 200);
   Line(out, to_px(t_lo, 0), to_px(t_hi, 0), axis, 1);
   Line(out, to_px(t_lo, 0), to_px(t_lo, f_hi), axis, 1);
+  Placed labels;  // tick values kept apart
   for (double f = 0; f <= f_hi + 1e-9; f += f_step) {
     const Eigen::Vector2d at = to_px(t_lo, f);
     Line(out, at, at + Eigen::Vector2d(-3, 0), axis, 1);
     const std::string label = TickText(f, f_step);
     const int w = Measure(label, font).width;
-    Text(out, label, {static_cast<int>(at.x()) - w - font.thickness - 4, static_cast<int>(at.y()) + text_h / 2 - below}, font, axis,
-         layout, "force");
+    const cv::Point origin(static_cast<int>(at.x()) - w - font.thickness - 4, static_cast<int>(at.y()) + text_h / 2 - below);
+    Text(out, label, origin, font, axis, layout, "force");
+    labels.boxes.push_back(TextBox(label, origin, font));
   }
   const double t_step = NiceStep(t_hi - t_lo, 4);
-  int last_right = box.x;
   for (double tt = std::ceil(t_lo / t_step) * t_step; tt <= t_hi + 1e-9; tt += t_step) {
     const Eigen::Vector2d at = to_px(tt, 0);
     Line(out, at, at + Eigen::Vector2d(0, 3), axis, 1);
     const std::string label = TickText(tt, t_step);
     const cv::Point origin(static_cast<int>(at.x()) - Measure(label, font).width / 2, plot.y + plot.height + text_h);
     const cv::Rect label_box = TextBox(label, origin, font);
-    if (label_box.x <= last_right || label_box.x + label_box.width > box.x + box.width) continue;  // no crowded ticks
+    if (!labels.Free(label_box) || label_box.x + label_box.width > box.x + box.width) continue;  // no crowded ticks
     Text(out, label, origin, font, axis, layout, "force");
-    last_right = label_box.x + label_box.width;
+    labels.boxes.push_back(label_box);
   }
   for (size_t i = 1; i < scene.force_t.size(); ++i)
     Line(out, to_px(scene.force_t[i - 1] - scene.force_t_origin, scene.force_value[i - 1]),
@@ -461,27 +484,36 @@ cv::Mat DrawOverlay(const cv::Mat& image, const OverlayFrame& frame, const Overl
                                                    : cv::Point(margin, banner_box.y - margin);
     placed.boxes.push_back(DrawScaleBar(out, at, scene, font, style, layout));
   }
-  // The value panel and the force inset: corners free of the rest, away from the athlete.
+  // The value panel and the force inset: corners free of the rest, away from the athlete's path
+  // and never over the athlete of this frame.
   const cv::Rect area(margin, margin, out.cols - 2 * margin, out.rows - 2 * margin);
+  const size_t figure = placed.boxes.size();
+  placed.boxes.push_back(FigureBox(frame, 12 * style.scale));
   const double body_px = std::isfinite(scene.metre_px) ? 0.8 * scene.metre_px : 40 * style.scale;
   const bool with_takeoff = scene.takeoff && frame.frame >= scene.takeoff->frame;
   const std::vector<PanelLine> lines = PanelLines(frame, scene, with_takeoff);
-  int name_w = 0, value_w = 0, row_h = 0;
-  // Sized for the take-off column on every frame, so that the panel does not move at the take-off.
-  const cv::Size panel_size = PanelSize(lines, font, scene.takeoff.has_value(), &name_w, &value_w, &row_h);
-  if (const auto box = PlaceInCorner(panel_size, area, placed, scene, body_px, {1, 0, 3, 2})) {
-    DrawPanel(out, *box, lines, font, with_takeoff, name_w, value_w, row_h, layout);
-    placed.boxes.push_back(*box);
+  // Sized for the take-off column on every frame, so that the panel does not move at the take-off;
+  // in a small frame (a crop) with smaller text when it does not fit otherwise.
+  for (const double relative : {1.0, 0.85, 0.7}) {
+    const Font panel_font = FontOf(style, relative);
+    int name_w = 0, value_w = 0, row_h = 0;
+    const cv::Size panel_size = PanelSize(lines, panel_font, scene.takeoff.has_value(), &name_w, &value_w, &row_h);
+    if (const auto box = PlaceBox(panel_size, area, placed, scene, body_px, {1, 0, 3, 2})) {
+      DrawPanel(out, *box, lines, panel_font, with_takeoff, name_w, value_w, row_h, layout);
+      placed.boxes.push_back(*box);
+      break;
+    }
   }
   if (scene.force_t.size() >= 2) {
     const cv::Size inset(std::max(static_cast<int>(190 * style.scale), Measure(scene.force_label + " (" + scene.force_unit +
                                                                                    "), t (s) from take-off", font).width + 12),
                          static_cast<int>(95 * style.scale));
-    if (const auto box = PlaceInCorner(inset, area, placed, scene, body_px, {1, 0, 3, 2})) {
+    if (const auto box = PlaceBox(inset, area, placed, scene, body_px, {1, 0, 3, 2})) {
       DrawForceInset(out, *box, scene, frame.t, font, layout);
       placed.boxes.push_back(*box);
     }
   }
+  placed.boxes.erase(placed.boxes.begin() + static_cast<long>(figure));  // the marks' names may sit under the athlete
   DrawGroundMarks(out, scene, font, style, placed, layout);
   return out;
 }

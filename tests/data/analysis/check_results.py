@@ -52,9 +52,11 @@ def main(argv):
     if p is not None:
         for k, tol in POSTURE_BOUNDS:
             check(k, p.get(k), tp[k], tol)
-        rows = list(csv.DictReader(open(f"{results_dir}/takeoff_posture.csv")))
+        rows = [row for row in csv.DictReader(open(f"{results_dir}/takeoff_posture.csv")) if not row["trial"].startswith("#")]
         require(len(rows) == 1, f"takeoff_posture.csv has {len(rows)} rows")
-        differ = [k for k, _ in POSTURE_BOUNDS if rows and abs(float(rows[0][k]) - p[k]) > 1e-9 * max(1, abs(p[k]))]
+        # The CSV rounds (angles 0.1 deg, velocities 0.01 m/s, positions mm): within half a step.
+        step = {"Vx": 0.01, "Vy": 0.01, "CGx": 0.001, "CGy": 0.001}
+        differ = [k for k, _ in POSTURE_BOUNDS if rows and abs(float(rows[0][k]) - p[k]) > step.get(k, 0.1) / 2 + 1e-9]
         require(not differ, f"takeoff_posture.csv differs from results.json in {differ}")
     if "landmarks" in trial:
         require(r["landmark_source"] in ("DeepLabCut", "landmarks file"), "landmark source " + r["landmark_source"])
