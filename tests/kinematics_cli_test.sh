@@ -105,7 +105,7 @@ mkdir -p "$TMP/g40b"
 [ -e "$TMP/g40b/takeoff_posture.csv" ] && fail "posture written without a take-off"
 grep -q "cannot be computed" "$TMP/warn.txt" || fail "no warning for the missing take-off"
 [ "$(jq -r '.takeoff' "$TMP/g40b/kinematics.json")" = "null" ] || fail "takeoff not null"
-[ "$(wc -l < "$TMP/all.csv")" -eq 3 ] || fail "a row was appended without a take-off"
+[ "$(wc -l < "$TMP/all.csv")" -eq 4 ] || fail "a row was appended without a take-off (header, units row, px, f6)"
 echo "ok  --allow-missing-takeoff writes the rest, no posture"
 
 # 5. A walking trial with other marker names through a mapping file: ski quantities omitted.

@@ -343,8 +343,8 @@ void DrawForceInset(cv::Mat& out, const cv::Rect& box, const OverlayScene& scene
   const int text_h = Measure("0", font, &below).height + below + 2 * font.thickness + 2;
   const std::string title = scene.force_label + " (" + scene.force_unit + "), t (s) from take-off";
   Text(out, title, {box.x + 4, box.y + text_h - below - font.thickness}, font, cv::Scalar(230, 230, 230), layout, "force");
-  const auto [t_lo_it, t_hi_it] = std::minmax_element(scene.force_t.begin(), scene.force_t.end());
-  const double t_lo = *t_lo_it - scene.force_t_origin, t_hi = *t_hi_it - scene.force_t_origin;
+  const auto t_range = std::minmax_element(scene.force_t.begin(), scene.force_t.end());
+  const double t_lo = *t_range.first - scene.force_t_origin, t_hi = *t_range.second - scene.force_t_origin;
   double f_hi = 1;
   for (double f : scene.force_value)
     if (std::isfinite(f)) f_hi = std::max(f_hi, f);
