@@ -119,7 +119,7 @@ for mode in ("on", "off"):
                 continue  # not run (yet)
             runs += 1
             p = posture(f"{scene}draw_{d}")
-            if p is None or any(p[a] == "" for a in angles):
+            if p is None or any(p.get(a) in (None, "") for a in angles):
                 missing += 1
                 continue
             for a in angles:
