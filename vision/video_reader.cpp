@@ -1,5 +1,6 @@
 #include "vision/video_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -31,16 +32,36 @@ bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
+// A frame in the pixel layout the reader hands out.
+cv::Mat ToPixels(const cv::Mat& frame, VideoReader::Pixels pixels) {
+  cv::Mat out;
+  if (pixels == VideoReader::Pixels::kGray && frame.channels() == 3)
+    cv::cvtColor(frame, out, cv::COLOR_BGR2GRAY);
+  else if (pixels == VideoReader::Pixels::kColor && frame.channels() == 1)
+    cv::cvtColor(frame, out, cv::COLOR_GRAY2BGR);
+  else
+    out = frame.clone();
+  return out;
+}
+
 }  // namespace
 
-VideoReader::VideoReader(const fs::path& path, double fps_override, Pixels pixels, size_t cache_bytes)
+bool VideoInfo::FpsFromHeader() const { return std::find(from_header.begin(), from_header.end(), "fps") != from_header.end(); }
+
+VideoReader::VideoReader(const fs::path& path, double fps_override, Pixels pixels, size_t cache_bytes,
+                         const CameraFileOptions& source_options)
     : pixels_(pixels), cache_budget_(cache_bytes) {
   info_.path = path;
+  if (fps_override < 0 || !std::isfinite(fps_override))
+    throw InputError(path.string(), "--fps", "frame rate must be positive");
+  source_ = OpenCameraFile(path, source_options);
+  if (source_) {
+    OpenSource(fps_override);
+    return;
+  }
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw InputError(path.string(), "", "no such video file", "check the path");
-  if (fps_override < 0 || !std::isfinite(fps_override))
-    throw InputError(path.string(), "--fps", "frame rate must be positive");
   OpenCapture();
   info_.width = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
   info_.height = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
@@ -58,6 +79,42 @@ VideoReader::VideoReader(const fs::path& path, double fps_override, Pixels pixel
   info_.height = Frame(0).rows;
 }
 
+void VideoReader::OpenSource(double fps_override) {
+  const CameraFileInfo& s = source_->info();
+  info_.format = s.format;
+  info_.header = s.header;
+  info_.width = s.width, info_.height = s.height;
+  info_.container_fps = s.fps;
+  info_.container_frames = s.frames;
+  info_.bit_depth = s.bit_depth;
+  info_.start_frame = s.start_frame;
+  info_.from_header = s.from_header;
+  info_.codec = (s.format == "image_sequence" ? s.header.extension().string().substr(1) : s.format) + std::to_string(s.bit_depth);
+  info_.fps = fps_override > 0 ? fps_override : s.fps;
+  if (!(info_.fps > 0))
+    throw InputError(info_.path.string(), "", "states no frame rate (" + s.format + ")",
+                     "give the camera's rate with --fps, or \"fps\" in trial.json");
+  for (const auto& [frame, detail] : s.gaps) issues_.push_back({frame, "dropped", detail});
+  pts_ms_.resize(s.frames);
+  for (int n = 0; n < s.frames; ++n) pts_ms_[n] = n * 1000.0 / info_.fps;
+  at_end_ = true;
+  checked_up_to_ = s.frames - 1;
+  next_ = s.frames;
+  if (s.bit_depth > 8) {
+    // The window over up to nine frames spread over the clip (about 1 % of a 1000-frame clip).
+    std::vector<cv::Mat> samples;
+    const int count = std::min(9, s.frames);
+    for (int k = 0; k < count; ++k) samples.push_back(source_->Read(count > 1 ? k * (s.frames - 1) / (count - 1) : 0));
+    info_.contrast = AutoContrastWindow(samples, s.bit_depth);
+  }
+}
+
+cv::Mat VideoReader::FromSource(int n) {
+  cv::Mat native = source_->Read(n);
+  if (native.depth() != CV_8U) native = ApplyContrastWindow(native, info_.contrast.value_or(ContrastWindow{}));
+  return ToPixels(native, pixels_);
+}
+
 void VideoReader::OpenCapture() {
   capture_.release();
   const bool opened = capture_.open(info_.path.string(), cv::CAP_FFMPEG);
@@ -71,12 +128,7 @@ void VideoReader::OpenCapture() {
 bool VideoReader::ReadNext(cv::Mat& frame) {
   if (!capture_.grab()) return false;
   if (!capture_.retrieve(scratch_) || scratch_.empty()) return false;
-  if (pixels_ == Pixels::kGray && scratch_.channels() == 3)
-    cv::cvtColor(scratch_, frame, cv::COLOR_BGR2GRAY);
-  else if (pixels_ == Pixels::kColor && scratch_.channels() == 1)
-    cv::cvtColor(scratch_, frame, cv::COLOR_GRAY2BGR);
-  else
-    frame = scratch_.clone();
+  frame = ToPixels(scratch_, pixels_);
   return true;
 }
 
@@ -196,6 +248,10 @@ const cv::Mat& VideoReader::Frame(int n) {
     throw InputError(info_.path.string(), "frame " + std::to_string(n),
                      "beyond the last readable frame (" + std::to_string(FramesKnown()) + " frames)");
   if (const cv::Mat* hit = Cached(n)) return *hit;
+  if (source_) {  // random access by frame number
+    Store(n, FromSource(n));
+    return *Cached(n);
+  }
   // Known but evicted: go back to it.
   if (n < next_) SeekTo(n);
   while (next_ <= n) {

@@ -12,15 +12,25 @@
 // means k-1 dropped frames; a repeated timestamp or a pixel-identical repeat of the previous
 // image means a duplicated frame. A file that ends before the frame count its container
 // claims is truncated: its readable frames stay usable, and truncated() says so.
+//
+// Camera files (Photron MRAW, Phantom CINE, numbered image sequences; vision/camera_file_source.h) are
+// read by frame number from their frame source instead, with the header's frame rate, bit
+// depth and trigger frame in info(); 10-16 bit frames pass through the clip's automatic contrast
+// window (vision/contrast_window.h) to 8 bits (docs/camera_files.md).
 #include <cstddef>
 #include <filesystem>
 #include <list>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
+
+#include "vision/contrast_window.h"
+#include "vision/camera_file_source.h"
 
 namespace skjump {
 
@@ -37,7 +47,17 @@ struct VideoInfo {
   double container_fps = 0;      // frame rate the container states (may be wrong for high-speed cameras)
   double fps = 0;                // frame rate used: the override when given, else the container's
   int container_frames = -1;     // frame count the container states (-1 when it states none)
-  std::string codec;             // fourcc as text, e.g. "h264", "avc1", "MJPG"
+  std::string codec;             // fourcc as text, e.g. "h264", "avc1", "MJPG"; for camera files "mraw12", "cine12", "tiff16"
+  // Camera files (vision/camera_file_source.h): what their header states.
+  std::string format = "container";  // "container" (FFmpeg), "mraw", "cine", "image_sequence"
+  std::filesystem::path header;      // the file the metadata came from
+  int bit_depth = 8;                 // significant bits per sample
+  std::optional<int> start_frame;    // camera frame number of frame 0 relative to the trigger (negative: pre-trigger)
+  std::vector<std::string> from_header;  // "fps", "bit_depth", "start_frame", "size", "frames" as the header gave them
+  std::optional<ContrastWindow> contrast;  // the window that made 8-bit frames of a 10-16 bit clip
+  // Frame index at which the camera was triggered (-start_frame), when the header states it.
+  std::optional<int> TriggerFrame() const { return start_frame ? std::optional<int>(-*start_frame) : std::nullopt; }
+  bool FpsFromHeader() const;
 };
 
 class VideoReader {
@@ -47,8 +67,10 @@ class VideoReader {
   // Opens `path` and decodes its first frame. fps_override > 0 replaces the container's rate.
   // Throws InputError when the file is missing, is not a video FFmpeg can decode (e.g. a text
   // file named .mp4, or an MP4 cut before its index was written), or holds no frame.
+  // A camera file (MRAW, CINE, image folder or pattern) is opened through its frame source with
+  // `source_options` (--allow-gaps), and the same errors for its header and size.
   explicit VideoReader(const std::filesystem::path& path, double fps_override = 0, Pixels pixels = Pixels::kColor,
-                       size_t cache_bytes = size_t(1) << 30);
+                       size_t cache_bytes = size_t(1) << 30, const CameraFileOptions& source_options = {});
   VideoReader(const VideoReader&) = delete;
   VideoReader& operator=(const VideoReader&) = delete;
 
@@ -79,6 +101,8 @@ class VideoReader {
 
  private:
   void OpenCapture();
+  void OpenSource(double fps_override);
+  cv::Mat FromSource(int n);
   // Reads the next frame in decoding order into `frame`; false at the end of the stream.
   bool ReadNext(cv::Mat& frame);
   void Store(int n, const cv::Mat& frame);
@@ -91,6 +115,7 @@ class VideoReader {
   Pixels pixels_;
   size_t cache_budget_;
   cv::VideoCapture capture_;
+  std::unique_ptr<CameraFileSource> source_;  // camera files; null for containers
   int next_ = 0;            // frame number the capture returns next
   bool at_end_ = false;     // the stream has ended (all readable frames are known)
   std::vector<double> pts_ms_;  // timestamps of the frames decoded so far, by frame number
