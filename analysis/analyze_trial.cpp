@@ -152,7 +152,8 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     }
   }
 
-  VideoReader video(*trial.video, trial.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  VideoReader video(*trial.video, TrialVideoFpsOverride(trial), VideoReader::Pixels::kGray, size_t(3) << 30, options.video);
+  analysis.camera_header = ApplyCameraHeader(analysis.trial, video.info(), video.issues());
   {
     StageTimer timer(analysis.times, "decode");
     if (progress) progress("video", "decoding " + trial.video->filename().string());
@@ -308,6 +309,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   } else {
     results["force"] = nullptr;
   }
+  results["video_header"] = analysis.camera_header ? CameraHeaderJson(*analysis.camera_header) : Json(nullptr);
   results["video_only"] = !analysis.force.has_value();
   results["time_base"] = analysis.force ? "t = 0 at the 0 m photocell (force recorder's clock)"
                                         : "t = 0 at the video's take-off instant (no force recording)";

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/camera_header.h"
 #include "analysis/stage_timer.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
@@ -44,6 +45,7 @@ struct AnalyzeOptions {
   bool report = true;         // write report.html
   int overlay_slow_motion = 1;  // overlay's container rate = fps / this
   std::optional<cv::Size> overlay_crop;  // crop around the athlete (px of the input video)
+  CameraFileOptions video;      // --allow-gaps: bridge a gap in an image sequence (reported)
 };
 
 // One line of progress, e.g. "tracking 40 %".
@@ -71,6 +73,8 @@ struct TrialAnalysis {
   std::optional<SyncCheck> sync;
   std::string sync_problem;     // why there is no sync check though there is a force file
   double frame0_time = 0;       // s, trial time of video frame 0
+  // What the camera file's header gave the trial (fps, trigger latency), for MRAW/CINE/image sequences.
+  std::optional<CameraHeaderUse> camera_header;
   std::vector<StageTime> times;
 };
 

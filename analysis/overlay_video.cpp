@@ -79,7 +79,7 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
                       const std::filesystem::path& out) {
   // One sequential pass: a small cache (frames are drawn once, in order) spares allocating and
   // faulting in a copy of the whole clip, which cost more CPU than the drawing.
-  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(32) << 20);
+  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(32) << 20, options.source);
   const OverlayScene scene = MakeOverlayScene(kinematics, calibration, force, options.title);
   const cv::Size full(reader.info().width, reader.info().height);
   const cv::Size size = options.crop ? cv::Size(std::min(options.crop->width, full.width), std::min(options.crop->height, full.height)) : full;
@@ -89,7 +89,7 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
   int frames = 0;
   for (int n = 0; reader.HasFrame(n); ++n, ++frames) {
     const OverlayFrame frame = OverlayFrameAt(n, pixels, kinematics, calibration);
-    cv::Mat drawn = DrawOverlay(reader.Frame(n), frame, scene, style);
+    cv::Mat drawn = DrawOverlay(AdjustDisplay(reader.Frame(n), options.contrast, options.brightness), frame, scene, style);
     if (options.crop) {
       if (frame.cog_px.allFinite()) centre = frame.cog_px;
       const int x = std::clamp(static_cast<int>(std::lround(centre.x() - size.width / 2.0)), 0, full.width - size.width);

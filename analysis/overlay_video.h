@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/camera_file_source.h"
 #include "calib/plane_calibration.h"
 #include "core/landmarks.h"
 #include "kinematics/kinematics.h"
@@ -21,6 +22,8 @@ struct OverlayVideoOptions {
   // x264 preset (vision/h264_encoder.h). "veryfast" takes about half the CPU time of x264's
   // default "medium" on a 200-frame 640x480 clip; still H.264 High, yuv420p, which browsers play.
   std::string encoder_preset = "veryfast";
+  CameraFileOptions source;        // how a camera-file video is opened (--allow-gaps)
+  double contrast = 1, brightness = 0;  // display window on the 8-bit frames (vision/contrast_window.h)
 };
 
 // The drawing inputs of one frame: tracked pixels as they are, the quantities of the kinematics

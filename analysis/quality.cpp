@@ -214,6 +214,10 @@ std::string CalibrationWarningCode(const std::string& warning) {
 
 std::vector<QualityItem> QualityOf(const TrialAnalysis& analysis) {
   Collector out;
+  if (analysis.camera_header) {
+    out.Add("video_header", "video", "note", CameraHeaderLine(*analysis.camera_header));
+    for (const std::string& warning : analysis.camera_header->warnings) out.Add("video_header_warning", "video", "warning", warning);
+  }
   CalibrationItems(analysis.calibration.report, out);
   CalibrationErrorItems(analysis, out);
   if (analysis.tracking) {

@@ -5,6 +5,10 @@
 // already report; it adds no judgement of its own except the equipment check.
 //
 // Codes (stable: tests, scripts and the study database may rely on them):
+//   stage "video"
+//     video_header               what a camera file's header gave (fps, trigger frame, bit depth,
+//                                contrast window; note)
+//     video_header_warning       trial.json overriding the header, a bridged image-sequence gap
 //   stage "calibration"
 //     calibration_extrapolation  the field of view reaches far beyond the control points
 //     lens_distortion            the control points show lens distortion that is not fitted (or

@@ -71,6 +71,10 @@ TrialAnalysis AnalysisFromResults(const Trial& trial, const fs::path& dir, const
 
   TrialAnalysis analysis;
   analysis.trial = trial;
+  if (IsCameraFilePath(*trial.video)) {  // the header's fps and trigger, as the analysis took them
+    VideoReader video(*trial.video, TrialVideoFpsOverride(trial), VideoReader::Pixels::kGray, 0);
+    analysis.camera_header = ApplyCameraHeader(analysis.trial, video.info(), video.issues());
+  }
   {
     StageTimer timer(analysis.times, "results");
     if (progress) progress("results", "reading " + dir.string());

@@ -92,6 +92,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     overlay.slow_motion = options.overlay_slow_motion;
     overlay.crop = options.overlay_crop;
     overlay.title = analysis.trial.athlete.name;
+    overlay.source = options.video;
     WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
                       analysis.force, overlay, dir / "overlay.mp4");
   }

@@ -30,6 +30,7 @@ struct AnalyzeCommandOptions {
   int slow_motion = 1;
   std::string crop, jump_direction;
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
+  bool allow_gaps = false;
 };
 
 // The trial of a new recording: its trial.json (from the options, seeds chosen) staged in the
@@ -97,6 +98,7 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
     std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
                 results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
   std::printf("%s\n", KinematicsMethodText(results["kinematics"]).c_str());
+  if (analysis.camera_header) std::printf("%s\n", CameraHeaderLine(*analysis.camera_header).c_str());
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   // The lens distortion fitted, and whether auto chose it (calib.json's report has the test).
@@ -124,6 +126,7 @@ void Run(const AnalyzeCommandOptions& o) {
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
   options.overlay_slow_motion = o.slow_motion;
+  options.video.allow_gaps = o.allow_gaps;
   if (!o.jump_direction.empty()) options.calibrate.jump_direction = ParseJumpDirection(o.jump_direction, "--jump-direction");
   if (!o.crop.empty()) {
     int w = 0, h = 0;
@@ -189,6 +192,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--slow-motion", o->slow_motion, "Overlay video played K times slower")->capture_default_str();
   cmd->add_option("--crop", o->crop, "Overlay video cropped to WxH around the athlete");
   cmd->add_flag("--no-overlay", o->no_overlay, "Skip overlay.mp4");
+  cmd->add_flag("--allow-gaps", o->allow_gaps,
+                "An image-sequence video with missing frame numbers: repeat the image before each gap (reported) instead of refusing it");
   cmd->add_flag("--no-report", o->no_report, "Skip report.html");
   cmd->add_flag("--json", o->json, "Print results.json instead of the summary");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");

@@ -88,6 +88,11 @@ void AddSynthCommand(CLI::App& app) {
   cmd->add_option("--blur", o->blur, "Motion blur over the exposure: on|off")->capture_default_str();
   cmd->add_option("--exposure", s.exposure, "Exposure (shutter) time in s, e.g. 0.004 to 0.0005")->capture_default_str();
   cmd->add_option("--codec", s.codec, "Video codec: mjpeg (default) or h264 (libx264 at --crf)");
+  cmd->add_option("--format", s.format,
+                  "Video file format: mp4 (the container of --codec), or a camera file from the grey frames: mraw12 "
+                  "(video.mraw + video.cih, Photron), cine (12-bit packed, Phantom), tiff16 or png (video/img_%05d.*); "
+                  "MRAW and CINE carry fps and the trigger frame in their header (docs/camera_files.md)")
+      ->capture_default_str();
   cmd->add_option("--crf", s.crf, "x264 constant rate factor of --codec h264 (23 x264's default, 28-32 low bitrate)")
       ->capture_default_str();
   cmd->add_option("--barrier", o->barrier, "The 20 cm side barrier that hides the feet on the in-run: on|off")
@@ -177,9 +182,9 @@ void AddSynthCommand(CLI::App& app) {
     }
     std::printf("synthetic trial in %s (%d frames, %s) in %.1f s (video %.1f s)\n", report.out.string().c_str(),
                 report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
-    std::printf("  trial.json, video.mp4, calib.png,%s force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
+    std::printf("  trial.json, %s, calib.png,%s force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
                 "truth/camera.json%s%s\n",
-                options.calib_clip ? " calib_clip.mp4," : "", options.calib_clip ? ", truth/calib_clip.json" : "",
+                ReadJsonFile(report.out / "trial.json").at("video").get<std::string>().c_str(), options.calib_clip ? " calib_clip.mp4," : "", options.calib_clip ? ", truth/calib_clip.json" : "",
                 options.scene.name == "plain" ? "" : ", truth/scene.json");
     if (options.scene.name != "plain")
       std::printf("  scene %s: %s\n", options.scene.name.c_str(), SceneStyleJson(options.scene)["family"].dump().c_str());

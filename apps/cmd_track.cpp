@@ -31,6 +31,7 @@ struct TrackOptions {
   double fps = 0;
   int seed_frame = -1, first = 0, last = -1;
   bool auto_seed = false, digitize = false, allow_truncated = false, json = false, force = false, quiet = false;
+  bool allow_gaps = false;
   double length_tolerance = 0.12;
 };
 
@@ -40,7 +41,10 @@ Json VideoJson(VideoReader& reader) {
   const auto& info = reader.info();
   return {{"file", info.path.string()}, {"width", info.width}, {"height", info.height}, {"fps", info.fps},
           {"container_fps", info.container_fps}, {"container_frames", info.container_frames},
-          {"frames", reader.FramesKnown()}, {"codec", info.codec}, {"truncated", reader.truncated()}, {"issues", issues}};
+          {"frames", reader.FramesKnown()}, {"codec", info.codec}, {"truncated", reader.truncated()}, {"issues", issues},
+          {"format", info.format}, {"bit_depth", info.bit_depth}, {"from_header", info.from_header},
+          {"trigger_frame", info.TriggerFrame() ? Json(*info.TriggerFrame()) : Json(nullptr)},
+          {"contrast_window", info.contrast ? Json::array({info.contrast->lo, info.contrast->hi}) : Json(nullptr)}};
 }
 
 // --digitize: the seeds clicked in a window (vision/seed_digitizer.h); --seed-frame opens it on
@@ -84,8 +88,17 @@ void Run(const TrackOptions& o) {
   std::optional<PlaneCalibration> calibration;
   if (!o.calib.empty()) calibration = PlaneCalibration::Load(o.calib);
 
-  VideoReader reader(o.video, o.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  CameraFileOptions camera_file;
+  camera_file.allow_gaps = o.allow_gaps;
+  VideoReader reader(o.video, o.fps, VideoReader::Pixels::kGray, size_t(3) << 30, camera_file);
   if (!o.quiet) std::cerr << "track: decoding " << o.video << " ...\n";
+  if (!o.quiet && reader.info().format != "container")
+    std::cerr << "track: " << reader.info().format << " " << reader.info().bit_depth << "-bit, " << reader.info().fps << " fps"
+              << (reader.info().FpsFromHeader() && o.fps == 0 ? " (from the header)" : "")
+              << (reader.info().contrast ? ", 8-bit through the contrast window " + std::to_string(int(reader.info().contrast->lo)) + "-" +
+                                               std::to_string(int(reader.info().contrast->hi))
+                                         : std::string())
+              << "\n";
   const int frames = reader.CountFrames();
   if (reader.truncated() && !o.allow_truncated)
     throw InputError(o.video, "", "the video is truncated: " + std::to_string(frames) + " readable frames, its container states " +
@@ -183,7 +196,7 @@ void Run(const TrackOptions& o) {
 void AddTrackCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("track", "Track the seven landmarks through a video from seed points on one frame");
   auto o = std::make_shared<TrackOptions>();
-  cmd->add_option("video", o->video, "Video file (e.g. video.mp4)")->required();
+  cmd->add_option("video", o->video, "Video: a container (video.mp4) or a camera file: NAME.mraw (+ .cih/.cihx), NAME.cine, a folder of numbered images or a pattern like frames/img_%05d.tif (docs/camera_files.md)")->required();
   cmd->add_option("--seeds", o->seeds, "Landmark file (frame,<name>_u,<name>_v) with the seed points on one frame");
   cmd->add_option("--out", o->out, "Output landmark file (frame,<name>_u,_v,_q[,_x,_y])")->required();
   cmd->add_option("--direction", o->direction, "Track forward, backward or both ways from the seed frame")
@@ -203,6 +216,8 @@ void AddTrackCommand(CLI::App& app) {
   cmd->add_option("--length-tolerance", o->length_tolerance,
                   "Relative change of a segment's pixel length still accepted as plausible")->capture_default_str();
   cmd->add_flag("--allow-truncated", o->allow_truncated, "Track the readable frames of a truncated video (with a warning)");
+  cmd->add_flag("--allow-gaps", o->allow_gaps,
+                "An image-sequence video with missing frame numbers: repeat the image before each gap (reported) instead of refusing it");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--force", o->force, "Replace an existing output file");
   cmd->add_flag("--quiet", o->quiet, "No progress or warnings on stderr");

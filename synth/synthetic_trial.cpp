@@ -14,8 +14,12 @@
 #include "synth/render_calibration_clip.h"
 #include "synth/render_camera.h"
 #include "synth/render_video.h"
+#include "vision/camera_file_writer.h"
+
+#include <opencv2/imgproc.hpp>
 
 namespace skjump {
+namespace fs = std::filesystem;
 namespace {
 
 void Require(bool ok, const std::string& option, const std::string& range) {
@@ -49,6 +53,32 @@ Json OptionsJson(const SynthOptions& o) {
             {"athlete_height", o.athlete_height}, {"body_mass", o.body_mass}, {"hill", o.hill},
             {"camera_side", CameraSideName(o.camera_side)}};
   return j;
+}
+
+// The trial's video as a camera file: the rendered frames in grey (a monochrome high-speed
+// camera), widened to the format's bits (docs/camera_files.md).
+VideoReport RenderCameraFile(const FrameRenderer& renderer, const PoseFunction& pose, const std::vector<double>& times,
+                             const SynthOptions& options, const fs::path& stem, const RenderProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  CameraFileSpec spec;
+  spec.format = options.format;
+  spec.fps = options.fps;
+  spec.start_frame = static_cast<int>(std::lround(options.trigger_latency * options.fps));
+  const int bits = CameraFileBits(options.format);
+  const int count = static_cast<int>(times.size());
+  WriteCameraFile(
+      [&](int n) {
+        cv::Mat grey;
+        cv::cvtColor(renderer.RenderFrame(pose, times[n], n), grey, cv::COLOR_BGR2GRAY);
+        if (progress) progress(n + 1, count);
+        return Widen8Bit(grey, bits);
+      },
+      count, spec, stem);
+  VideoReport report;
+  report.codec = options.format;
+  report.frames = count;
+  report.total_seconds = report.render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
 }
 
 }  // namespace
@@ -91,6 +121,10 @@ void ValidateSynthOptions(const SynthOptions& o) {
   Require(std::isfinite(o.exposure) && o.exposure > 0 && o.exposure <= 0.01, "--exposure",
           "between 0 and 0.01 s (e.g. 0.001 for 1/1000 s)");
   Require(o.codec.empty() || o.codec == "mjpeg" || o.codec == "h264", "--codec", "mjpeg or h264");
+  Require(o.format == "mp4" || IsCameraFileFormat(o.format), "--format", "mp4, mraw12, cine, tiff16 or png (also mraw8, mraw10, mraw16, cine16)");
+  if (CameraFileHoldsTiming(o.format))
+    Require(std::abs(o.trigger_latency * o.fps - std::round(o.trigger_latency * o.fps)) < 1e-6, "--trigger-latency",
+            "a whole number of frames with --format " + o.format + " (its header stores the trigger as a frame number)");
   Require(o.crf >= 0 && o.crf <= 51, "--crf", "between 0 and 51");
   Require(std::isfinite(o.plane_offset) && std::abs(o.plane_offset) <= 1, "--plane-offset", "between -1 and 1 m");
   Require(std::isfinite(o.force_rate) && o.force_rate >= 500 && o.force_rate <= 20000, "--force-rate",
@@ -236,8 +270,9 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   dir.Write("truth/camera.json", DumpJson(data.camera.ToJson()));
   dir.Write("force.csv", data.force.CsvText());
 
+  const fs::path video_file = options.format == "mp4" ? fs::path("video.mp4") : CameraFileVideoPath("video", options.format);
   Json trial = {
-      {"video", "video.mp4"},
+      {"video", video_file.string()},
       {"fps", options.fps},
       {"trigger_latency", options.trigger_latency},
       {"calibration",
@@ -267,6 +302,7 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
     dir.Write("truth/scene.json", DumpJson(SceneStyleJson(options.scene)));
   }
   if (clip) trial["truth"]["calib_clip"] = "truth/calib_clip.json";
+  if (CameraFileHoldsTiming(options.format)) trial.erase("fps"), trial.erase("trigger_latency");  // from the camera header
   for (const auto& [key, value] : options.trial_fields.items()) trial[key] = value;
   dir.Write("trial.json", DumpJson(trial));
 
@@ -274,9 +310,11 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   std::vector<double> times(data.video.frames);
   for (int n = 0; n < data.video.frames; ++n) times[n] = data.video.FrameTime(n);
   const PoseFunction pose = [&motion](double t) { return motion.Pose(t); };
-  const VideoReport video = RenderVideo(renderer, pose, times, dir.File("video.mp4"), [&](int done, int total) {
+  const RenderProgress frames_done = [&](int done, int total) {
     if (done % 60 == 0 || done == total) say("  " + std::to_string(done) + "/" + std::to_string(total) + " frames");
-  });
+  };
+  const VideoReport video = options.format == "mp4" ? RenderVideo(renderer, pose, times, dir.File("video.mp4"), frames_done)
+                                                    : RenderCameraFile(renderer, pose, times, options, dir.File("video"), frames_done);
   dir.Commit();
 
   SynthReport report;

@@ -36,6 +36,11 @@ struct SynthOptions {
   double exposure = 1.0 / 1000;  // s, shutter time (with blur)
   std::string codec;         // video codec: "" or "mjpeg" (default), "h264" (libx264 at crf)
   int crf = 28;              // x264 constant rate factor of "h264" (higher = lower bitrate)
+  // The video's file format: "mp4" (the container of `codec`), or a camera file written from the
+  // grey frames (vision/camera_file_writer.h): mraw12 (video.mraw + video.cih), cine (12-bit
+  // packed), tiff16 or png (video/img_%05d.*). MRAW and CINE carry fps and the trigger frame in
+  // their header, so trial.json then states neither.
+  std::string format = "mp4";
   // The scene's looks (--scene; synth/scene_style.h): clutter, light, shake, camera distance and
   // roll, athlete colours, marker style (drawn when `markers`). Default: the plain scene.
   SceneStyle scene;

@@ -104,6 +104,8 @@ bool IsCameraFileFormat(const std::string& f) {
   return f == "mraw8" || f == "mraw10" || f == "mraw12" || f == "mraw16" || f == "cine" || f == "cine16" || f == "tiff16" || f == "png";
 }
 
+bool CameraFileHoldsTiming(const std::string& format) { return format.rfind("mraw", 0) == 0 || format.rfind("cine", 0) == 0; }
+
 fs::path CameraFileVideoPath(const fs::path& stem, const std::string& format) {
   if (format.rfind("mraw", 0) == 0) return fs::path(stem).replace_extension(".mraw");
   if (format.rfind("cine", 0) == 0) return fs::path(stem).replace_extension(".cine");

@@ -23,6 +23,8 @@ struct CameraFileSpec {
 int CameraFileBits(const std::string& format);
 // Whether `format` is one of the formats above.
 bool IsCameraFileFormat(const std::string& format);
+// Whether the format's header stores the frame rate and the trigger frame (MRAW and CINE).
+bool CameraFileHoldsTiming(const std::string& format);
 // The file or pattern to name as the trial's video for `stem` (DIR/video): video.mraw, video.cine,
 // video/img_%05d.tif, video/img_%05d.png.
 std::filesystem::path CameraFileVideoPath(const std::filesystem::path& stem, const std::string& format);
