@@ -40,7 +40,11 @@ Trial LoadTrial(const fs::path& path) {
   const Json& json = trial.raw;
   if (!json.is_object()) throw InputError(file, "", "must be a JSON object");
 
-  trial.video = OptionalFile(json, "video", trial.dir, file);
+  // A numbered image sequence may be named by a printf pattern (frames/img_%05d.tif): its folder must exist.
+  const bool pattern = json.contains("video") && json.at("video").is_string() &&
+                       fs::path(json.at("video").get<std::string>()).filename().string().find('%') != std::string::npos &&
+                       fs::is_directory((trial.dir / json.at("video").get<std::string>()).parent_path());
+  trial.video = pattern ? std::optional<fs::path>(trial.dir / json.at("video").get<std::string>()) : OptionalFile(json, "video", trial.dir, file);
   trial.fps = OptionalNumber(json, "fps", 240, file);
   if (trial.fps < 1 || trial.fps > 100000) throw InputError(file, "field 'fps'", "must be between 1 and 100000", "e.g. 240");
   trial.trigger_latency = OptionalNumber(json, "trigger_latency", 0, file);

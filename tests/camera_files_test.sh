@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Camera files (docs/camera_files.md): one small synthetic trial (640x480, 300 fps, the camera
+# triggered 6 frames before frame 0) written as H.264-free MJPEG MP4, Photron MRAW 12-bit, Phantom
+# CINE 12-bit packed and a PNG sequence. Tracked from the same seeds, every camera file gives
+# the MP4's landmarks within 0.05 px (worst point of every frame; the MP4 is lossy MJPEG, the
+# camera files are lossless: the difference is the JPEG error, measured 0.046 px worst), and the
+# lossless files agree with each other within 0.01 px (the 12-bit contrast window vs 8-bit). The
+# MRAW trial's trial.json states neither fps nor trigger_latency: analyze takes 300 fps and the
+# trigger frame 6 from video.cih (stated in the summary and results.json), its sync check passes,
+# and its take-off posture angles are the MP4's within 0.1 deg. Truncated and mis-described files
+# and a gap in a sequence exit 2 naming the file and the fix; --allow-gaps bridges the gap.
+set -euo pipefail
+SKJUMP=${1:?usage: camera_files_test.sh path/to/skjump}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+cd "$tmp"
+
+for f in mp4 mraw12 cine png; do
+  "$SKJUMP" synth --out "$f" --format "$f" --width 640 --height 480 --fps 300 --trigger-latency -0.02 >/dev/null 2>"synth_$f.log" ||
+    { cat "synth_$f.log"; fail "synth --format $f"; }
+done
+[ -f mraw12/video.mraw ] && [ -f mraw12/video.cih ] && [ -f cine/video.cine ] && [ -f png/video/img_00000.png ] || fail "camera files not written"
+grep -q '"fps"' mraw12/trial.json && fail "trial.json of the MRAW trial states fps (it is the header's)"
+grep -q "Start Frame : -6" mraw12/video.cih || fail "video.cih has no Start Frame -6"
+
+# Landmarks: each file tracked from the trial's seeds; the header's fps used (no --fps for MRAW/CINE).
+track() { "$SKJUMP" track "$1" --seeds "$2" --out "$3" --json "${@:4}" >"$3.json" 2>"$3.log" || { cat "$3.log"; fail "track $1"; }; }
+track mp4/video.mp4 mp4/seeds.csv mp4.csv
+track mraw12/video.mraw mraw12/seeds.csv mraw12.csv
+track cine/video.cine cine/seeds.csv cine.csv
+track "png/video/img_%05d.png" png/seeds.csv png.csv --fps 300
+/usr/bin/python3 - <<'PY'
+import csv, json, math, sys
+def load(p):
+    return {int(r["frame"]): r for r in csv.DictReader(open(p))}
+def diff(a, b):
+    a, b = load(a), load(b)
+    d = []
+    for f in a:
+        for n in ["shoulder", "hip", "knee", "ankle", "toe", "ski_tip", "ski_tail"]:
+            try:
+                d.append(math.hypot(float(a[f][n + "_u"]) - float(b[f][n + "_u"]), float(a[f][n + "_v"]) - float(b[f][n + "_v"])))
+            except (KeyError, ValueError):
+                pass
+    d.sort()
+    return d
+bad = False
+for name, ref, bound in [("mraw12", "mp4", 0.05), ("cine", "mp4", 0.05), ("png", "mp4", 0.05), ("mraw12", "png", 0.01), ("cine", "png", 0.01)]:
+    d = diff(name + ".csv", ref + ".csv")
+    if len(d) < 500:
+        print(f"FAIL: {name} vs {ref}: only {len(d)} points"); sys.exit(1)
+    print(f"{name} vs {ref}: {len(d)} points, median {d[len(d)//2]:.4f} px, 95th {d[int(0.95*len(d))]:.4f} px, worst {d[-1]:.4f} px (bound {bound})")
+    bad |= d[-1] > bound
+for name in ["mraw12", "cine"]:
+    v = json.load(open(name + ".csv.json"))["video"]
+    if v["fps"] != 300 or v["trigger_frame"] != 6 or v["bit_depth"] != 12 or "fps" not in v["from_header"]:
+        print(f"FAIL: {name}: header not read: {v}"); sys.exit(1)
+sys.exit(1 if bad else 0)
+PY
+
+# Posture and the header's timing through analyze.
+for f in mp4 mraw12; do
+  "$SKJUMP" analyze "$f/trial.json" --out "res_$f" --no-overlay --no-report --quiet >"sum_$f.txt" 2>"an_$f.log" || { cat "an_$f.log"; fail "analyze $f"; }
+done
+grep -q "video header video.cih (mraw): 12-bit, 300 fps (used), trigger at frame 6 (used as the trigger latency)" sum_mraw12.txt ||
+  { cat sum_mraw12.txt; fail "summary does not state what came from the header"; }
+/usr/bin/python3 - <<'PY'
+import json, sys
+a, b = json.load(open("res_mp4/results.json")), json.load(open("res_mraw12/results.json"))
+h = b["video_header"]
+assert h["fps"] == 300 and h["trigger_frame"] == 6 and set(h["taken_from_header"]) == {"fps", "trigger_latency"}, h
+assert b["fps"] == 300 and abs(b["sync"]["latency"] + 0.02) < 1e-9 and not b["sync"]["flagged"], b["sync"]
+assert a["video_header"] is None
+angles = ["alpha", "beta", "gamma", "epsilon", "sigma", "tau", "theta", "kappa", "hip", "knee", "foot", "shank", "thigh"]
+worst = max(abs(a["takeoff_posture"][k] - b["takeoff_posture"][k]) for k in angles)
+print(f"take-off posture, MRAW vs MP4: worst angle difference {worst:.4f} deg (bound 0.1)")
+sys.exit(0 if worst <= 0.1 else 1)
+PY
+
+# Bad input: exit 2 naming the file and the fix.
+expect2() {
+  local log=$1 want=$2; shift 2
+  set +e; "$@" >/dev/null 2>"$log"; local rc=$?; set -e
+  [ $rc -eq 2 ] || { cat "$log"; fail "exit $rc, not 2: $*"; }
+  grep -q -- "$want" "$log" || { cat "$log"; fail "no '$want' in the message of: $*"; }
+}
+cp mraw12/video.cih cut.cih && head -c 3000000 mraw12/video.mraw >cut.mraw
+expect2 cut.log "cut.mraw.*truncated" "$SKJUMP" track cut.mraw --seeds mraw12/seeds.csv --out cut.csv
+sed 's/Color Bit : 12/Color Bit : 14/' mraw12/video.cih >deep.cih && ln -s "$tmp/mraw12/video.mraw" deep.mraw
+expect2 deep.log "deep.cih.*bit depth 14" "$SKJUMP" track deep.mraw --seeds mraw12/seeds.csv --out deep.csv
+sed 's/Image Width : 640/Image Width : 320/' mraw12/video.cih >wide.cih && ln -s "$tmp/mraw12/video.mraw" wide.mraw
+expect2 wide.log "wide.mraw.*the header disagrees with the data" "$SKJUMP" track wide.mraw --seeds mraw12/seeds.csv --out wide.csv
+head -c 2000000 cine/video.cine >cut.cine
+expect2 cutcine.log "cut.cine.*truncated" "$SKJUMP" track cut.cine --seeds cine/seeds.csv --out cutcine.csv
+rm png/video/img_00040.png
+expect2 gap.log "gap.*--allow-gaps" "$SKJUMP" track "png/video/img_%05d.png" --seeds png/seeds.csv --out gap.csv --fps 300
+expect2 gapan.log "img_00039.png, bridged\|--allow-gaps" "$SKJUMP" analyze png/trial.json --out res_gap --no-overlay --no-report --quiet
+[ ! -e res_gap ] || fail "analyze wrote results for a sequence with a gap"
+"$SKJUMP" track "png/video/img_%05d.png" --seeds png/seeds.csv --out gap.csv --fps 300 --allow-gaps 2>gap_ok.log >/dev/null ||
+  { cat gap_ok.log; fail "--allow-gaps"; }
+grep -q "1 image(s) missing (numbers 40) after img_00039.png, bridged" gap_ok.log || { cat gap_ok.log; fail "bridged gap not reported"; }
+echo "camera files: OK"
