@@ -65,7 +65,7 @@ CihHeader FromFields(const std::map<std::string, std::string>& f, const std::str
   h.width = static_cast<int>(width), h.height = static_cast<int>(height), h.frames = static_cast<int>(frames);
   if (has("Start Frame")) {
     const long long start = Integer(f.at("Start Frame"), file, "'Start Frame'");
-    if (std::llabs(start) > 1000000000) throw InputError(file, "'Start Frame'", "out of range");
+    if (start < -1000000000 || start > 1000000000) throw InputError(file, "'Start Frame'", "out of range");
     h.start_frame = static_cast<int>(start);
   }
   if (has("Color Type")) h.color_type = f.at("Color Type");

@@ -6,6 +6,7 @@ set(fuzz_targets
   "fuzz_calib_json skjump_calib"
   "fuzz_control_points skjump_calib"
   "fuzz_deeplabcut skjump_vision"
+  "fuzz_camera_headers skjump_vision"
   "fuzz_force_csv skjump_sync"
   "fuzz_landmark_csv skjump_core")
 foreach(entry ${fuzz_targets})
