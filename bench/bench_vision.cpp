@@ -12,10 +12,16 @@
 //    goal: at most 1.5 with markers, 3 without);
 //  - SeedSearch/<w>: the automatic seed frame search (vision/seed_frame_search.h) on the
 //    decoded frames, per frame it searched for markers (compare with Decode's ms_per_frame).
+//  - CameraFileRatio/<w>: the clip's frames as a 12-bit MRAW (vision/camera_file_writer.h) read
+//    through VideoReader (unpacking, contrast window to 8 bits) and the H.264 clip decoded,
+//    alternated in every iteration; counters mraw_ms_per_frame, mp4_ms_per_frame, ratio;
+//  - MrawRandomAccess: 2000 reads of random frames of a 5000-frame 640x480 12-bit MRAW (2.3 GB)
+//    through VideoReader without a cache; counters median_ms, p95_ms and max_ms (wall time, page cache warm).
 // Counters: ms_per_frame (process CPU time: every thread), and rms_px / max_px of the tracked
 // points against the scene's truth.
 // The clip: vision/test_scene.h (moving articulated figure with joint markers, noise 2 grey
 // levels), encoded as MPEG-4/H.264 by OpenCV, 240 fps, 5 px/frame at 640 px width.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -24,14 +30,17 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/tracking.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "core/landmarks.h"
+#include "vision/camera_file_writer.h"
 #include "vision/landmark_tracker.h"
 #include "vision/seed_frame_search.h"
 #include "vision/test_scene.h"
@@ -304,6 +313,70 @@ void SceneRatio(benchmark::State& state) {
   });
 }
 
+// The clip of a width as a 12-bit MRAW (the decoded grey frames widened x16), once per process.
+fs::path MrawOf(int width, int frames) {
+  static std::map<std::pair<int, int>, fs::path> paths;
+  const auto key = std::make_pair(width, frames);
+  if (paths.count(key)) return paths[key];
+  const fs::path stem = ClipPath(width).parent_path() / ("clip_" + std::to_string(width) + "_" + std::to_string(frames));
+  const auto& decoded = DecodedFrames(width);
+  CameraFileSpec spec;
+  spec.format = "mraw12";
+  WriteCameraFile(
+      [&](int n) {
+        cv::Mat grey;
+        cv::cvtColor(decoded[n % decoded.size()], grey, cv::COLOR_BGR2GRAY);
+        return Widen8Bit(grey, 12);
+      },
+      frames, spec, stem);
+  return paths[key] = fs::path(stem).replace_extension(".mraw");
+}
+
+void CameraFileRatio(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  const fs::path mraw = MrawOf(width, kFrames);
+  double mraw_ms = 0, mp4_ms = 0;
+  int frames = 0;
+  for (auto _ : state) {
+    double t0 = ProcessCpuMs();
+    {
+      VideoReader reader(mraw, 0, VideoReader::Pixels::kGray, 0);
+      for (frames = 0; reader.HasFrame(frames); ++frames) benchmark::DoNotOptimize(reader.Frame(frames).data);
+    }
+    mraw_ms += ProcessCpuMs() - t0;
+    t0 = ProcessCpuMs();
+    {
+      VideoReader reader(ClipPath(width), 0, VideoReader::Pixels::kGray, size_t(64) << 20);
+      for (int n = 0; reader.HasFrame(n); ++n) benchmark::DoNotOptimize(reader.Frame(n).data);
+    }
+    mp4_ms += ProcessCpuMs() - t0;
+  }
+  const double per = double(state.iterations()) * frames;
+  state.counters["mraw_ms_per_frame"] = mraw_ms / per;
+  state.counters["mp4_ms_per_frame"] = mp4_ms / per;
+  state.counters["ratio"] = mraw_ms / mp4_ms;
+}
+
+void MrawRandomAccess(benchmark::State& state) {
+  const fs::path mraw = MrawOf(640, 5000);
+  VideoReader reader(mraw, 0, VideoReader::Pixels::kGray, 0);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> frame(0, reader.CountFrames() - 1);
+  for (int k = 0; k < 200; ++k) benchmark::DoNotOptimize(reader.Frame(frame(rng)).data);  // page cache warm
+  std::vector<double> ms;
+  for (auto _ : state) {
+    for (int k = 0; k < 2000; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(reader.Frame(frame(rng)).data);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p95_ms"] = ms[ms.size() * 95 / 100];
+  state.counters["max_ms"] = ms.back();
+}
+
 }  // namespace
 
 // CPU time of the whole process: FFmpeg decodes in worker threads (the calling thread's own CPU
@@ -317,6 +390,8 @@ BENCHMARK(Csrt)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(
 BENCHMARK(Kcf)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 BENCHMARK(SceneRatio)->ArgsProduct({{640, 1280}, {1, 0}})->ArgNames({"w", "markers"})->Unit(benchmark::kMillisecond)
     ->Iterations(2)->MeasureProcessCPUTime();
+BENCHMARK(CameraFileRatio)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime();
+BENCHMARK(MrawRandomAccess)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(SeedSearch)->Arg(640)->Arg(1280)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime();
 
 int main(int argc, char** argv) {
