@@ -17,6 +17,7 @@
 #include "core/json_file.h"
 #include "core/landmarks.h"
 #include "core/output_files.h"
+#include "vision/contrast_window.h"
 #include "vision/image_window.h"
 #include "vision/landmark_tracker.h"
 #include "vision/video_reader.h"
@@ -43,7 +44,7 @@ class Digitizer {
  public:
   explicit Digitizer(const DigitizerOptions& options)
       : options_(options),
-        reader_(options.video, options.fps, VideoReader::Pixels::kColor, size_t(2) << 30),
+        reader_(options.video, options.fps, VideoReader::Pixels::kColor, size_t(2) << 30, CameraFileOptions{options.allow_gaps}),
         view_(cv::Size(reader_.info().width, reader_.info().height), options.scale) {
     autosave_ = options.out.string() + ".autosave.csv";
     session_ = options.out.string() + ".session.json";
@@ -365,6 +366,8 @@ class Digitizer {
       Track(+1);
     } else if (c == 'b') {
       Track(-1);
+    } else if (c == 'i' || c == 'k' || c == 'l' || c == 'j' || c == 'r') {
+      AdjustWindow(c);
     } else if (c == 't') {
       trajectories_ = !trajectories_;
     } else if (c == 'h') {
@@ -379,6 +382,20 @@ class Digitizer {
       view_.ZoomKey(c, cursor_);
     }
     return true;
+  }
+
+  // Brightness (i k: +-16 grey levels) and contrast (l j: x1.25) of the display, r resets.
+  void AdjustWindow(int c) {
+    if (c == 'i') brightness_ = std::min(255.0, brightness_ + 16);
+    if (c == 'k') brightness_ = std::max(-255.0, brightness_ - 16);
+    if (c == 'l') contrast_ = std::min(16.0, contrast_ * 1.25);
+    if (c == 'j') contrast_ = std::max(1.0 / 16, contrast_ / 1.25);
+    if (c == 'r') contrast_ = 1, brightness_ = 0;
+    char text[96];
+    std::snprintf(text, sizeof text, "display contrast %.2f, brightness %+.0f", contrast_, brightness_);
+    Status(text);
+    Log(text);
+    dirty_ = true;
   }
 
   void OnMouse(int event, int x, int y, int) {
@@ -438,7 +455,7 @@ class Digitizer {
     canvas_.create(height, view_w_ + kPanelWidth, CV_8UC3);
     canvas_.setTo(cv::Scalar(40, 40, 40));
     cv::Mat view = canvas_(cv::Rect(0, 0, view_w_, view_h_));
-    view_.Render(frame, view);
+    view_.Render(AdjustDisplay(frame, contrast_, brightness_), view);
     if (trajectories_) DrawTrajectories(view);
     DrawPoints(view);
     DrawPanel();
@@ -529,6 +546,7 @@ class Digitizer {
   cv::Point cursor_{-1, -1};
   int dragging_ = -1;
   bool help_ = true, trajectories_ = true, dirty_ = true, jumping_ = false;
+  double contrast_ = 1, brightness_ = 0;  // display window (AdjustWindow)
   std::string jump_text_, status_;
   cv::Mat canvas_;
 };
@@ -548,6 +566,7 @@ std::vector<std::string> DigitizerKeyHelp() {
           "u          undo     s  save     p  screenshot",
           "+ -  0     zoom around the cursor / reset",
           "t          trajectories on/off",
+          "i k  l j  r  brightness / contrast up, down; reset",
           "Esc        quit (work is autosaved; restart resumes)"};
 }
 

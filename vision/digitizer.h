@@ -16,6 +16,10 @@
 // on stderr as "digitize: event N: ...", after its work (autosave included) is done, so a
 // script can send one event, wait for its acknowledgement, and send the next.
 //
+// Display window: i k raise / lower the brightness, l j raise / lower the contrast (about mid
+// grey), r resets; the frames of a 10-16 bit camera file arrive through the clip's automatic
+// contrast window already (vision/contrast_window.h), these keys adjust what is shown only.
+//
 // Coordinates: the view maps image pixel centres (integers) to canvas pixel centres by
 // X = (u - origin_u + 0.5) * S - 0.5 with S = display scale x zoom; clicks are mapped back
 // by the inverse, so a click lands on the sub-pixel point under the mouse (1/S px steps).
@@ -32,6 +36,7 @@ struct DigitizerOptions {
   double fps = 0;                   // override of the container's frame rate
   double scale = 0;                 // display scale of the frame; 0 = fit about 1280x960
   bool force = false;               // allow replacing an existing OUT that is not this session's
+  bool allow_gaps = false;          // an image-sequence video with missing numbers: bridge the gaps (vision/image_sequence_source.h)
   std::string window_name = "skjump digitize";
 };
 
