@@ -5,6 +5,7 @@
 
 #include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
+#include "vision/image_sequence_source.h"
 #include "core/csv.h"
 #include "core/data_path.h"
 #include "core/error.h"
@@ -121,6 +122,16 @@ Json InputEntry(const std::optional<fs::path>& path, const fs::path& staged_dir 
   const fs::path inside = path->lexically_relative(staged_dir);
   if (!final_dir.empty() && !inside.empty() && *inside.begin() != "..") shown = final_dir / inside;
   return {{"path", shown.string()}, {"sha256", Sha256OfFile(*path)}};
+}
+
+// The video's entry: an image sequence (a folder or pattern) is checksummed as the SHA-256 of its
+// images' SHA-256 digests in number order, one per line.
+Json VideoInputEntry(const std::optional<fs::path>& path) {
+  std::error_code ec;
+  if (!path || fs::is_regular_file(*path, ec)) return InputEntry(path);
+  std::string digests;
+  for (const fs::path& image : SequenceImages(*path)) digests += Sha256OfFile(image) + "\n";
+  return {{"path", path->string()}, {"sha256", Sha256Hex(digests)}};
 }
 
 Json Sample(const EventSample& sample) {
@@ -257,7 +268,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     if (trial.raw.contains(field)) trial_json[field] = trial.raw.at(field);
 
   const fs::path final_dir = analysis.trial_file ? analysis.trial_file->parent_path() : fs::path();
-  Json inputs = {{"trial", InputEntry(trial.path, trial.dir, final_dir)}, {"video", InputEntry(trial.video)},
+  Json inputs = {{"trial", InputEntry(trial.path, trial.dir, final_dir)}, {"video", VideoInputEntry(trial.video)},
                  {"calibration", InputEntry(trial.calibration.file ? trial.calibration.file : trial.calibration.image)},
                  {"landmarks", InputEntry(trial.landmarks ? trial.landmarks : trial.seeds, trial.dir, final_dir)},
                  {"force", trial.force ? InputEntry(trial.force->file) : Json(nullptr)}};

@@ -72,7 +72,9 @@ TrialAnalysis AnalysisFromResults(const Trial& trial, const fs::path& dir, const
   TrialAnalysis analysis;
   analysis.trial = trial;
   if (IsCameraFilePath(*trial.video)) {  // the header's fps and trigger, as the analysis took them
-    VideoReader video(*trial.video, TrialVideoFpsOverride(trial), VideoReader::Pixels::kGray, 0);
+    CameraFileOptions header_only;
+    header_only.allow_gaps = true;  // only the metadata is read here; the gap was accepted by the analysis
+    VideoReader video(*trial.video, TrialVideoFpsOverride(trial), VideoReader::Pixels::kGray, 0, header_only);
     analysis.camera_header = ApplyCameraHeader(analysis.trial, video.info(), video.issues());
   }
   {

@@ -8,7 +8,9 @@
 # MRAW trial's trial.json states neither fps nor trigger_latency: analyze takes 300 fps and the
 # trigger frame 6 from video.cih (stated in the summary and results.json), its sync check passes,
 # and its take-off posture angles are the MP4's within 0.1 deg. Truncated and mis-described files
-# and a gap in a sequence exit 2 naming the file and the fix; --allow-gaps bridges the gap.
+# and a gap in a sequence exit 2 naming the file and the fix; --allow-gaps bridges the gap (track,
+# analyze: reported in the quality section), and overlay --results with --contrast/--brightness
+# shows the frames through that display window.
 set -euo pipefail
 SKJUMP=${1:?usage: camera_files_test.sh path/to/skjump}
 tmp=$(mktemp -d)
@@ -100,4 +102,21 @@ expect2 gapan.log "img_00039.png, bridged\|--allow-gaps" "$SKJUMP" analyze png/t
 "$SKJUMP" track "png/video/img_%05d.png" --seeds png/seeds.csv --out gap.csv --fps 300 --allow-gaps 2>gap_ok.log >/dev/null ||
   { cat gap_ok.log; fail "--allow-gaps"; }
 grep -q "1 image(s) missing (numbers 40) after img_00039.png, bridged" gap_ok.log || { cat gap_ok.log; fail "bridged gap not reported"; }
+"$SKJUMP" analyze png/trial.json --out res_gap --no-overlay --no-report --quiet --allow-gaps >sum_gap.txt 2>an_gap.log ||
+  { cat an_gap.log; fail "analyze --allow-gaps"; }
+grep -q "video_header_warning.*numbers 40) after img_00039.png, bridged" sum_gap.txt || { cat sum_gap.txt; fail "analyze: bridged gap not in the quality section"; }
+# The overlay from that analysis, its display window adjusted: the frames under the drawing follow it.
+"$SKJUMP" overlay --results res_gap --out gap_overlay.mp4 --allow-gaps --contrast 1.2 --brightness -40 >overlay.log 2>&1 ||
+  { cat overlay.log; fail "overlay --allow-gaps --contrast --brightness"; }
+grep -q "wrote gap_overlay.mp4 (242 frames)" overlay.log || { cat overlay.log; fail "overlay frames"; }
+/usr/bin/python3 - <<'PY' || fail "overlay --contrast --brightness not applied to the frames"
+import cv2
+frame = cv2.VideoCapture("gap_overlay.mp4").read()[1]
+source = cv2.imread("png/video/img_00000.png", cv2.IMREAD_GRAYSCALE)
+corner = lambda img: float(img[-60:, -120:].mean())   # the snow at the bottom right, no drawing there
+grey = cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
+want = min(255.0, 1.2 * corner(source) + 128 * (1 - 1.2) - 40)
+print(f"overlay corner grey {corner(grey):.1f}, source {corner(source):.1f}, expected {want:.1f}")
+raise SystemExit(0 if abs(corner(grey) - want) < 6 else 1)
+PY
 echo "camera files: OK"

@@ -110,12 +110,27 @@ bool IsSequencePattern(const fs::path& path) {
   return std::regex_search(path.filename().string(), conversion);
 }
 
-std::unique_ptr<CameraFileSource> OpenImageSequence(const fs::path& path, const CameraFileOptions& options) {
+namespace {
+
+std::map<long long, fs::path> ImagesOf(const fs::path& path) {
   const bool pattern = IsSequencePattern(path);
   const fs::path dir = pattern ? (path.has_parent_path() ? path.parent_path() : fs::path(".")) : path;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(path.string(), "", "no such folder of images", "check the path");
-  const auto images = NumberedImages(dir, pattern ? std::optional<std::regex>(PatternRegex(path.filename().string())) : std::nullopt);
+  return NumberedImages(dir, pattern ? std::optional<std::regex>(PatternRegex(path.filename().string())) : std::nullopt);
+}
+
+}  // namespace
+
+std::vector<fs::path> SequenceImages(const fs::path& path) {
+  std::vector<fs::path> files;
+  for (const auto& [number, file] : ImagesOf(path)) files.push_back(file);
+  return files;
+}
+
+std::unique_ptr<CameraFileSource> OpenImageSequence(const fs::path& path, const CameraFileOptions& options) {
+  const bool pattern = IsSequencePattern(path);
+  const auto images = ImagesOf(path);
   if (images.empty())
     throw InputError(path.string(), "", pattern ? "no image matches the pattern" : "the folder holds no numbered TIFF, PNG, BMP or JPEG images",
                      "name the images with a frame number, e.g. img_00001.tif, or give the pattern frames/img_%05d.tif");

@@ -6,6 +6,7 @@
 // repeats the image before it (so that frame numbers stay times) and reports it.
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "vision/camera_file_source.h"
 
@@ -13,6 +14,9 @@ namespace skjump {
 
 // Whether `path`'s file name holds a printf number conversion (%d, %05d).
 bool IsSequencePattern(const std::filesystem::path& path);
+
+// The numbered images of a folder or pattern, in number order (empty when none).
+std::vector<std::filesystem::path> SequenceImages(const std::filesystem::path& path);
 
 std::unique_ptr<CameraFileSource> OpenImageSequence(const std::filesystem::path& path, const CameraFileOptions& options);
 
