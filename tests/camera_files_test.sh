@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Camera files (docs/camera_files.md): one small synthetic trial (640x480, 300 fps, the camera
-# triggered 6 frames before frame 0) written as H.264-free MJPEG MP4, Photron MRAW 12-bit, Phantom
+# triggered 6 frames before frame 0) written as an MJPEG MP4, Photron MRAW 12-bit, Phantom
 # CINE 12-bit packed and a PNG sequence. Tracked from the same seeds, every camera file gives
 # the MP4's landmarks within 0.05 px (worst point of every frame; the MP4 is lossy MJPEG, the
 # camera files are lossless: the difference is the JPEG error, measured 0.046 px worst), and the
