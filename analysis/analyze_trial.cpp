@@ -5,6 +5,7 @@
 
 #include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
+#include "vision/image_sequence_source.h"
 #include "core/csv.h"
 #include "core/data_path.h"
 #include "core/error.h"
@@ -123,6 +124,16 @@ Json InputEntry(const std::optional<fs::path>& path, const fs::path& staged_dir 
   return {{"path", shown.string()}, {"sha256", Sha256OfFile(*path)}};
 }
 
+// The video's entry: an image sequence (a folder or pattern) is checksummed as the SHA-256 of its
+// images' SHA-256 digests in number order, one per line.
+Json VideoInputEntry(const std::optional<fs::path>& path) {
+  std::error_code ec;
+  if (!path || fs::is_regular_file(*path, ec)) return InputEntry(path);
+  std::string digests;
+  for (const fs::path& image : SequenceImages(*path)) digests += Sha256OfFile(image) + "\n";
+  return {{"path", path->string()}, {"sha256", Sha256Hex(digests)}};
+}
+
 Json Sample(const EventSample& sample) {
   Json json = {{"t", sample.t}, {"frame", sample.frame}};
   for (const auto& [name, value] : sample.values) json[name] = std::isfinite(value) ? Json(value) : Json(nullptr);
@@ -152,7 +163,8 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     }
   }
 
-  VideoReader video(*trial.video, trial.fps, VideoReader::Pixels::kGray, size_t(3) << 30);
+  VideoReader video(*trial.video, TrialVideoFpsOverride(trial), VideoReader::Pixels::kGray, size_t(3) << 30, options.video);
+  analysis.camera_header = ApplyCameraHeader(analysis.trial, video.info(), video.issues());
   {
     StageTimer timer(analysis.times, "decode");
     if (progress) progress("video", "decoding " + trial.video->filename().string());
@@ -256,7 +268,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     if (trial.raw.contains(field)) trial_json[field] = trial.raw.at(field);
 
   const fs::path final_dir = analysis.trial_file ? analysis.trial_file->parent_path() : fs::path();
-  Json inputs = {{"trial", InputEntry(trial.path, trial.dir, final_dir)}, {"video", InputEntry(trial.video)},
+  Json inputs = {{"trial", InputEntry(trial.path, trial.dir, final_dir)}, {"video", VideoInputEntry(trial.video)},
                  {"calibration", InputEntry(trial.calibration.file ? trial.calibration.file : trial.calibration.image)},
                  {"landmarks", InputEntry(trial.landmarks ? trial.landmarks : trial.seeds, trial.dir, final_dir)},
                  {"force", trial.force ? InputEntry(trial.force->file) : Json(nullptr)}};
@@ -308,6 +320,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
   } else {
     results["force"] = nullptr;
   }
+  results["video_header"] = analysis.camera_header ? CameraHeaderJson(*analysis.camera_header) : Json(nullptr);
   results["video_only"] = !analysis.force.has_value();
   results["time_base"] = analysis.force ? "t = 0 at the 0 m photocell (force recorder's clock)"
                                         : "t = 0 at the video's take-off instant (no force recording)";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/export_table.h"
+#include "analysis/camera_header.h"
 #include "analysis/stage_timer.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
@@ -47,6 +48,7 @@ struct AnalyzeOptions {
   std::optional<cv::Size> overlay_crop;  // crop around the athlete (px of the input video)
   CsvStyle csv_style = CsvStyle::kPlain;   // every CSV written (--csv-dialect)
   std::string label;                       // the trial's name in the export rows (TrialLabel's default when empty)
+  CameraFileOptions video;      // --allow-gaps: bridge a gap in an image sequence (reported)
 };
 
 // One line of progress, e.g. "tracking 40 %".
@@ -74,6 +76,8 @@ struct TrialAnalysis {
   std::optional<SyncCheck> sync;
   std::string sync_problem;     // why there is no sync check though there is a force file
   double frame0_time = 0;       // s, trial time of video frame 0
+  // What the camera file's header gave the trial (fps, trigger latency), for MRAW/CINE/image sequences.
+  std::optional<CameraHeaderUse> camera_header;
   std::vector<StageTime> times;
 };
 

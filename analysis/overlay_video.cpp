@@ -119,7 +119,7 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
                       const std::filesystem::path& out) {
   // One sequential pass: a small cache (frames are drawn once, in order) spares allocating and
   // faulting in a copy of the whole clip, which cost more CPU than the drawing.
-  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(32) << 20);
+  VideoReader reader(video, fps, VideoReader::Pixels::kColor, size_t(32) << 20, options.source);
   const OverlayScene scene = MakeOverlayScene(kinematics, calibration, force, options.title);
   const cv::Size full(reader.info().width, reader.info().height);
   const cv::Size size = options.crop ? cv::Size(std::min(options.crop->width, full.width), std::min(options.crop->height, full.height)) : full;
@@ -131,6 +131,7 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
   for (int n = 0; reader.HasFrame(n); ++n, ++frames) {
     OverlayFrame frame = OverlayFrameAt(n, pixels, kinematics, calibration);
     OverlayLayout layout;
+    const cv::Mat shown = AdjustDisplay(reader.Frame(n), options.contrast, options.brightness);
     cv::Mat drawn;
     if (options.crop) {
       // Crop first, then draw in the window's pixels: the panel and inset stay inside it.
@@ -138,10 +139,10 @@ int WriteOverlayVideo(const std::filesystem::path& video, double fps, const Land
       const int x = std::clamp(static_cast<int>(std::lround(centre.x() - size.width / 2.0)), 0, full.width - size.width);
       const int y = std::clamp(static_cast<int>(std::lround(centre.y() - size.height / 2.0)), 0, full.height - size.height);
       const Eigen::Vector2d offset(x, y);
-      drawn = DrawOverlay(reader.Frame(n)(cv::Rect(x, y, size.width, size.height)), Shifted(frame, offset), Shifted(scene, offset),
+      drawn = DrawOverlay(shown(cv::Rect(x, y, size.width, size.height)), Shifted(frame, offset), Shifted(scene, offset),
                           style, &layout);
     } else {
-      drawn = DrawOverlay(reader.Frame(n), frame, scene, style, &layout);
+      drawn = DrawOverlay(shown, frame, scene, style, &layout);
     }
     if (!options.layout_file.empty()) layout_frames.push_back(LayoutJson(n, layout));
     writer.Write(drawn);

@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/camera_file_source.h"
 #include "calib/plane_calibration.h"
 #include "core/landmarks.h"
 #include "kinematics/kinematics.h"
@@ -24,6 +25,8 @@ struct OverlayVideoOptions {
   // overlay_layout.json: every frame's drawn strings and their boxes (vision/overlay.h's
   // OverlayLayout), for tests and tools that check the layout; empty: not written.
   std::filesystem::path layout_file;
+  CameraFileOptions source;        // how a camera-file video is opened (--allow-gaps)
+  double contrast = 1, brightness = 0;  // display window on the 8-bit frames (vision/contrast_window.h)
 };
 
 // The drawing inputs of one frame: tracked pixels as they are, the quantities of the kinematics

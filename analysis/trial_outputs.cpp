@@ -103,6 +103,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     overlay.crop = options.overlay_crop;
     overlay.title = analysis.trial.athlete.name + "   " + label;
     overlay.layout_file = dir / "overlay_layout.json";
+    overlay.source = options.video;
     WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
                       analysis.force, overlay, dir / "overlay.mp4");
   }

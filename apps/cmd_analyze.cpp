@@ -31,6 +31,7 @@ struct AnalyzeCommandOptions {
   int slow_motion = 1;
   std::string crop, jump_direction, csv_dialect = "plain";
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
+  bool allow_gaps = false;
 };
 
 // The trial of a new recording: its trial.json (from the options, seeds chosen) staged in the
@@ -98,6 +99,7 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
     std::printf("Sync check (trigger %s): video vs 0 m photocell %+.2f ms (%+.2f frames)%s\n", results["sync"]["trigger_photocell"].get<std::string>().c_str(),
                 results["sync"]["offset_ms"].get<double>(), results["sync"]["offset_frames"].get<double>(), results["sync"]["flagged"].get<bool>() ? "  FLAGGED" : "  ok");
   std::printf("%s\n", KinematicsMethodText(results["kinematics"]).c_str());
+  if (analysis.camera_header) std::printf("%s\n", CameraHeaderLine(*analysis.camera_header).c_str());
   std::printf("Calibration: %d control points, RMS %.2f mm, max %.2f mm", results["calibration"]["points"].get<int>(),
               results["calibration"]["rms_mm"].get<double>(), results["calibration"]["max_mm"].get<double>());
   // The lens distortion fitted, and whether auto chose it (calib.json's report has the test).
@@ -127,6 +129,7 @@ void Run(const AnalyzeCommandOptions& o) {
   options.overlay_slow_motion = o.slow_motion;
   options.csv_style = ParseCsvStyle(o.csv_dialect);
   options.label = o.recording.label;  // --label: also the trial's id of a new recording
+  options.video.allow_gaps = o.allow_gaps;
   if (!o.jump_direction.empty()) options.calibrate.jump_direction = ParseJumpDirection(o.jump_direction, "--jump-direction");
   if (!o.crop.empty()) {
     int w = 0, h = 0;
@@ -195,6 +198,8 @@ void AddAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--csv-dialect", o->csv_dialect,
                   "CSV files written: plain (comma, decimal point) or excel-de (semicolon, decimal comma, CRLF, UTF-8 BOM)")
       ->capture_default_str();
+  cmd->add_flag("--allow-gaps", o->allow_gaps,
+                "An image-sequence video with missing frame numbers: repeat the image before each gap (reported) instead of refusing it");
   cmd->add_flag("--no-report", o->no_report, "Skip report.html");
   cmd->add_flag("--json", o->json, "Print results.json instead of the summary");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
