@@ -6,9 +6,17 @@
 // inlined into the page. Chart data are named datasets stored once in the page; a chart spec
 // refers to one with "data": {"name": "<dataset>"}.
 //
-// A status line (<p id="skjump-status">) reports "charts rendered R/N" (and "; video <state>"
-// when the page holds a video element, "; failed: ..." when a chart did not render), so that a
-// headless browser test can see that every chart rendered.
+// A hidden status element (<p id="skjump-status" hidden>, not shown to readers) reports "charts
+// rendered R/N" (and "; video <state>" when the page holds a video element, "; failed: ..." when
+// a chart did not render), so that a headless browser test can see that every chart rendered.
+//
+// Linked videos: videos added with AddLinkedVideo share one instant on the page's time axis
+// (e.g. seconds from the take-off), shown by every one of them and by a cursor (a red rule) on
+// every chart added with AddTimeChart. The player's controls (AddPlayerControls) play and pause,
+// step one frame (buttons and the arrow keys), set the speed (1/16 to 1 of real time); a click or
+// a drag on a time chart seeks every video to that instant. The first linked video leads; the
+// others follow it, each at its own frame of the same instant (or held at its first or last
+// frame when the instant is outside its clip).
 //
 // Escaping: the caller escapes every text it puts into HTML sections (core/html_escape.h); the
 // page escapes the title; chart specs and datasets are JSON written script-safe ("<" as \u003c,
@@ -36,6 +44,14 @@ std::string ScriptSafeJson(const Json& value);
 // The Vega-Lite schema URL the charts name (documentation only: nothing is fetched).
 inline constexpr const char* kVegaLiteSchema = "https://vega.github.io/schema/vega-lite/v6.json";
 
+// Where a video's frames lie on the page's time axis.
+struct VideoTimeline {
+  double frame0 = 0;        // s on the page's time axis of frame 0
+  double fps = 0;           // frames per second of the recording (frame n at frame0 + n / fps)
+  double playback_fps = 0;  // frames per second the file plays at (fps / slow motion)
+  int frames = 0;
+};
+
 class ReportPage {
  public:
   // `title`: plain text for <title> and the <h1> heading (`heading` when not empty).
@@ -50,6 +66,16 @@ class ReportPage {
   void AddChart(const std::string& id, Json spec);
   // An MP4 video element (base64 of the file), reported in the status line.
   void AddVideo(const std::string& id, const std::string& mp4_base64, int width);
+  // A video on the page's time axis in a <figure> with `caption_html` (escaped by the caller)
+  // and the frame it shows. std::invalid_argument for a bad id or a timeline without frames.
+  void AddLinkedVideo(const std::string& id, const std::string& mp4_base64, const VideoTimeline& timeline,
+                      const std::string& caption_html);
+  // The controls of the linked videos (play/pause, frame step, speed, the instant shown), here.
+  void AddPlayerControls();
+  // A chart whose x axis is the page's time axis: AddChart with a cursor layer at the videos'
+  // instant (the spec's x scale should have a fixed domain: the cursor is clipped to it) and
+  // seeking on a click or drag.
+  void AddTimeChart(const std::string& id, Json spec);
 
   size_t chart_count() const { return charts_.size(); }
 
@@ -61,11 +87,13 @@ class ReportPage {
   struct Chart {
     std::string id;
     Json spec;
+    bool linked = false;
   };
   std::string title_, heading_, body_;
   Json datasets_ = Json::object();
   std::vector<Chart> charts_;
   bool has_video_ = false;
+  Json videos_ = Json::array();  // the linked videos' ids and timelines
 };
 
 }  // namespace skjump

@@ -111,7 +111,8 @@ TEST(ReportPage, StatusLineCountsTheChartsAndTheVideo) {
   for (const char* id : {"c0", "c1", "c2"}) page.AddChart(id, LineSpec("d"));
   EXPECT_EQ(page.chart_count(), 3u);
   std::string html = page.Render();
-  EXPECT_NE(html.find("<p id=\"skjump-status\" class=\"note\">rendering 3 charts&hellip;</p>"), std::string::npos);
+  // Hidden: the status is for tests, not for readers.
+  EXPECT_NE(html.find("<p id=\"skjump-status\" hidden>rendering 3 charts&hellip;</p>"), std::string::npos);
   EXPECT_EQ(ScriptValue(html, "skjumpCharts").size(), 3u);
   EXPECT_NE(html.find("'charts rendered ' + rendered + '/' + skjumpCharts.length"), std::string::npos);
   EXPECT_EQ(html.find("<video"), std::string::npos);
@@ -120,6 +121,40 @@ TEST(ReportPage, StatusLineCountsTheChartsAndTheVideo) {
   EXPECT_NE(html.find("<video id=\"overlay\" controls muted playsinline width=\"640\" src=\"data:video/mp4;base64,AAAA\">"),
             std::string::npos);
   EXPECT_NE(html.find("document.querySelector('video')"), std::string::npos);
+}
+
+// A time chart gets the cursor layer (at the param the player sets) after its own; linked
+// videos carry their timelines for the player.
+TEST(ReportPage, TimeChartsHaveACursorAndLinkedVideosTheirTimeline) {
+  FakeLibraries libraries(true);
+  ReportPage page("t");
+  page.AddDataset("d", Json::array());
+  Json spec = LineSpec("d");
+  spec["encoding"]["x"]["title"] = "time from the take-off (s)";
+  spec["transform"] = Json::array({{{"filter", "isValid(datum.y)"}}});
+  page.AddTimeChart("c0", spec);
+  page.AddLinkedVideo("clip", "AAAA", {-0.4, 240, 120, 189}, "jump A");
+  page.AddPlayerControls();
+  EXPECT_THROW(page.AddLinkedVideo("bad", "AAAA", {0, 240, 240, 0}, "x"), std::invalid_argument);
+  const std::string html = page.Render();
+  const Json charts = ScriptValue(html, "skjumpCharts");
+  ASSERT_EQ(charts.size(), 1u);
+  EXPECT_TRUE(charts[0]["linked"].get<bool>());
+  const Json& layers = charts[0]["spec"]["layer"];
+  ASSERT_EQ(layers.size(), 2u);
+  EXPECT_EQ(layers[0]["mark"], "line");
+  EXPECT_EQ(layers[0]["transform"][0]["filter"], "isValid(datum.y)");  // the chart's own transform stays with its layer
+  EXPECT_EQ(layers[1]["name"], "cursor");
+  EXPECT_EQ(layers[1]["transform"][0]["calculate"], "cursor");
+  EXPECT_EQ(layers[1]["encoding"]["x"]["title"], "time from the take-off (s)");
+  EXPECT_EQ(charts[0]["spec"]["params"][0]["name"], "cursor");
+  const Json videos = ScriptValue(html, "skjumpVideos");
+  ASSERT_EQ(videos.size(), 1u);
+  EXPECT_EQ(videos[0]["playback_fps"], 120.0);
+  EXPECT_EQ(videos[0]["frames"], 189);
+  EXPECT_NE(html.find("<figure><video id=\"clip\" muted playsinline"), std::string::npos);
+  EXPECT_NE(html.find("id=\"skjump-speed\""), std::string::npos);
+  EXPECT_NE(html.find("<option value=\"0.0625\">1/16</option>"), std::string::npos);
 }
 
 TEST(ReportPage, RefusesBadIdsAndUnknownDatasets) {

@@ -1,7 +1,8 @@
 #pragma once
 // The names of the stored quantities, as in the SPEC (sections 7 and 8) and results.json.
 // The schema, the store and the study's metric catalogue are all built from these lists,
-// so a name is spelled in one place only.
+// so a name is spelled in one place only; each name's plain words, unit, definition and shown
+// precision are in core/quantities.h (quantities_test.cpp checks that every one is there).
 #include <array>
 #include <string_view>
 
