@@ -3,7 +3,9 @@
 // overlay video inlined) that a coach opens offline. Plots are Vega-Lite specifications rendered
 // by the vega libraries (core/report_page.h builds the page); this file only arranges data and
 // text, all of it HTML-escaped.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/html_escape.h"
 #include "core/json_file.h"
@@ -18,6 +20,9 @@ namespace skjump {
 //   "force_curve": [{"t", "F" (N/kg), "v" (m/s), "DCG" (m)}, ...]   (optional)
 //   "photocells":  [{"name", "t"}, ...]                             (optional)
 //   "sticks":      [{"distance", "segment", "x", "y", "x2", "y2"}, ...] (early-flight stick figures)
+//   "video":       {"frame0_time" (s, trial clock), "fps", "playback_fps", "frames"} of overlay.mp4
+//                  (optional; without it the video is not linked to the plots)
+// analyze writes the series as plot_data.json beside report.html, for `skjump compare`.
 struct TrialReportInput {
   Json results;
   Json series;
@@ -38,5 +43,17 @@ std::string KinematicsMethodText(const Json& kinematics, std::string (*quote)(co
 // The page as text. Throws InputError when the plotting libraries are missing (run
 // scripts/install-deps.sh).
 std::string RenderTrialReport(const TrialReportInput& input);
+
+// The instant the reports' time axis starts from, on the trial clock: the take-off (results'
+// takeoff_posture.t); 0 (the 0 m photocell, or the video's take-off without a force file) when
+// the take-off posture is missing.
+double ReportTimeZero(const Json& results);
+
+// The overlay video's frames on the reports' time axis (series "video" shifted by `t_zero`);
+// nullopt without a usable "video" entry.
+std::optional<VideoTimeline> ReportVideoTimeline(const Json& series, double t_zero);
+
+// The posture keys the reports show, in order (SPEC's chapter 4 angles first).
+const std::vector<std::string>& ReportPostureKeys();
 
 }  // namespace skjump

@@ -1,4 +1,5 @@
 // WriteTrialOutputs: every file of SPEC section 11 for one analysed trial.
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -85,6 +86,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     write("force_curve.csv", ForceCurveCsv(*analysis.force));
   }
   std::string overlay_base64;
+  int overlay_frames = 0;
   if (options.overlay) {
     StageTimer timer(analysis.times, "overlay");
     if (progress) progress("overlay", "drawing and encoding overlay.mp4");
@@ -92,8 +94,8 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     overlay.slow_motion = options.overlay_slow_motion;
     overlay.crop = options.overlay_crop;
     overlay.title = analysis.trial.athlete.name;
-    WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
-                      analysis.force, overlay, dir / "overlay.mp4");
+    overlay_frames = WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
+                                       analysis.force, overlay, dir / "overlay.mp4");
   }
   if (options.overlay && options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
   // The calibration image with the origin and axes drawn, so that a wrong origin shows.
@@ -113,11 +115,17 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   // The checksums in the results read every input once: build the document once, then add the
   // report's own stage time.
   Json results = ResultsDocument(analysis);
+  // The plots' series, also for `skjump compare` (with overlay.mp4's frames on the trial clock).
+  Json series = ReportSeries(analysis);
+  if (overlay_frames > 0)
+    series["video"] = {{"file", "overlay.mp4"}, {"frame0_time", analysis.frame0_time}, {"fps", analysis.trial.fps},
+                       {"playback_fps", analysis.trial.fps / std::max(1, options.overlay_slow_motion)}, {"frames", overlay_frames}};
+  write("plot_data.json", DumpJson(series));
   if (options.report) {
     {
       StageTimer timer(analysis.times, "report");
       if (progress) progress("report", "writing report.html");
-      write("report.html", RenderTrialReport({results, ReportSeries(analysis), overlay_base64, calibration_base64, error_base64}));
+      write("report.html", RenderTrialReport({results, series, overlay_base64, calibration_base64, error_base64}));
     }
     results["stage_seconds"]["report"] = analysis.times.back().seconds;
     results["stage_cpu_seconds"]["report"] = analysis.times.back().cpu_seconds;

@@ -131,13 +131,13 @@ const char* kPlayer =
     "  const signed = (x, d) => (x < 0 ? '\\u2212' : '+') + Math.abs(x).toFixed(d);\n"
     "  function show(t) {\n"
     "    time = t;\n"
-    "    for (const view of views) view.signal('cursor', t).runAsync();\n"
+    "    for (const view of views) view.signal('skjump_cursor', t).runAsync();\n"
     "    const readout = document.getElementById('skjump-time');\n"
     "    if (readout) readout.textContent = 't = ' + signed(t, 3) + ' s from the take-off';\n"
     "    for (const c of clips) {\n"
     "      const n = frameOf(c, t), label = c.el.parentNode.querySelector('.clip-frame');\n"
     "      c.el.parentNode.classList.toggle('outside', !inClip(c, n));\n"
-    "      if (label) label.textContent = inClip(c, n) ? 'frame ' + (n + 1) + ' of ' + c.frames\n"
+    "      if (label) label.textContent = inClip(c, n) ? 'frame ' + n + ' (of 0\u2013' + (c.frames - 1) + ')'\n"
     "                                                : (n < 0 ? 'before' : 'after') + ' this clip';\n"
     "    }\n"
     "  }\n"
@@ -202,15 +202,16 @@ const char* kPlayer =
     "  return {\n"
     "    attach(view) {\n"
     "      views.push(view);\n"
-    "      view.signal('cursor', time).runAsync();\n"
+    "      view.signal('skjump_cursor', time).runAsync();\n"
     "      view.addSignalListener('skjump_pick', (name, t) => { if (Number.isFinite(t)) seek(t); });\n"
     "    },\n"
     "    seek, step,\n"
     "  };\n"
     "})();\n";
 
-// The layers of a time chart: the spec's own, then the cursor (a rule at the param `cursor`,
-// which the player sets; none while it is null).
+// The layers of a time chart: the spec's own, then the cursor: a rule at the param
+// `skjump_cursor`, which the player sets (none while it is null). Not named `cursor`: that is
+// Vega's own signal for the mouse pointer.
 Json WithCursorLayer(Json spec) {
   Json layers = Json::array();
   if (spec.contains("layer")) {
@@ -229,12 +230,12 @@ Json WithCursorLayer(Json spec) {
     if (title.is_null() && layer.contains("encoding") && layer["encoding"].contains("x")) title = layer["encoding"]["x"].value("title", Json());
   layers.push_back({{"name", "cursor"},
                     {"data", {{"values", Json::array({Json::object()})}}},
-                    {"transform", Json::array({{{"calculate", "cursor"}, {"as", "cursor_t"}}, {{"filter", "isValid(datum.cursor_t)"}}})},
+                    {"transform", Json::array({{{"calculate", "skjump_cursor"}, {"as", "cursor_t"}}, {{"filter", "isValid(datum.cursor_t)"}}})},
                     {"mark", {{"type", "rule"}, {"color", "#d00"}, {"strokeWidth", 2}, {"clip", true}}},
                     {"encoding", {{"x", {{"field", "cursor_t"}, {"type", "quantitative"}, {"title", title}}}}}});
   spec["layer"] = layers;
   Json params = spec.value("params", Json::array());
-  params.push_back({{"name", "cursor"}, {"value", nullptr}});
+  params.push_back({{"name", "skjump_cursor"}, {"value", nullptr}});
   spec["params"] = params;
   return spec;
 }

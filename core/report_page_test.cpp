@@ -145,9 +145,9 @@ TEST(ReportPage, TimeChartsHaveACursorAndLinkedVideosTheirTimeline) {
   EXPECT_EQ(layers[0]["mark"], "line");
   EXPECT_EQ(layers[0]["transform"][0]["filter"], "isValid(datum.y)");  // the chart's own transform stays with its layer
   EXPECT_EQ(layers[1]["name"], "cursor");
-  EXPECT_EQ(layers[1]["transform"][0]["calculate"], "cursor");
+  EXPECT_EQ(layers[1]["transform"][0]["calculate"], "skjump_cursor");
   EXPECT_EQ(layers[1]["encoding"]["x"]["title"], "time from the take-off (s)");
-  EXPECT_EQ(charts[0]["spec"]["params"][0]["name"], "cursor");
+  EXPECT_EQ(charts[0]["spec"]["params"][0]["name"], "skjump_cursor");
   const Json videos = ScriptValue(html, "skjumpVideos");
   ASSERT_EQ(videos.size(), 1u);
   EXPECT_EQ(videos[0]["playback_fps"], 120.0);
