@@ -23,5 +23,6 @@ void AddDbCommand(CLI::App& app);
 void AddAnalyzeCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddOverlayCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
 
 }  // namespace skjump::apps

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   skjump::apps::AddAnalyzeCommand(app);
   skjump::apps::AddDemoCommand(app);
   skjump::apps::AddOverlayCommand(app);
+  skjump::apps::AddCompareCommand(app);
   skjump::apps::RequireFiniteNumbers(app);
 
   try {

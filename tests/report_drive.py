@@ -112,8 +112,8 @@ class Chromium:
 # The page state the checks read: every video's time and timeline, and for every time chart the
 # x axis (pixel = a + b t from its labels) and the cursor's pixel.
 STATE_JS = r"""(() => {
-  const videos = skjumpVideos.map(v => Object.assign({t: document.getElementById(v.id).currentTime,
-      paused: document.getElementById(v.id).paused, rate: document.getElementById(v.id).playbackRate}, v));
+  const videos = skjumpVideos.map(v => Object.assign({t: document.getElementById(v.id).currentTime, frame_s: 1 / v.fps,
+      paused: document.getElementById(v.id).paused, seeking: document.getElementById(v.id).seeking, rate: document.getElementById(v.id).playbackRate}, v));
   const charts = [];
   for (const chart of skjumpCharts.filter(c => c.linked)) {
     const root = document.getElementById(chart.id);
@@ -163,8 +163,12 @@ def wait_for(browser, condition, what, timeout=60):
 
 
 def settled(state):
-    """Every video done seeking is not observable from STATE_JS; the cursor at the lead's frame is."""
+    """Every cursor at the lead video's instant and every other video at its frame of that instant."""
     lead_t, _ = shown_instant(state["videos"][0])
+    if any(v["seeking"] for v in state["videos"]):
+        return False
+    if sync_errors(state, lead_t) > state["videos"][0]["frame_s"] / 2 + 1e-9:
+        return False
     for chart in state["charts"]:
         if chart["cursor"] is None or len(chart["ticks"]) < 2:
             return False
