@@ -5,8 +5,13 @@
 # (data/schema/results.schema.json, and mutated copies refused), overlay.mp4 (frame count, rate,
 # browser-playable H.264, the drawn hip marker within 1 px of the landmark in the take-off frame,
 # found by decoding the frame), and the report in headless Chromium (every plot rendered, the
-# video element loaded with the right duration, a screenshot kept as an artefact).
-# Checks: tests/data/analysis/*.py.
+# video element loaded with the right duration, a screenshot kept as an artefact); the report's
+# names, units, rounding and time axis (tests/report_names.py) and its linked player driven over
+# the DevTools protocol (tests/report_drive.py: seeking moves every cursor, a click on a plot seeks
+# the video; screenshots kept); then `skjump compare` of this analysis with a second one of the
+# same trial (6 Hz filter, overlay at half speed): the compare page checked and driven the same
+# way (two videos at the same instant), and its bad inputs.
+# Checks: tests/data/analysis/*.py, tests/report_*.py.
 set -euo pipefail
 skjump="$1"
 src="${SKJUMP_SOURCE_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -59,6 +64,35 @@ $py -c "import sys; d, n = float('$duration'), $in_frames; sys.exit(0 if abs(d -
 timeout 120 "${chrome[@]}" --user-data-dir="$work/chrome2" --window-size=1000,3000 --screenshot="$artifacts/report.png" \
   "file://$work/results/report.html" >/dev/null 2>&1 || true
 [ -s "$artifacts/report.png" ] || fail "no screenshot"
+
+# Names, units, rounding and the time axis; the player driven as a user would.
+$py "$src/tests/report_names.py" "$work/results/report.html" || fail "the report's names and units"
+timeout 300 $py "$src/tests/report_drive.py" "$work/results/report.html" --shots "$artifacts" --prefix report --min-time-charts 9 \
+  || fail "the report's linked video and plots"
+
+# skjump compare: this analysis and a second one of the same trial (another filter, the overlay at
+# half speed, so that the two videos' clocks differ); --help; bad inputs exit 2 naming the folder.
+grep -q "DIR_A DIR_B\|two or more" <<<"$("$skjump" compare --help)" || fail "compare --help"
+"$skjump" analyze "$work/trial/trial.json" --out "$work/results6" --cutoff 6 --slow-motion 2 --no-report --quiet >/dev/null \
+  || fail "second analysis"
+"$skjump" compare "$work/results" "$work/results6" --out "$work/compare" --quiet > "$work/compare.txt" || fail "compare exit $?"
+cat "$work/compare.txt"
+[ -s "$work/compare/compare.html" ] || fail "no compare.html"
+$py "$src/tests/report_check.py" "$work/compare/compare.html" --min-charts 15 || fail "compare.html is not self-contained"
+$py "$src/tests/report_names.py" "$work/compare/compare.html" --compare 2 || fail "compare.html's names and differences"
+timeout 300 $py "$src/tests/report_drive.py" "$work/compare/compare.html" --shots "$artifacts" --prefix compare --min-time-charts 15 \
+  --videos 2 || fail "compare.html's synchronised videos and plots"
+set +e
+"$skjump" compare "$work/results" --out "$work/compare1" 2> "$work/err1.txt"; code1=$?
+"$skjump" compare "$work/results" "$work/trial" --out "$work/compare2" 2> "$work/err2.txt"; code2=$?
+"$skjump" compare "$work/results" "$work/results6" --out "$work/compare" --quiet 2> "$work/err3.txt"; code3=$?
+set -e
+[ "$code1" = 2 ] && grep -q "two or more.*$work/results" "$work/err1.txt" || fail "one folder: exit $code1: $(cat "$work/err1.txt")"
+[ "$code2" = 2 ] && grep -q "$work/trial.*not a results folder.*skjump analyze" "$work/err2.txt" \
+  || fail "a trial folder: exit $code2: $(cat "$work/err2.txt")"
+[ "$code3" = 2 ] || fail "an existing --out: exit $code3"
+[ ! -e "$work/compare1" ] && [ ! -e "$work/compare2" ] || fail "a refused compare wrote its folder"
+echo "compare: $(head -c 200 "$work/err2.txt")"
 
 # An existing results folder is not replaced without --force.
 set +e

@@ -7,7 +7,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 listing=$("$SKJUMP" help)
 [ "$listing" = "$("$SKJUMP")" ] || fail "'skjump help' and 'skjump' print different listings"
 commands=(segments athlete synth aero aero-fit simulate calibrate force kinematics track digitize import-landmarks study db
-          analyze demo overlay)
+          analyze demo overlay compare)
 for command in "${commands[@]}"; do
   echo "$listing" | grep -Eq "^  $command( |$)" || fail "'skjump help' does not list $command"
   "$SKJUMP" "$command" --help > /dev/null || fail "'skjump $command --help' failed"
