@@ -106,6 +106,7 @@ Json ResultsDocument(const TrialAnalysis& analysis);
 // Writes every output of SPEC section 11 into `dir` (a staging folder: the caller commits it):
 // results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
 // landmarks.csv, calib.json, force.json and force_curve.csv (with a force file), overlay.mp4,
+// plot_data.json (the report's plot series and the overlay's frame times, for `skjump compare`),
 // report.html. Stage times are appended to `analysis.times`. Returns results.json's document.
 Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
                        const AnalyzeProgress& progress = {});
