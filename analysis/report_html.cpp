@@ -125,9 +125,9 @@ namespace {
 
 // The time charts of one trial: kinematics per frame, the force plate per sample.
 void AddTrialCharts(ReportPage& page, const Json& frames, const Json& force, const Json& marks) {
-  const auto [k0, k1] = TimeRange(frames);
+  const std::pair<double, double> range = TimeRange(frames);  // not a structured binding: captured below (clang 14)
   auto chart = [&](const std::string& title, std::vector<std::string> keys, const std::string& y_title) {
-    return TimeChartSpec({title, "frames", std::move(keys), y_title, k0, k1}, marks);
+    return TimeChartSpec({title, "frames", std::move(keys), y_title, range.first, range.second}, marks);
   };
   page.AddTimeChart("plot-joint-angles", chart("Hip and knee joint angles (Fig. 15d)", {"hip", "knee"}, "angle (deg)"));
   page.AddTimeChart("plot-posture", chart("Posture angles (Figs. 18-19)", {"epsilon", "theta", "alpha", "gamma", "tau", "kappa"}, "angle (deg)"));
