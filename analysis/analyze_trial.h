@@ -114,7 +114,9 @@ Json ResultsDocument(const TrialAnalysis& analysis);
 // results.json, kinematics.csv, by_distance.csv, takeoff_posture.csv, kinematics.json,
 // landmarks.csv, calib.json, force.json, force_curve.csv and force_metrics.csv (with a force
 // file), trial.xlsx (posture, by_distance, force_metrics sheets), overlay.mp4 (and
-// overlay_layout.json), report.html. Stage times are appended to `analysis.times`. Returns results.json's document.
+// overlay_layout.json), plot_data.json (the report's plot series and the overlay's frame times,
+// for `skjump compare`), report.html. Stage times are appended to `analysis.times`. Returns
+// results.json's document.
 Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, const std::filesystem::path& dir,
                        const AnalyzeProgress& progress = {});
 
