@@ -91,6 +91,9 @@ void CalibrationItems(const CalibrationReport& report, Collector& out) {
                          report.clip_frames_read, report.clip_skipped.front().c_str()));
 }
 
+// Share of a landmark's tracked frames up to which its flagged frames are a note, not a warning.
+constexpr double kFlaggedNoteShare = 0.02;
+
 void TrackingItems(const TrackResult& tracking, Collector& out) {
   for (const PointTrackReport& p : tracking.points) {
     if (!p.seed_problem.empty()) out.Add("tracking_seed", "tracking", "warning", p.name + ": " + p.seed_problem, p.name);
@@ -104,8 +107,11 @@ void TrackingItems(const TrackResult& tracking, Collector& out) {
                   (index >= 0 ? " (frames " + MissingRuns(tracking.series, index) + ")" : "") +
                   (at_ends ? ", at the clip's start or end only" : ""),
               p.name, p.frames_lost);
+    // A frame or two in a hundred flagged (a glimpse behind the barrier) is a note: a warning on
+    // every landmark of a clean trial would hide the ones that matter.
+    const bool few = p.frames_flagged <= std::max(1.0, kFlaggedNoteShare * p.frames_tracked);
     if (p.frames_flagged > 0)
-      out.Add("tracking_flagged", "tracking", "warning",
+      out.Add("tracking_flagged", "tracking", few ? "note" : "warning",
               StringPrintf("%s flagged in %d of %d tracked frames (match quality below %.1f)", p.name.c_str(), p.frames_flagged,
                            p.frames_tracked, kFlaggedQuality),
               p.name, p.frames_flagged);

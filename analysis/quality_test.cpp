@@ -92,7 +92,26 @@ TEST(Quality, TrackingLossesAndFlagsPerLandmark) {
   EXPECT_NE(items[0].message.find("ski_tip lost in 1 of 4 frames (frames 0-3)"), std::string::npos) << items[0].message;
   EXPECT_EQ(items[0].severity, "note") << "every row missing counts as the clip's ends";
   EXPECT_EQ(items[1].frames, 2);
+  EXPECT_EQ(items[1].severity, "warning") << "2 of 3 tracked frames flagged";
   EXPECT_EQ(items[2].landmark, "hip");
+}
+
+TEST(Quality, AFewFlaggedFramesAreANoteManyAWarning) {
+  const std::vector<std::pair<int, std::string>> cases = {{1, "note"}, {3, "note"}, {4, "warning"}, {40, "warning"}};
+  for (const auto& [flagged, severity] : cases) {
+    TrialAnalysis a = CleanAnalysis();
+    TrackResult tracking;
+    tracking.series = LandmarkSeries::Empty({"knee"}, {0, 1}, LandmarkUnit::kPixels);
+    PointTrackReport knee;
+    knee.name = "knee";
+    knee.frames_tracked = 157;
+    knee.frames_flagged = flagged;
+    tracking.points = {knee};
+    a.tracking = tracking;
+    const auto items = QualityOf(a);
+    ASSERT_EQ(Codes(items), std::vector<std::string>{"tracking_flagged"});
+    EXPECT_EQ(items[0].severity, severity) << flagged << " of 157 frames flagged";
+  }
 }
 
 TEST(Quality, TrackingLossBetweenTrackedFramesIsAWarningAtTheEndsANote) {

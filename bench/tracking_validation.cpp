@@ -198,10 +198,13 @@ SceneResult RunScene(const HarnessOptions& options, uint64_t seed, bool markers)
 }
 
 std::vector<SceneResult> RunHarness(const HarnessOptions& options, const HarnessProgress& progress) {
+  std::vector<uint64_t> seeds = options.seeds;
+  if (seeds.empty())
+    for (int i = 0; i < options.scenes; ++i) seeds.push_back(options.first_seed + i);
   std::vector<std::pair<uint64_t, bool>> tasks;
-  for (int i = 0; i < options.scenes; ++i) {
-    if (options.with_markers) tasks.emplace_back(options.first_seed + i, true);
-    if (options.without_markers) tasks.emplace_back(options.first_seed + i, false);
+  for (uint64_t seed : seeds) {
+    if (options.with_markers) tasks.emplace_back(seed, true);
+    if (options.without_markers) tasks.emplace_back(seed, false);
   }
   std::vector<SceneResult> results(tasks.size());
   std::atomic<size_t> next{0};

@@ -42,6 +42,7 @@ struct SceneResult {
 struct HarnessOptions {
   int scenes = 30;
   uint64_t first_seed = 1000;
+  std::vector<uint64_t> seeds;       // when given: these seeds instead of first_seed + 0..scenes-1
   std::string scene = "random";      // --scene of the generated trials
   bool with_markers = true, without_markers = true;
   int jobs = 1;

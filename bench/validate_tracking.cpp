@@ -5,7 +5,7 @@
 // writes OUT/validation.json, OUT/validation.md and OUT/worst_markers.png / worst_markerless.png
 // (the frame with the largest error, truth and tracked points drawn).
 //
-//   validate_tracking [--scenes 30] [--first-seed 1000] [--jobs 1] [--out validation]
+//   validate_tracking [--scenes 30] [--first-seed 1000 | --seeds S1 S2 ...] [--jobs 1] [--out validation]
 //                     [--markers both|on|off] [--scene random] [--width W --height H --fps F]
 //                     [--max-width W] [--max-fps F]
 //                     [--assert-rms-markers PX] [--assert-rms-markerless PX] [--assert-lost SHARE]
@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
 #include <set>
 
 #include <CLI/CLI.hpp>
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
   Bounds bounds;
   app.add_option("--scenes", o.scenes, "Number of scenes (each with and without markers)")->capture_default_str();
   app.add_option("--first-seed", o.first_seed, "Seed of the first scene (then +1 each)")->capture_default_str();
+  app.add_option("--seeds", o.seeds, "These seeds instead of --first-seed and --scenes (a fixed subset)");
   app.add_option("--scene", o.scene, "--scene of skjump synth (random or a named variant)")->capture_default_str();
   app.add_option("--markers", markers, "both, on or off")->capture_default_str();
   app.add_option("--jobs", o.jobs, "Scenes generated and tracked in parallel")->capture_default_str();
@@ -88,6 +90,10 @@ int main(int argc, char** argv) {
   o.with_markers = markers != "off";
   o.without_markers = markers != "on";
   o.out = out;
+  if (!o.seeds.empty()) {
+    o.scenes = static_cast<int>(o.seeds.size());
+    o.first_seed = *std::min_element(o.seeds.begin(), o.seeds.end());
+  }
   std::filesystem::create_directories(o.out);
   std::vector<SceneResult> results;
   if (!from_json.empty()) {
