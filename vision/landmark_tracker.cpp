@@ -34,6 +34,7 @@ struct Point {
   cv::Mat adaptive, reference;
   bool lost = false;
   bool marker = false;         // tracked as a joint marker (seed template = marker look)
+  double own_mask = 0;         // px, its own marker's extent on the seed frame (a band's half-length)
   double cap = 1;              // seed quality
   bool hidden_seed = false;    // the seed showed the empty scene (hidden): missing until re-acquired
   Eigen::Vector2d seed_p = Eigen::Vector2d(kNaN, kNaN);  // position on the seed frame (NaN if hidden)
@@ -200,7 +201,37 @@ class Tracker {
   // ring); what lies beyond is the scene passing behind it (a banner's stripes, the table's end)
   // and must not pull the match. 0 = the whole template (points not on markers).
   double MarkerMask() const { return marker_mask_ > 0 ? marker_mask_ : std::min<double>(half_, 1.8 * marker_radius_ + 0.5); }
-  double Mask(const Point& point) const { return point.marker && marker_radius_ > 0 ? MarkerMask() : 0.0; }
+  double Mask(const Point& point) const {
+    return point.marker && marker_radius_ > 0 ? std::max(MarkerMask(), point.own_mask) : 0.0;
+  }
+
+  // px, how far the marker seen in `patch` (sampled on its centre) reaches: the bright region
+  // connected to the centre (above midway between the centre's grey and the patch's median),
+  // plus a pixel. A disc gives its radius; a tape band its half-length, so that matching it on
+  // the common extent alone (its width) does not let it slide along the band.
+  static double OwnMarkerExtent(const cv::Mat& patch) {
+    const int size = patch.cols, h = size / 2;
+    std::vector<float> values(patch.begin<float>(), patch.end<float>());
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    const double level = 0.5 * (patch.at<float>(h, h) + values[values.size() / 2]);
+    if (patch.at<float>(h, h) <= level) return 0;
+    std::vector<uint8_t> seen(size_t(size) * size, 0);
+    std::vector<cv::Point> stack = {{h, h}};
+    seen[size_t(h) * size + h] = 1;
+    double reach = 0;
+    while (!stack.empty()) {
+      const cv::Point at = stack.back();
+      stack.pop_back();
+      reach = std::max(reach, std::hypot(at.x - h, at.y - h));
+      for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+        const cv::Point next = at + d;
+        if (next.x < 0 || next.y < 0 || next.x >= size || next.y >= size || seen[size_t(next.y) * size + next.x]) continue;
+        seen[size_t(next.y) * size + next.x] = 1;
+        if (patch.at<float>(next) > level) stack.push_back(next);
+      }
+    }
+    return reach + 1;
+  }
 
   bool Inside(const Eigen::Vector2d& p) const {
     // Up to a pixel beyond the border still counts: a marker whose centre is on the last
@@ -224,6 +255,26 @@ class Tracker {
     return width_ / 640.0;
   }
 
+  // When most seeds sit on markers, the others may sit on fainter ones of the same kind (a tape
+  // band on a lighter part of the suit, a marker on the ski's edge): each is fitted again within
+  // the common marker size, and accepted at half the markers' typical contrast.
+  void RefitFaintMarkers(const cv::Mat& image, double common, std::vector<MarkerFit>& fits) const {
+    std::vector<double> contrasts;
+    int seeded = 0;
+    for (size_t i = 0; i < fits.size(); ++i) {
+      seeded += seeds_[i].allFinite();
+      if (fits[i].is_marker) contrasts.push_back(fits[i].contrast);
+    }
+    if (contrasts.size() < 4 || 2 * contrasts.size() <= size_t(seeded)) return;
+    std::nth_element(contrasts.begin(), contrasts.begin() + contrasts.size() / 2, contrasts.end());
+    const double faint = std::max(20.0, 0.5 * contrasts[contrasts.size() / 2]);
+    for (size_t i = 0; i < fits.size(); ++i) {
+      if (fits[i].is_marker || !seeds_[i].allFinite()) continue;
+      const MarkerFit refit = FitMarker(image, seeds_[i], std::max(1.0, common / 1.5), 1.5 * common, faint);
+      if (refit.is_marker) fits[i] = refit;
+    }
+  }
+
   void InitialisePoints(const cv::Mat& image) {
     const double min_r = 1.0 * scale_, max_r = 12 * scale_;
     std::vector<MarkerFit> fits(names_.size());
@@ -244,6 +295,7 @@ class Tracker {
       const double common = sizes[sizes.size() / 2];
       for (MarkerFit& fit : fits)
         if (fit.is_marker && (fit.radius > 1.5 * common || fit.radius < common / 1.5)) fit.is_marker = false;
+      RefitFaintMarkers(image, common, fits);
     }
     for (const MarkerFit& fit : fits)
       if (fit.is_marker) ++on_marker;
@@ -348,6 +400,8 @@ class Tracker {
                             ? generic.clone()
                             : SamplePatch(image, point.p, half_);
       point.adaptive = point.reference.clone();
+      if (point.marker && !point.lost && fits[i].is_marker)
+        point.own_mask = std::min<double>(half_, OwnMarkerExtent(point.reference));
       if (!point.lost) point.seed_p = point.p;
       if (!point.lost) {
         result_.series.points[i][row] = point.p;

@@ -17,6 +17,9 @@ namespace {
 constexpr int kP = LimbPose::kParameters;
 // Evaluations per level: the fit converges linearly (robust weights), to steps of 0.02 px by then.
 constexpr int kEvaluations = 9;
+// Share of the model's telling pixels showing the empty scene above which the fit is taken to
+// sit on the background, not on the athlete (a part behind the barrier is a small share).
+constexpr double kOffAthleteShare = 0.5;
 using Vector = Eigen::Matrix<double, kP, 1>;
 using Matrix = Eigen::Matrix<double, kP, kP>;
 
@@ -69,8 +72,13 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
   };
   // The joint's neighbourhood: a quarter of the thigh's length.
   const double radius = 0.25 * m.thigh;
-  int telling_all = 0, seen_all = 0;
+  int telling_all = 0, seen_all = 0, telling_inside = 0, scene_inside = 0;
   std::array<int, 7> telling{}, seen{}, hidden{};
+  // Per landmark, how much nearer the frame is to the model than to the empty scene, weighed by
+  // the model's contrast there: sum(|frame - scene|^2 - |frame - model|^2) / sum(|model - scene|^2),
+  // 1 where the frame shows the model, -1 where it shows the empty scene. Unlike the pixel
+  // votes, a low-contrast part (a dark suit before dark trees) cannot pass on noise.
+  std::array<double, 7> evidence{}, contrast{};
   for (int s = 0; s < kLimbSegments; ++s) {
     const LimbSprite& sprite = m.sprites[s];
     for (int y = 0; y < sprite.look.rows; ++y)
@@ -81,13 +89,21 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
         const cv::Point at(int(std::lround(p.x())), int(std::lround(p.y())));
         const bool inside = whole.contains(at);
         bool tells = true, shown = false, scene_shown = true;
+        double to_scene = 0, to_model = 0, model_scene = 0;
         if (inside) {
           const cv::Vec3f look = model_look(at), empty = scene.at<cv::Vec3f>(at), pixel = seen_look(at);
           tells = Distance(look, empty) > m.foreground;
           shown = Distance(pixel, look) < Distance(pixel, empty);
           scene_shown = Distance(pixel, empty) <= m.foreground;
+          to_scene = (pixel - empty).dot(pixel - empty);
+          to_model = (pixel - look).dot(pixel - look);
+          model_scene = (look - empty).dot(look - empty);
         }
         if (!tells) continue;
+        if (inside) {
+          ++telling_inside;
+          scene_inside += !shown && scene_shown;
+        }
         // How well the model fits: what the frame shows of it against where it shows something
         // else (hidden parts, behind the scene or beyond the border, say nothing about that).
         if (shown || !scene_shown) {
@@ -99,6 +115,10 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
           ++telling[k];
           seen[k] += shown;
           hidden[k] += !shown && scene_shown;
+          if (inside) {
+            evidence[k] += to_scene - to_model;
+            contrast[k] += model_scene;
+          }
         }
       }
   }
@@ -111,6 +131,7 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
     }
   if (!covered.empty()) cv::dilate(covered, covered, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   const double explained = telling_all ? double(seen_all) / telling_all : 0;
+  fit.scene_share = telling_inside ? double(scene_inside) / telling_inside : 1;
   for (int k = 0; k < 7; ++k) {
     const Eigen::Vector2d& p = fit.landmarks[k];
     int unexplained = 0;
@@ -131,6 +152,7 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
         p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
     const double chance = std::max(2.0, 0.05 * telling[k]);
     if (cut || hidden[k] >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
+    fit.evidence[k] = contrast[k] > 0 ? evidence[k] / contrast[k] : 0;
     if (!Inside(p, frame.size())) fit.quality[k] = 0;
   }
 }
@@ -302,18 +324,32 @@ bool TrackWithLimbModel(const FrameSource& frames, int first, int last, int seed
     LimbPose previous = model.seed_pose;
     Eigen::Vector2d motion = Eigen::Vector2d::Zero();
     bool first_step = true;
+    int off_frames = 0;  // consecutive frames where the model sat on the empty scene
     for (int f = seed_frame + step; f >= first && f <= last; f += step) {
       const cv::Mat frame = colour(frames(f));
       LimbPose predicted = previous;
       predicted.hip += motion;
-      // The athlete moves several pixels per frame: the first step finds how far.
+      // The athlete moves several pixels per frame: the first step finds how far. After frames
+      // off the athlete, the fit starts where its last trusted travel carries it.
       if (first_step) predicted = fitter.SearchTranslation(frame, previous, 0.04 * frame.cols + 4);
       first_step = false;
       const LimbFit fit = fitter.Fit(frame, predicted, predicted);
+      const int row = f - first;
+      // Sitting on the background (the frame there shows the empty scene), the fit is not the
+      // athlete: nothing is written (missing, not guessed), and the pose is carried on by the
+      // athlete's travel rather than left on the scene's clutter.
+      if (fit.scene_share > kOffAthleteShare) {
+        ++off_frames;
+        previous = predicted;
+        for (int k = 0; k < 7; ++k) series.quality[landmark_index[k]][row] = 0;
+        if (step_done) step_done();
+        if (model.Extent(predicted, 0, frame.size()).area() == 0) break;
+        continue;
+      }
+      off_frames = 0;
       // Only the athlete's travel is carried on: the segments turn by a fraction of a degree per
       // frame, and carrying on their turns would carry a hidden part's misfit ever further.
       motion = fit.pose.hip - previous.hip;
-      const int row = f - first;
       for (int k = 0; k < 7; ++k) {
         if (Inside(fit.landmarks[k], frame.size())) series.points[landmark_index[k]][row] = fit.landmarks[k];
         series.quality[landmark_index[k]][row] = fit.quality[k];
