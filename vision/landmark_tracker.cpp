@@ -480,18 +480,44 @@ class Tracker {
   }
 
   // The first step of a sweep: the athlete's common motion from a wide search of every point.
+  // Markers look alike, so one point's best peak may be its neighbour's marker: the motion is
+  // the one most points agree on (each point's peaks voting, weighted by their NCC), the
+  // constellation being unique where its members are not.
   void InitialiseMotion(std::vector<Point>& points, const cv::Mat& image) {
     const int wide = static_cast<int>(std::lround(0.04 * width_)) + 4;
-    std::vector<double> du, dv;
-    for (const Point& point : points) {
+    std::vector<std::pair<Eigen::Vector2d, double>> offsets;  // (motion, score) of every peak
+    std::vector<size_t> owner;
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Point& point = points[k];
       if (point.lost) continue;
-      const NccMatch match = SearchNcc(image, point.adaptive, point.p, wide, Mask(point));
-      if (match.found && match.score >= 0.7 && match.score - match.second_score > 0.05) {
-        du.push_back(match.position.x() - point.p.x());
-        dv.push_back(match.position.y() - point.p.y());
+      for (const NccMatch& peak : NccPeaks(image, point.adaptive, point.p, wide, 0.7, 8, Mask(point))) {
+        offsets.emplace_back(peak.position - point.p, peak.score);
+        owner.push_back(k);
       }
     }
+    const double agree = 1.5 * scale_ + 0.5;  // px, peaks of one motion
+    double best_support = 0;
     Eigen::Vector2d common = Eigen::Vector2d::Zero();
+    for (const auto& offset : offsets) {
+      const Eigen::Vector2d& motion = offset.first;
+      // Each point counts once, with its best peak near this motion.
+      std::vector<double> best(points.size(), 0);
+      for (size_t j = 0; j < offsets.size(); ++j)
+        if ((offsets[j].first - motion).norm() <= agree) best[owner[j]] = std::max(best[owner[j]], offsets[j].second);
+      double support = 0;
+      for (double b : best) support += b;
+      if (support > best_support + 1e-9 || (support > best_support - 1e-9 && motion.norm() < common.norm())) {
+        best_support = support;
+        common = motion;
+      }
+    }
+    // The agreeing peaks' median motion.
+    std::vector<double> du, dv;
+    for (const auto& offset : offsets)
+      if ((offset.first - common).norm() <= agree) {
+        du.push_back(offset.first.x());
+        dv.push_back(offset.first.y());
+      }
     if (!du.empty()) {
       std::nth_element(du.begin(), du.begin() + du.size() / 2, du.end());
       std::nth_element(dv.begin(), dv.begin() + dv.size() / 2, dv.end());

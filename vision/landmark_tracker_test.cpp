@@ -354,6 +354,27 @@ TEST(LandmarkTracker, EveryMarkerStyleDetectedAndTracked) {
   }
 }
 
+// Tape bands across the limbs (thin bars, not blobs): detected on the seeds, the clip treated
+// as marked, and each band matched over its whole length, so that it does not slide along it.
+TEST(LandmarkTracker, TapeBandsDetectedAndTrackedAlongTheBand) {
+  testing::SceneOptions options;
+  options.width = 1280;
+  options.height = 960;
+  options.supersample = 2;
+  options.rise = 0;
+  options.marker_style = testing::SceneOptions::MarkerStyle::kTape;
+  const int frames = 30;
+  const Clip clip = MakeClip(options, frames);
+  const TrackResult result = TrackLandmarks(clip.Source(), frames, 15, Names(), Seeds(options, 15), TrackerOptions{});
+  EXPECT_TRUE(result.marked);
+  for (const PointTrackReport& point : result.points) EXPECT_TRUE(point.on_marker) << point.name;
+  const EdgeErrors e = CompareAll(result, options);
+  EXPECT_EQ(e.missing, 0);
+  EXPECT_EQ(e.flagged, 0);
+  EXPECT_LT(e.rms, 0.3);
+  EXPECT_LT(e.max, 1.0);
+}
+
 // A post in front of the whole athlete (a fence post, a pole: static, covering every marker in
 // turn): each landmark, not only the ski group, is flagged or missing while covered and found
 // again as soon as its whole marker is clear of the post, as accurately as before.

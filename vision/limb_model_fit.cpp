@@ -74,11 +74,6 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
   const double radius = 0.25 * m.thigh;
   int telling_all = 0, seen_all = 0, telling_inside = 0, scene_inside = 0;
   std::array<int, 7> telling{}, seen{}, hidden{};
-  // Per landmark, how much nearer the frame is to the model than to the empty scene, weighed by
-  // the model's contrast there: sum(|frame - scene|^2 - |frame - model|^2) / sum(|model - scene|^2),
-  // 1 where the frame shows the model, -1 where it shows the empty scene. Unlike the pixel
-  // votes, a low-contrast part (a dark suit before dark trees) cannot pass on noise.
-  std::array<double, 7> evidence{}, contrast{};
   for (int s = 0; s < kLimbSegments; ++s) {
     const LimbSprite& sprite = m.sprites[s];
     for (int y = 0; y < sprite.look.rows; ++y)
@@ -89,15 +84,11 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
         const cv::Point at(int(std::lround(p.x())), int(std::lround(p.y())));
         const bool inside = whole.contains(at);
         bool tells = true, shown = false, scene_shown = true;
-        double to_scene = 0, to_model = 0, model_scene = 0;
         if (inside) {
           const cv::Vec3f look = model_look(at), empty = scene.at<cv::Vec3f>(at), pixel = seen_look(at);
           tells = Distance(look, empty) > m.foreground;
           shown = Distance(pixel, look) < Distance(pixel, empty);
           scene_shown = Distance(pixel, empty) <= m.foreground;
-          to_scene = (pixel - empty).dot(pixel - empty);
-          to_model = (pixel - look).dot(pixel - look);
-          model_scene = (look - empty).dot(look - empty);
         }
         if (!tells) continue;
         if (inside) {
@@ -115,10 +106,6 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
           ++telling[k];
           seen[k] += shown;
           hidden[k] += !shown && scene_shown;
-          if (inside) {
-            evidence[k] += to_scene - to_model;
-            contrast[k] += model_scene;
-          }
         }
       }
   }
@@ -152,7 +139,6 @@ void Assess(const LimbModel& m, const cv::Mat& scene, const cv::Mat& frame, Limb
         p.x() < radius || p.y() < radius || p.x() > frame.cols - 1 - radius || p.y() > frame.rows - 1 - radius;
     const double chance = std::max(2.0, 0.05 * telling[k]);
     if (cut || hidden[k] >= chance || unexplained >= chance) fit.quality[k] = std::min(fit.quality[k], 0.3);
-    fit.evidence[k] = contrast[k] > 0 ? evidence[k] / contrast[k] : 0;
     if (!Inside(p, frame.size())) fit.quality[k] = 0;
   }
 }

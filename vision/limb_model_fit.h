@@ -32,9 +32,6 @@ struct LimbFit {
   // Of the model's telling pixels inside the frame, the share where the frame shows the empty
   // scene: near 1 when the model sits on the background instead of the athlete.
   double scene_share = 1;
-  // Per landmark: how much more the frame around it looks like the model than like the empty
-  // scene (1 = exactly the model, -1 = exactly the empty scene), contrast-weighted.
-  std::array<double, 7> evidence{};
 };
 
 // The model and the empty scene at the fit's levels of blur (built once per clip).

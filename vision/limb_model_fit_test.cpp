@@ -149,5 +149,29 @@ TEST(LimbModelFit, TracksAClipAndFlagsTheFeetBehindTheBarrier) {
   EXPECT_GT(hidden, 10);
 }
 
+TEST(LimbModelFit, AFitLeftOnTheEmptySceneIsMissingNotKept) {
+  // The athlete vanishes after frame 19 (the frames show the empty scene): the model would sit
+  // on the background where the athlete was last seen; those frames must have no coordinates.
+  const int count = 30, gone = 20;
+  Scene scene = MakeScene(LimbsOnly(), count, 0);
+  for (int f = gone; f < count; ++f) scene.frames[f] = scene.background.clone();
+  std::vector<std::string> names(kLandmarkNames.begin(), kLandmarkNames.end());
+  std::vector<int> rows;
+  for (int f = 0; f < count; ++f) rows.push_back(f);
+  LandmarkSeries series = LandmarkSeries::Empty(names, rows, LandmarkUnit::kPixels);
+  const FrameSource source = [&scene](int n) -> const cv::Mat& { return scene.frames.at(n); };
+  ASSERT_TRUE(TrackWithLimbModel(source, 0, count - 1, 0, TrackDirection::kForward, {0, 1, 2, 3, 4, 5, 6},
+                                 testing::ScenePose(scene.options, 0), series));
+  for (int f = 1; f < gone; ++f) {
+    EXPECT_GE(series.quality[1][f], kFlaggedQuality) << "hip, frame " << f;
+    EXPECT_LT((series.points[1][f] - testing::ScenePose(scene.options, f)[1]).norm(), 1.0) << "hip, frame " << f;
+  }
+  for (int f = gone; f < count; ++f)
+    for (int k = 0; k < 7; ++k) {
+      EXPECT_FALSE(series.points[k][f].allFinite()) << k << " frame " << f;
+      EXPECT_EQ(series.quality[k][f], 0) << k << " frame " << f;
+    }
+}
+
 }  // namespace
 }  // namespace skjump
