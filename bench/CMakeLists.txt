@@ -29,16 +29,16 @@ if(SKJUMP_BUILD_TESTS)
   # Measured with the tracker of this commit, 640x480 at 120 fps: cluttered seed 1 with disc
   # markers RMS 0.06 px, nothing lost or unflagged over 3 px (issue 15's goals, asserted as such);
   # without markers RMS 0.52 px, nothing lost or unflagged; hard seed 1 (dark suit, flicker,
-  # H.264) with markers RMS 6.91 px, lost while visible 22 %, unflagged > 3 px 17 % (the knee and
-  # ankle wander: a known failure, bounded at about 1.5x to catch it getting worse).
+  # H.264) with markers RMS 0.15 px, nothing lost or unflagged (was 6.91 px, 22 % lost, 17 %
+  # unflagged before the first step's motion was voted on by all points): the goals, asserted.
   add_test(NAME validate.ci_cluttered
            COMMAND validate_tracking --scene cluttered --scenes 1 --first-seed 1 --width 640 --height 480 --fps 120
                    --out ${CMAKE_CURRENT_BINARY_DIR}/validate_ci_cluttered --assert-rms-markers 0.3
                    --assert-rms-markerless 1.0 --assert-lost 0.01 --assert-unflagged 0.005)
   add_test(NAME validate.ci_hard
            COMMAND validate_tracking --scene hard --markers on --scenes 1 --first-seed 1 --width 640 --height 480
-                   --fps 120 --out ${CMAKE_CURRENT_BINARY_DIR}/validate_ci_hard --assert-rms-markers 10.5
-                   --assert-lost 0.35 --assert-unflagged 0.26)
+                   --fps 120 --out ${CMAKE_CURRENT_BINARY_DIR}/validate_ci_hard --assert-rms-markers 0.3
+                   --assert-lost 0.01 --assert-unflagged 0.0001)
   set_tests_properties(validate.ci_cluttered validate.ci_hard PROPERTIES
     ENVIRONMENT "SKJUMP_DATA=${PROJECT_SOURCE_DIR}/data" TIMEOUT 300)
 endif()
