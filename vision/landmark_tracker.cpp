@@ -257,7 +257,9 @@ class Tracker {
 
   // When most seeds sit on markers, the others may sit on fainter ones of the same kind (a tape
   // band on a lighter part of the suit, a marker on the ski's edge): each is fitted again within
-  // the common marker size, and accepted at half the markers' typical contrast.
+  // the common marker size, and accepted at half the markers' typical contrast when centred on
+  // its seed (within half a pixel, or 0.15 of a marker radius: a faint blob a pixel off may be
+  // a lit patch of a light suit).
   void RefitFaintMarkers(const cv::Mat& image, double common, std::vector<MarkerFit>& fits) const {
     std::vector<double> contrasts;
     int seeded = 0;
@@ -271,7 +273,7 @@ class Tracker {
     for (size_t i = 0; i < fits.size(); ++i) {
       if (fits[i].is_marker || !seeds_[i].allFinite()) continue;
       const MarkerFit refit = FitMarker(image, seeds_[i], std::max(1.0, common / 1.5), 1.5 * common, faint);
-      if (refit.is_marker) fits[i] = refit;
+      if (refit.is_marker && (refit.centre - seeds_[i]).norm() <= std::max(0.5, 0.15 * common)) fits[i] = refit;
     }
   }
 
