@@ -124,6 +124,7 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   // The checksums in the results read every input once: build the document once, then add the
   // report's own stage time.
   Json results = ResultsDocument(analysis);
+  results["trial"]["label"] = label;  // the export rows' name of this jump; compare labels jumps by it
   // The plots' series, also for `skjump compare` (with overlay.mp4's frames on the trial clock).
   Json series = ReportSeries(analysis);
   if (overlay_frames > 0)

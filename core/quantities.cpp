@@ -14,7 +14,7 @@ const std::vector<Quantity> kQuantities = {
     {"t", "time on the trial clock", "t", "s", 1, 3, "seconds from the 0 m photocell (without a force recording: from the take-off)"},
     {"time", "time from the take-off", "t", "s", 1, 3, "seconds from the instant the ankle crosses the take-off edge (X = 0)"},
     {"distance", "distance past the edge", "X", "m", 1, 0, "where the ankle is when the values are sampled (0 m = the take-off edge)"},
-    {"frame", "video frame", "", "", 1, 1, "frame number in the video (fractional: interpolated between frames)"},
+    {"frame", "video frame", "", "", 1, 2, "frame number in the video (fractional: interpolated between frames)"},
     // Centre of gravity (whole system, body and equipment).
     {"CGx", "horizontal CoG position", "CGx", "mm", 1000, 0, "centre of gravity of body and equipment, forward from the take-off edge"},
     {"CGy", "vertical CoG position", "CGy", "mm", 1000, 0, "centre of gravity of body and equipment, above the take-off edge"},

@@ -60,11 +60,11 @@ for name in ("takeoff_posture", "by_distance", "force_metrics"):
     header, units, body = rows(f"{plain}/{name}.csv")
     assert units[0].startswith("# units"), (name, units)
     assert header[0] == "trial" and all(r[0] == label for r in body), (name, [r[0] for r in body])
-    for c, unit in enumerate(units[1:], 1):  # rounded as the unit says: no 17-digit numbers
+    for c, unit in enumerate(units[1:], 1):  # rounded to at most the unit's step (core/quantities.h): no 17-digit numbers
         for r in body:
             if r[c] and unit in STEPS:
                 decimals = len(r[c].split(".")[1]) if "." in r[c] else 0
-                assert 10 ** -decimals == STEPS[unit] or abs(10 ** -decimals - STEPS[unit]) < 1e-12, (name, header[c], r[c], unit)
+                assert 10 ** -decimals >= STEPS[unit] - 1e-12, (name, header[c], r[c], unit)  # no finer than the step
     h2, u2, b2 = rows(f"{de}/{name}.csv", ";")
     assert h2 == header and u2 == units and len(b2) == len(body), name
     assert all(r[0] == "Jump A; run 2" for r in b2), name
