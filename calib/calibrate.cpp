@@ -447,6 +447,13 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   return result;
 }
 
+// World control points (posts, the edge) with the frame's tags go into the joint field fit once
+// they can place the world themselves (4 or more); fewer only extend the single-image fit.
+constexpr size_t kMinWorldPointsForJointFit = 4;
+size_t WorldPointCount(const std::vector<ControlPoint>& points) {
+  return static_cast<size_t>(std::count_if(points.begin(), points.end(), [](const ControlPoint& p) { return p.system == PointSystem::kWorld; }));
+}
+
 }  // namespace
 
 CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& points, int width, int height,
@@ -473,7 +480,7 @@ CalibrationResult CalibrateFromControlPoints(const std::vector<ControlPoint>& po
 CalibrationResult CalibrateFromTags(const std::vector<TagDetection>& input_tags, const std::vector<ControlPoint>& extra_points,
                                     int width, int height, const CalibrateOptions& options, const std::string& source,
                                     const std::optional<CameraModel>& intrinsics, const std::string& intrinsics_source) {
-  if (!options.lines.empty()) {
+  if (!options.lines.empty() || (!input_tags.empty() && !intrinsics && WorldPointCount(extra_points) >= kMinWorldPointsForJointFit)) {
     if (intrinsics) throw UsageError("--lines and --intrinsics cannot be combined: the lines fit the lens the intrinsics already give");
     TagPose pose;
     pose.tags = input_tags;
@@ -526,14 +533,33 @@ Eigen::Vector2d PixelCentre(const std::vector<TagDetection>& tags) {
   return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d::Zero();
 }
 
-// The pose the origin / frame position place: given, or the one nearest the origin pixel.
+// How far a pose looks tilted: |log(width / height)| of its four tag centres (0 for a frame
+// facing the camera with square pixels; 0.13 for 30 degrees about an axis in its plane); NaN
+// without all four tags.
+double TiltScore(const std::vector<TagDetection>& tags) {
+  Eigen::Vector2d c[4];
+  int found = 0;
+  for (const auto& tag : tags)
+    if (tag.id >= 0 && tag.id < 4) c[tag.id] = tag.centre, ++found;
+  if (found < 4) return NAN;
+  const double width = 0.5 * ((c[1] - c[0]).norm() + (c[2] - c[3]).norm()), height = 0.5 * ((c[3] - c[0]).norm() + (c[2] - c[1]).norm());
+  return std::abs(std::log(width / height));
+}
+constexpr double kFacingTilt = 0.03;  // about 14 degrees
+
+// The pose the origin / frame position place: given, else of the poses facing the camera (if
+// any) the one nearest the origin pixel, else the first.
 int PlacedPose(const std::vector<TagPose>& poses, int placed, const CalibrateOptions& options) {
   if (placed >= 0 && placed < static_cast<int>(poses.size())) return placed;
   if (!options.origin_px) return 0;
-  int best = 0;
-  for (size_t i = 0; i < poses.size(); ++i)
-    if ((PixelCentre(poses[i].tags) - *options.origin_px).norm() < (PixelCentre(poses[best].tags) - *options.origin_px).norm())
+  const auto facing = [](const TagPose& p) { return TiltScore(p.tags) < kFacingTilt; };
+  const bool any_facing = std::any_of(poses.begin(), poses.end(), facing);
+  int best = -1;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (any_facing && !facing(poses[i])) continue;
+    if (best < 0 || (PixelCentre(poses[i].tags) - *options.origin_px).norm() < (PixelCentre(poses[best].tags) - *options.origin_px).norm())
       best = static_cast<int>(i);
+  }
   return best;
 }
 
@@ -568,6 +594,16 @@ FieldFitInput FieldInput(const std::vector<TagPose>& poses, int placed, const st
     for (auto& c : input.poses[placed].corners) c.position = rot * c.position + t, c.system = PointSystem::kWorld;
   }
   return input;
+}
+
+// --distortion none on data that show the lens: the warning, with what the auto fit finds.
+std::vector<std::string> ForcedNoDistortionWarning(const FieldFitInput& input, FieldFitOptions options, const std::string& source) {
+  options.distortion = DistortionModel::kAuto;
+  const FieldFit automatic = FitField(input, options, source);
+  if (automatic.distortion == DistortionModel::kNone || automatic.parameters.size() < 4) return {};
+  const ParameterEstimate& k1 = automatic.parameters[3];
+  return {"the calibration's data show lens distortion (k1 " + Fixed(k1.value, 4) + " +- " + Fixed(k1.sigma, 4) + ", " + k1.note +
+          "): without it fitted, positions far from the frame are off; use --distortion auto (the default) or k1"};
 }
 
 // The report of a field fit, in the single-image report's terms plus the parameter table.
@@ -630,6 +666,9 @@ CalibrationResult CalibrateField(const std::vector<TagPose>& input_poses, int pl
   std::vector<TagPose> poses = input_poses;
   FieldFitInput input = FieldInput(poses, placed, extra_points, lines, width, height, options);
   FieldFit fit = FitField(input, fit_options, source);
+  const std::vector<ParameterEstimate> chosen = fit.parameters;  // the model choice's notes (F-tests)
+  std::vector<std::string> forced_warnings;
+  if (fit_options.distortion == DistortionModel::kNone) forced_warnings = ForcedNoDistortionWarning(input, fit_options, source);
   // Lens distortion bends the tags' edges: recompute the corners with the fitted distortion.
   fit_options.distortion = fit.distortion;
   for (int iteration = 0; fit.distortion != DistortionModel::kNone && iteration < 3; ++iteration) {
@@ -648,17 +687,32 @@ CalibrationResult CalibrateField(const std::vector<TagPose>& input_poses, int pl
     const Json evidence = fit.evidence;
     fit = FitField(input, fit_options, source);
     fit.evidence = evidence;  // the model choice was made on the first fit
+    for (auto& p : fit.parameters)
+      for (const auto& c : chosen)
+        if (p.name == c.name && p.determined == c.determined) p.note = c.note;
     if (change < 1e-4) break;
   }
+  fit.warnings.insert(fit.warnings.end(), forced_warnings.begin(), forced_warnings.end());
   CalibrationResult result;
   result.calibration = fit.calibration;
   FillFieldReport(fit, input, options, result.report);
   result.field = fit;
-  Json placement = {{"placed_by", options.frame_position ? "frame position" : options.origin_px ? "origin" : "world points"},
+  const bool by_points = !options.frame_position && input.world_points.size() >= kMinWorldPointsForJointFit;
+  Json placement = {{"placed_by", options.frame_position ? "frame position" : by_points || !options.origin_px ? "world points" : "origin"},
                     {"placed_pose", placed + 1}, {"rotation_deg", options.rotation_deg.value_or(0)},
                     {"tag_size_m", options.tag_size.value_or(0.5)}, {"frame_size_m", options.frame_size.value_or(2.0)}};
+  if (by_points && options.origin_px) {
+    // The world points place the world; the origin pixel is only checked against them.
+    const Eigen::Vector2d o = fit.calibration.ToWorld(*options.origin_px);
+    placement["origin_world_m"] = {o.x(), o.y()};
+    if (o.norm() > 0.05)
+      result.report.warnings.push_back("the origin pixel maps to (" + Fixed(o.x()) + ", " + Fixed(o.y()) +
+                                       ") m in the world fixed by the world-coordinate points, not to (0, 0): check --origin or the points");
+  }
   result.report.extra["world_frame"] = placement;
   result.report.extra["source"] = source;
+  result.report.extra["error_field"] =
+      SampleErrorField(width, height, [&](const Eigen::Vector2d& p) { return fit.WorldSigmaAt(p); }, "joint field fit").ToJson();
   if (placed >= 0) result.tags = poses[placed].tags;
   for (const auto& r : result.report.residuals) {
     ControlPoint point;

@@ -153,6 +153,11 @@ TEST(Calibrate, PointsAcrossTheFieldKeepTheWholeFieldWithin10mm) {
                 WorldRms(result, scene.camera, grid) * 1000);
     EXPECT_LE(worst, 0.010);
     EXPECT_EQ(result.report.control_points, 16 + 7);
+    // One tag set with world points: the joint fit, placed by the points, with its error field.
+    EXPECT_EQ(result.report.extra["world_frame"]["placed_by"], "world points");
+    EXPECT_FALSE(result.report.parameters.empty());
+    ASSERT_TRUE(result.field.has_value());
+    EXPECT_TRUE(result.report.extra.contains("error_field"));
   }
 }
 
@@ -349,12 +354,25 @@ TEST(Calibrate, AutoDistortionFitsARealLensAndLeavesAPerfectOneAlone) {
     CalibrateOptions none = OptionsFor(scene);
     none.distortion = DistortionModel::kNone;
     const auto plain = CalibrateFromTags(tags, extra, image.cols, image.rows, none, "scene");
-    ASSERT_TRUE(automatic.report.distortion_test.has_value());
-    const DistortionChoice& test = *automatic.report.distortion_test;
     const double far = WorldRms(automatic, scene.camera, FarPoints()), plain_far = WorldRms(plain, scene.camera, FarPoints());
-    std::printf("k1 %.2f%s: auto chose %s (|k1|/sigma %.1f, p %.2g, RMS %.3f -> %.3f px); +-5 m error %.1f mm (none: %.1f mm)\n", k1,
-                field ? " + field points" : "", automatic.report.distortion.c_str(), test.significance(), test.p_k1, test.rms_none_px,
-                test.rms_k1_px, far * 1000, plain_far * 1000);
+    if (field) {
+      // Tags and world points go into the joint fit: the F-test there, the points' share of k1.
+      ASSERT_GE(automatic.report.parameters.size(), 4u);
+      const ParameterEstimate& k = automatic.report.parameters[3];
+      double points_share = 0;
+      for (const auto& [source, share] : k.share) points_share += source == "points" ? share : 0;
+      std::printf("k1 %.2f + field points: joint fit k1 %.4f +- %.4f (%s, points' share %.2f); +-5 m error %.1f mm (none: %.1f mm)\n",
+                  k1, k.value, k.sigma, k.note.c_str(), points_share, far * 1000, plain_far * 1000);
+      EXPECT_TRUE(k.determined);
+      EXPECT_GT(points_share, 0.3);
+      EXPECT_NEAR(k.value, k1, 3 * k.sigma);
+    } else {
+      ASSERT_TRUE(automatic.report.distortion_test.has_value());
+      const DistortionChoice& test = *automatic.report.distortion_test;
+      std::printf("k1 %.2f: auto chose %s (|k1|/sigma %.1f, p %.2g, RMS %.3f -> %.3f px); +-5 m error %.1f mm (none: %.1f mm)\n", k1,
+                  automatic.report.distortion.c_str(), test.significance(), test.p_k1, test.rms_none_px, test.rms_k1_px, far * 1000,
+                  plain_far * 1000);
+    }
     EXPECT_EQ(automatic.report.distortion, "k1");
     EXPECT_EQ(automatic.report.distortion_requested, "auto");
     EXPECT_LT(far, 0.5 * plain_far);

@@ -40,21 +40,8 @@ StillPoseScan ScanImage(const fs::path& path, const StillPoseOptions& options) {
   return scan;
 }
 
-// How far a pose looks tilted: |log(width / height)| of its four tag centres (0 for a frame
-// facing the camera with square pixels; 0.13 for 30 degrees about an axis in its plane); NaN
-// without all four tags.
-double TiltScore(const StillPose& pose) {
-  Eigen::Vector2d c[4];
-  int found = 0;
-  for (const auto& tag : pose.tags.tags)
-    if (tag.id >= 0 && tag.id < 4) c[tag.id] = tag.centre, ++found;
-  if (found < 4) return NAN;
-  const double width = 0.5 * ((c[1] - c[0]).norm() + (c[2] - c[3]).norm()), height = 0.5 * ((c[3] - c[0]).norm() + (c[2] - c[1]).norm());
-  return std::abs(std::log(width / height));
-}
-constexpr double kFacingTilt = 0.03;  // about 14 degrees
-
-// The placed pose (index), or -1 when world points alone place the world.
+// The placed pose given by --pose (index), else -1: calibrate.h's CalibrateField then places the
+// pose nearest --origin (or the world points place the first).
 int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOptions& options) {
   if (options.pose) {
     if (*options.pose < 1 || *options.pose > static_cast<int>(poses.size()))
@@ -62,19 +49,7 @@ int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOption
                                     poses.size(), poses.size()));
     return *options.pose - 1;
   }
-  if (poses.size() == 1) return 0;
-  if (options.base.origin_px) {
-    // Of the poses facing the camera (if any), the one nearest the origin's pixel.
-    const bool any_facing = std::any_of(poses.begin(), poses.end(), [](const StillPose& p) { return TiltScore(p) < kFacingTilt; });
-    int best = -1;
-    for (size_t i = 0; i < poses.size(); ++i) {
-      if (any_facing && !(TiltScore(poses[i]) < kFacingTilt)) continue;
-      if (best < 0 || (poses[i].centre_px - *options.base.origin_px).norm() < (poses[best].centre_px - *options.base.origin_px).norm())
-        best = static_cast<int>(i);
-    }
-    return best;
-  }
-  if (options.base.frame_position) {
+  if (options.base.frame_position && poses.size() > 1) {
     std::string list;
     for (size_t i = 0; i < poses.size(); ++i)
       list += StringPrintf("%s%zu: %s, tags at (%.0f, %.0f) px", i ? "; " : "", i + 1, FramesText(poses[i]).c_str(),
@@ -85,9 +60,9 @@ int ChoosePlaced(const std::vector<StillPose>& poses, const FieldCalibrateOption
 }
 
 // The joint fit of calibrate.h's CalibrateField (corners recomputed with the fitted distortion,
-// the report's parameter table) on the still poses.
-FieldFit JointFit(const FieldCalibration& result, const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
-                  int width, int height, const std::string& source) {
+// the report's parameter table and error field) on the still poses; sets the placed pose.
+void JointFit(FieldCalibration& result, const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options, int width,
+              int height, const std::string& source) {
   std::vector<TagPose> poses;
   for (const StillPose& pose : result.poses) {
     const bool still_image = pose.first_frame == pose.last_frame;
@@ -96,7 +71,11 @@ FieldFit JointFit(const FieldCalibration& result, const FieldCalibrateInputs& in
   std::vector<ControlPoint> world_points;
   for (const auto& p : inputs.points)
     if (p.system == PointSystem::kWorld) world_points.push_back(p);
-  return *CalibrateField(poses, result.placed, world_points, inputs.lines, width, height, options.base, source).field;
+  const CalibrationResult joint = CalibrateField(poses, result.placed, world_points, inputs.lines, width, height, options.base, source);
+  result.fit = *joint.field;
+  result.placed = joint.report.extra.at("world_frame").value("placed_pose", 0) - 1;
+  result.warnings.insert(result.warnings.end(), joint.report.warnings.begin(), joint.report.warnings.end());
+  if (auto field = ErrorField::FromJson(joint.report.extra.value("error_field", Json()))) result.error_field = *field;
 }
 
 std::string FallbackWarning(const StillPoseScan& scan, const fs::path& clip) {
@@ -158,12 +137,8 @@ FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldC
     result.placed = ChoosePlaced(scan.poses, options);
     if (progress) progress(StringPrintf("joint fit: %zu pose(s), %zu line(s), %zu point(s)", scan.poses.size(),
                                         inputs.lines.size(), inputs.points.size()));
-    result.fit = JointFit(result, inputs, options, scan.width, scan.height, source);
+    JointFit(result, inputs, options, scan.width, scan.height, source);
     result.calibration = result.fit->calibration;
-    for (const auto& w : result.fit->warnings) result.warnings.push_back(w);
-    const FieldFit& fit = *result.fit;
-    result.error_field =
-        SampleErrorField(scan.width, scan.height, [&](const Eigen::Vector2d& p) { return fit.WorldSigmaAt(p); }, "joint field fit");
     result.picture = scan.poses[result.placed >= 0 ? result.placed : 0].picture;
     if (result.picture.empty()) result.picture = scan.best_frame;
   }
