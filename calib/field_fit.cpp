@@ -386,10 +386,15 @@ FreeMap FreeCoordinates(const Solved& r) {
   return free;
 }
 
+// True when the fit's information matrix is too near singular for ceres::Covariance (which
+// would print its own complaint on stderr and fail): the fit then reports the standard errors
+// as not determined itself.
+bool NearRankDeficient(const Solved& r);
+
 // Covariance (ambient coordinates, zero where held constant) of [f, cx, cy, k1, k2, camera (6)],
 // scaled by the residual variance; false when the problem does not determine them.
 bool CameraCovariance(const Solved& r, Eigen::Matrix<double, 11, 11>* covariance) {
-  if (r.dof() <= 0) return false;
+  if (r.dof() <= 0 || NearRankDeficient(r)) return false;
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::DENSE_SVD;
   options.null_space_rank = 0;
@@ -442,6 +447,14 @@ InformationMatrix Information(const Solved& r, const FreeMap& free) {
     info.total += group;
   }
   return info;
+}
+
+bool NearRankDeficient(const Solved& r) {
+  const Eigen::MatrixXd total = Information(r, FreeCoordinates(r)).total;
+  if (total.rows() == 0) return false;
+  const Eigen::VectorXd eigen = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(total, Eigen::EigenvaluesOnly).eigenvalues();
+  // ceres::Covariance's default min_reciprocal_condition_number is 1e-14; a margin of 10.
+  return !(eigen.minCoeff() > 1e-13 * eigen.maxCoeff());
 }
 
 double MarginalInformation(const Eigen::MatrixXd& information, const Eigen::VectorXd& ridge, int column) {
@@ -889,6 +902,9 @@ FieldFit FitField(const FieldFitInput& input, const FieldFitOptions& options, co
     out.warnings.push_back("lens distortion not determined (k1 " + selection.k1_note + "): fixed at 0; positions far from the "
                            "calibration's points are extrapolated");
   DegenerateInputWarnings(input, out.camera.fx, out.warnings);
+  if (!out.has_covariance && fit.dof() > 0)
+    out.warnings.push_back("the data cannot determine every fitted parameter together (the fit's information matrix is singular): "
+                           "no standard errors and no error map; add poses at other places, lines or control points");
   if (fit.summary.termination_type != ceres::CONVERGENCE) out.warnings.push_back("the joint fit did not converge; the result may be inaccurate");
   return out;
 }

@@ -359,3 +359,29 @@ TEST(FieldFit, TenPosesFitQuickly) {
 
 }  // namespace
 }  // namespace skjump
+
+namespace skjump {
+namespace {
+
+// Degenerate inputs Ceres' covariance cannot invert (one tag per pose, no noise, the centre forced
+// free and k1k2) are judged by the fit itself: no covariance, our warning, and nothing printed
+// by Ceres on stderr.
+TEST(FieldFit, RankDeficientInputsAreReportedNotPrinted) {
+  const CameraModel truth = Truth(-0.03);
+  FieldFitOptions options;
+  options.centre = CentreMode::kFree;
+  options.distortion = DistortionModel::kK1K2;
+  FieldFitInput input = PosesInput(truth, FieldPoses(false), 0, 7);
+  for (auto& pose : input.poses) pose.corners.resize(4);  // one tag per pose, no noise
+  ::testing::internal::CaptureStderr();
+  const FieldFit fit = FitField(input, options, "test");
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed.find("rank"), std::string::npos) << printed;
+  EXPECT_TRUE(printed.empty()) << printed;
+  EXPECT_FALSE(fit.has_covariance);
+  EXPECT_TRUE(HasWarning(fit, "cannot determine every fitted parameter")) << ::testing::PrintToString(fit.warnings);
+  EXPECT_TRUE(std::isnan(fit.WorldSigmaAt({320, 240})));
+}
+
+}  // namespace
+}  // namespace skjump
