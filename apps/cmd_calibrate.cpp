@@ -9,6 +9,7 @@
 #include "apps/commands.h"
 #include "apps/option_parsing.h"
 #include "calib/calibrate.h"
+#include "calib/pixel_lines.h"
 #include "calib/debug_image.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -32,6 +33,17 @@ Eigen::Vector2d PickedOrigin(const std::string& origin, const std::string& input
   else if (trial && trial->calibration.image) pick.image = *trial->calibration.image;
   else throw UsageError("--pick-origin needs the calibration IMAGE (or --trial with calibration.image) to click on");
   return PickPoint(pick);
+}
+
+// --pick-lines FILE: polylines clicked on IMAGE (a clip's first frame), written to FILE in the
+// --lines format before the fit (the clicks are kept even if the calibration then fails).
+void PickLinesInto(const std::string& file, const std::string& input, bool force) {
+  if (input.empty()) throw UsageError("--pick-lines needs the calibration IMAGE or CLIP to click on");
+  PickPointOptions pick;
+  pick.image = input;
+  pick.window_name = "skjump pick lines";
+  WriteFileAtomically(file, PixelLinesCsv(PickLines(pick)), force);
+  std::cerr << "calibrate: wrote the picked lines to " << file << "\n";
 }
 
 }  // namespace
@@ -67,6 +79,7 @@ void AddCalibrateCommand(CLI::App& app) {
     int frame_position_tag = 0;
     std::vector<std::string> views;
     double rotation = 0, tag_size = 0.5, frame_size = 2.0, plane_offset = 0, camera_distance = 10;
+    std::string pick_lines;
     bool json = false, force = false, pick_origin = false;
   };
   auto o = std::make_shared<Options>();
@@ -106,6 +119,9 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--lines", o->lines,
                   "Lines straight in the world (in-run edges, rails, horizon): CSV label,u,v of pixels along each, or 'auto' "
                   "(long straight edges found in the picture); fitted jointly with the tags");
+  cmd->add_option("--pick-lines", o->pick_lines,
+                  "Click lines straight in the world on IMAGE (a CLIP's first frame) in a window, 3+ points along each (n next "
+                  "line, Enter accepts); saved to this CSV in the --lines format and fitted jointly with the tags");
   auto* pose = cmd->add_option("--pose", o->pose, "CLIP: the still pose (1-based, in the clip's order) that stands in the athlete's "
                                                   "plane (default: the one nearest --origin)");
   cmd->add_option("--error-map", o->error_map, "PNG of the predicted 1-sigma world position error over the picture (mm contours, "
@@ -145,7 +161,16 @@ void AddCalibrateCommand(CLI::App& app) {
     // Refuse before working: nothing is written on error, nothing replaced without --force.
     CheckOutputs({out, o->debug_image}, o->force);
     if (o->pick_origin && options.frame_position) throw UsageError("give either --frame-position X,Y or --pick-origin, not both");
+    if (!o->pick_lines.empty()) {
+      if (!o->lines.empty()) throw UsageError("give either --lines FILE|auto or --pick-lines FILE, not both");
+      if (trial) throw UsageError("--pick-lines needs the calibration IMAGE or CLIP, not --trial");
+      CheckOutputs({o->pick_lines}, o->force);
+    }
     if (o->pick_origin) options.origin_px = PickedOrigin(o->origin, o->input, trial);
+    if (!o->pick_lines.empty()) {
+      PickLinesInto(o->pick_lines, o->input, o->force);
+      o->lines = o->pick_lines;
+    }
     if (!o->error_map.empty()) CheckWritable(o->error_map, o->force);
     if (!trial && UsesFieldCalibration(o->input, o->lines)) {
       if (!o->debug_image.empty()) throw UsageError("--debug-image applies to a still image without --lines; use --error-map");

@@ -45,13 +45,18 @@ class ClickSession {
         if (IsEscapeKey(key)) Cancel("Esc");
         if (IsEnterKey(key) && Complete()) {
           std::string text = "accepted frame " + std::to_string(frame_) + ":";
-          for (const auto& p : placed_) text += " " + PointText(p);
+          for (size_t i = 0; i < placed_.size(); ++i) {
+            if (request_.polylines && i > 0 && line_of_[i] != line_of_[i - 1]) text += " |";
+            text += " " + PointText(placed_[i]);
+          }
           log_(text);
-          return {frame_, placed_};
+          return {frame_, placed_, request_.polylines ? line_of_ : std::vector<int>()};
         }
         HandleKey(key);
-        log_("key " + std::to_string(key) + " frame " + std::to_string(frame_) + " placed " + std::to_string(placed_.size()) +
-             "/" + std::to_string(request_.names.size()) + " " + ViewText() + "; " + Prompt());
+        std::string of = "/" + std::to_string(request_.names.size());
+        if (request_.polylines) of = " line " + std::to_string(line_ + 1);
+        log_("key " + std::to_string(key) + " frame " + std::to_string(frame_) + " placed " + std::to_string(placed_.size()) + of + " " +
+             ViewText() + "; " + Prompt());
         dirty_ = true;
       }
       if (dirty_) Redraw();
@@ -63,6 +68,8 @@ class ClickSession {
   struct Step {
     int frame;
     std::vector<Eigen::Vector2d> placed;
+    std::vector<int> line_of;
+    int line;
   };
 
   [[noreturn]] void Cancel(const std::string& why) {
@@ -70,9 +77,26 @@ class ClickSession {
     throw DigitizingCancelled();
   }
 
-  bool Complete() const { return placed_.size() == request_.names.size(); }
+  // Polylines: points on the current line.
+  int OnLine() const { return static_cast<int>(std::count(line_of_.begin(), line_of_.end(), line_)); }
+  std::string LineName(int line) const { return request_.names.front() + " " + std::to_string(line + 1); }
+  bool Complete() const {
+    if (!request_.polylines) return placed_.size() == request_.names.size();
+    return !placed_.empty() && (OnLine() == 0 || OnLine() >= request_.min_line_points);
+  }
   std::string Prompt() const {
+    if (request_.polylines)
+      return "click along " + LineName(line_) + " (" + std::to_string(OnLine()) + " points)" +
+             (Complete() ? ": n next line, Enter accepts" : "");
     return Complete() ? "all placed: Enter accepts" : "click the " + Spoken(request_.names[placed_.size()]);
+  }
+  // n: the current line is done, the next clicks start a new one.
+  void NextLine() {
+    if (OnLine() < request_.min_line_points)
+      return Status(LineName(line_) + " needs " + std::to_string(request_.min_line_points - OnLine()) + " more point(s)");
+    Remember();
+    ++line_;
+    Status("next: " + LineName(line_));
   }
   void Status(const std::string& text) {
     status_ = text;
@@ -84,7 +108,7 @@ class ClickSession {
     std::snprintf(text, sizeof text, "view scale %.6g origin %.6f,%.6f", view_.scale(), view_.origin().x(), view_.origin().y());
     return text;
   }
-  void Remember() { undo_.push_back({frame_, placed_}); }
+  void Remember() { undo_.push_back({frame_, placed_, line_of_, line_}); }
 
   void GoTo(int frame) {
     frame = std::clamp(frame, 0, request_.frame_count - 1);
@@ -93,17 +117,24 @@ class ClickSession {
     frame_ = frame;
     if (!placed_.empty()) Status("frame changed: points cleared (u undoes)");
     placed_.clear();
+    line_of_.clear();
+    line_ = 0;
   }
 
   void HandleKey(int key) {
     const NavigationKey nav = Navigation(key);
     const int c = KeyChar(key);
     if (IsEnterKey(key)) {
-      Status(std::to_string(request_.names.size() - placed_.size()) + " more to click before Enter");
+      Status(request_.polylines ? LineName(line_) + " needs " + std::to_string(request_.min_line_points) + " points before Enter"
+                                : std::to_string(request_.names.size() - placed_.size()) + " more to click before Enter");
+    } else if (request_.polylines && c == 'n') {
+      NextLine();
     } else if (IsBackspaceKey(key) || IsDeleteKey(key) || c == 'u') {
       if (undo_.empty()) return Status("nothing to undo");
       frame_ = undo_.back().frame;
       placed_ = undo_.back().placed;
+      line_of_ = undo_.back().line_of;
+      line_ = undo_.back().line;
       undo_.pop_back();
       Status("undone");
     } else if (request_.frame_count > 1 && (c == 'd' || nav == NavigationKey::kRight)) {
@@ -128,7 +159,13 @@ class ClickSession {
       std::string what = "outside the image";
       if (view_.Contains(cursor_)) {
         const Eigen::Vector2d p = view_.ToImage(x, y);
-        if (!Complete() || (request_.click_moves_last && placed_.size() == 1)) {
+        if (request_.polylines) {
+          Remember();
+          placed_.push_back(p);
+          line_of_.push_back(line_);
+          what = LineName(line_) + " point " + std::to_string(OnLine()) + " " + PointText(p);
+          Status("placed " + what);
+        } else if (!Complete() || (request_.click_moves_last && placed_.size() == 1)) {
           Remember();
           if (Complete()) placed_.pop_back();
           what = request_.names[placed_.size()];
@@ -155,10 +192,15 @@ class ClickSession {
     cv::Mat view = canvas_(cv::Rect(0, 0, v.width, v.height));
     view_.Render(image, view);
     for (size_t i = 0; i < placed_.size(); ++i) {
+      const int colour = request_.polylines ? line_of_[i] : static_cast<int>(i);
       const cv::Point2d c = view_.ToCanvas(placed_[i]);
-      DrawMarker(view, c, LandmarkColour(static_cast<int>(i)), 6, 1);
-      cv::putText(view, Spoken(request_.names[i]), cv::Point(int(c.x) + 8, int(c.y) - 6), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                  LandmarkColour(static_cast<int>(i)), 1, cv::LINE_AA);
+      DrawMarker(view, c, LandmarkColour(colour), 6, 1);
+      const bool first_of_line = request_.polylines && (i == 0 || line_of_[i] != line_of_[i - 1]);
+      if (request_.polylines && !first_of_line)
+        cv::line(view, view_.ToCanvas(placed_[i - 1]), c, LandmarkColour(colour), 1, cv::LINE_AA);
+      if (!request_.polylines || first_of_line)
+        cv::putText(view, request_.polylines ? LineName(line_of_[i]) : Spoken(request_.names[i]), cv::Point(int(c.x) + 8, int(c.y) - 6),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.4, LandmarkColour(colour), 1, cv::LINE_AA);
     }
     DrawPanel(image);
     window_->Show(canvas_);
@@ -178,7 +220,12 @@ class ClickSession {
     text.Skip(8);
     text.Line(Prompt(), cv::Scalar(80, 255, 255), 0.65);
     text.Skip(4);
-    for (size_t i = 0; i < request_.names.size(); ++i) {
+    for (size_t i = 0; request_.polylines && i <= static_cast<size_t>(line_); ++i) {
+      std::snprintf(line, sizeof line, "%s %-9s %d points", static_cast<int>(i) == line_ ? ">" : " ", LineName(static_cast<int>(i)).c_str(),
+                    static_cast<int>(std::count(line_of_.begin(), line_of_.end(), static_cast<int>(i))));
+      text.Line(line, LandmarkColour(static_cast<int>(i)), 0.48);
+    }
+    for (size_t i = 0; !request_.polylines && i < request_.names.size(); ++i) {
       const bool next = i == placed_.size();
       const std::string where = i < placed_.size() ? PointText(placed_[i]) : "-";
       std::snprintf(line, sizeof line, "%s %zu %-9s %s", next ? ">" : " ", i + 1, request_.names[i].c_str(), where.c_str());
@@ -190,9 +237,10 @@ class ClickSession {
     if (on_image) std::snprintf(line, sizeof line, "cursor u %.2f  v %.2f", under.x(), under.y());
     text.Line(on_image ? line : "", cv::Scalar(200, 200, 200), 0.45);
     text.Line(status_.substr(0, 44), cv::Scalar(120, 255, 120), 0.42);
-    for (const auto& help : ClickPointsKeyHelp(request_.frame_count > 1)) text.Line(help, cv::Scalar(160, 160, 160), 0.38, 17);
+    for (const auto& help : ClickPointsKeyHelp(request_.frame_count > 1, request_.polylines)) text.Line(help, cv::Scalar(160, 160, 160), 0.38, 17);
     std::vector<MagnifierMark> marks;
-    for (size_t i = 0; i < placed_.size(); ++i) marks.push_back({placed_[i], LandmarkColour(static_cast<int>(i))});
+    for (size_t i = 0; i < placed_.size(); ++i)
+      marks.push_back({placed_[i], LandmarkColour(request_.polylines ? line_of_[i] : static_cast<int>(i))});
     const cv::Point corner(x0 + (kPanelWidth - kMagnifierSize) / 2, canvas_.rows - kMagnifierSize - 12);
     DrawMagnifier(canvas_, corner, image, on_image ? &under : nullptr, marks);
   }
@@ -203,6 +251,8 @@ class ClickSession {
   GuiEventLog log_;
   GuiWindow* window_ = nullptr;
   std::vector<Eigen::Vector2d> placed_;
+  std::vector<int> line_of_;  // polylines: each placed point's line
+  int line_ = 0;              // polylines: the line being clicked
   std::vector<Step> undo_;
   cv::Point cursor_{-1, -1};
   std::string status_;
@@ -212,9 +262,12 @@ class ClickSession {
 
 }  // namespace
 
-std::vector<std::string> ClickPointsKeyHelp(bool frames) {
-  std::vector<std::string> lines = {"left click  place the point prompted", "Backspace/u undo the last step",
-                                    "Enter       accept (all points placed)", "+ - 0       zoom at the cursor / reset"};
+std::vector<std::string> ClickPointsKeyHelp(bool frames, bool polylines) {
+  std::vector<std::string> lines = {polylines ? "left click  add a point to the line" : "left click  place the point prompted",
+                                    "Backspace/u undo the last step",
+                                    polylines ? "Enter       accept (3+ points per line)" : "Enter       accept (all points placed)",
+                                    "+ - 0       zoom at the cursor / reset"};
+  if (polylines) lines.insert(lines.begin() + 1, "n           end this line, start the next");
   if (frames) lines.push_back("d a / e q   1 / 10 frames on / back");
   lines.push_back("Esc         cancel (nothing is written)");
   return lines;

@@ -8,7 +8,7 @@
 // accepts once every point is placed; Backspace or u undoes the last step (a click or a change
 // of frame); d a / e q step 1 / 10 frames (this clears the points, which belong to one frame);
 // + - 0 zoom around the cursor / reset; h shows or hides the keys; Esc or closing the window
-// cancels. With SKJUMP_DIGITIZE_LOG set every handled event is acknowledged on stderr
+// cancels; in the polyline mode n ends a line. With SKJUMP_DIGITIZE_LOG set every handled event is acknowledged on stderr
 // (GuiEventLog), each naming the prompt then shown, so a script can follow the dialogue.
 #include <functional>
 #include <string>
@@ -39,15 +39,21 @@ struct ClickPointsRequest {
   // With a single point: a click once it is placed moves it (instead of being refused).
   bool click_moves_last = false;
   std::vector<std::string> notes;          // extra panel lines (why this frame, ...)
+  // Polylines instead of named points: every click adds a point to the current line, n starts
+  // the next line (the current one needs `min_line_points`), Enter accepts once every line has
+  // them; `names` is then the prefix of the lines' names ("line" -> "line 1", "line 2", ...).
+  bool polylines = false;
+  int min_line_points = 3;
 };
 
 struct ClickedPoints {
   int frame = 0;
   std::vector<Eigen::Vector2d> points;  // one per name, image pixels (sub-pixel)
+  std::vector<int> line_of;             // polylines: each point's line (0-based)
 };
 
 // The keys, for --help texts and the help box.
-std::vector<std::string> ClickPointsKeyHelp(bool frames);
+std::vector<std::string> ClickPointsKeyHelp(bool frames, bool polylines = false);
 
 // Runs the window until the user accepts (returns the points) or cancels (throws
 // DigitizingCancelled). The caller checks for a display first (RequireDisplay).

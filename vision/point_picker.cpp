@@ -47,4 +47,28 @@ Eigen::Vector2d PickPoint(const PickPointOptions& options) {
   return point;
 }
 
+std::vector<PixelPolyline> PickLines(const PickPointOptions& options) {
+  RequireDisplay(kNoDisplayForPickLines);
+  const cv::Mat image = LoadPicture(options.image, options.frame);
+  ClickPointsRequest request;
+  request.window_name = options.window_name;
+  request.title = "pick lines straight in the world";
+  request.names = {"line"};
+  request.polylines = true;
+  request.frame = [&image](int) -> const cv::Mat& { return image; };
+  request.scale = options.scale;
+  request.notes = {options.image.filename().string(), "in-run edges, rails, posts, horizon;", "3+ points along each, ends and middle"};
+  const ClickedPoints clicked = ClickPoints(request);
+  std::vector<PixelPolyline> lines;
+  for (size_t i = 0; i < clicked.points.size(); ++i) {
+    const int line = clicked.line_of.at(i);
+    while (static_cast<int>(lines.size()) <= line)
+      lines.push_back({"line " + std::to_string(lines.size() + 1), "digitiser", {}});
+    lines[line].pixels.push_back(clicked.points[i]);
+  }
+  while (!lines.empty() && lines.back().pixels.empty()) lines.pop_back();  // n pressed after the last line
+  std::cerr << "pick: picked " << lines.size() << " line(s)" << std::endl;
+  return lines;
+}
+
 }  // namespace skjump

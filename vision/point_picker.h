@@ -5,8 +5,11 @@
 // second click moves the point, Enter confirms, Esc cancels (vision/click_points.h).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "calib/field_fit.h"
 
 namespace skjump {
 
@@ -24,8 +27,17 @@ struct PickPointOptions {
 // Needs nothing but the options: callable with an image path.
 Eigen::Vector2d PickPoint(const PickPointOptions& options);
 
+// Picking lines straight in the world (in-run edges, rails, posts, the horizon) for the field
+// calibration (calib/field_fit.h): polylines clicked on the image (or the clip's frame `frame`),
+// at least 3 points each spread along the line; n ends a line, Enter accepts. Named "line 1",
+// "line 2", ... with source "digitiser". Prints "pick: picked N line(s)" on stderr. Throws as
+// PickPoint does.
+std::vector<PixelPolyline> PickLines(const PickPointOptions& options);
+
 // The message for a missing display (shared by the commands offering --pick-origin).
 inline constexpr const char* kNoDisplayForPick =
     "no display: --pick-origin needs a window (set DISPLAY or run under xvfb-run); give --origin U,V instead";
+inline constexpr const char* kNoDisplayForPickLines =
+    "no display: --pick-lines needs a window (set DISPLAY or run under xvfb-run); give --lines FILE (CSV label,u,v) instead";
 
 }  // namespace skjump
