@@ -2,7 +2,8 @@
 # skjump calibrate CLIP: the whole-field calibration from `skjump synth`'s calib_clip.mp4 (the 2 m
 # frame carried through the field and held still at five places), checked against the truth
 # landmarks of truth/frames.csv within +-5 m of the edge (<= 10 mm RMS, <= 25 mm max) for k1 -0.05
-# and 0; --frame-position with --pose and --origin (nearest pose); --error-map; a single image with
+# and 0; the athlete 0.5 m off the frame's plane with --plane-offset (under 0.3 % of the distance);
+# --frame-position with --pose and --origin (nearest pose); --error-map; a single image with
 # --lines (a file) and --lines auto; a clip where the frame never stops and one where it stops at
 # one place only (fallback and warning); bad lines files (exit 2 naming the file and line).
 set -u
@@ -39,6 +40,23 @@ for k1 in -0.05 0; do
   $PY -c "import struct; d = open('$TMP/e$k1.png', 'rb').read(24); assert d[:8] == b'\x89PNG\r\n\x1a\n'; assert struct.unpack('>II', d[16:24]) == (640, 480)" \
     || fail "k1 $k1: --error-map is not a 640x480 PNG"
 done
+
+# The study's check (1.7 % at 0.5 m off the plane): the athlete 0.5 m in front of the frame's
+# plane, the clip's tilted poses giving the camera, --plane-offset 0.5: under 0.3 % of the
+# distance from the origin for every truth landmark 1 m or more from it within +-5 m.
+"$SKJUMP" synth --out "$TMP/off" --width 640 --height 480 --k1 -0.05 --seed 3 --calib-clip on --plane-offset 0.5 > /dev/null 2>&1 \
+  || fail "synth --plane-offset 0.5"
+POSE_OFF=$($PY -c "import json; p = json.load(open('$TMP/off/truth/calib_clip.json'))['poses']; print([q['placed'] for q in p].index(True) + 1)")
+FP_OFF=$($PY -c "import json; c = json.load(open('$TMP/off/trial.json'))['truth']['frame_tag_centres_m'][0]; print('%.4f,%.4f' % tuple(c))")
+for offset in 0.5 0; do
+  "$SKJUMP" calibrate "$TMP/off/calib_clip.mp4" --frame-position "$FP_OFF" --pose "$POSE_OFF" --plane-offset "$offset" \
+    --out "$TMP/off$offset.json" > "$TMP/off.txt" 2>&1 || fail "calibrate CLIP --plane-offset $offset: $(cat "$TMP/off.txt")"
+done
+read -r _ rms _ max _ n _ _ _ _ _ pct _ mpct < <($CHECK landmarks "$TMP/off0.5.json" "$TMP/off/truth/frames.csv" --xrange -5,5 --percent)
+read -r _ _ _ _ _ _ _ _ _ _ _ pct0 _ _ < <($CHECK landmarks "$TMP/off0.json" "$TMP/off/truth/frames.csv" --xrange -5,5 --percent)
+echo "athlete 0.5 m off the frame's plane, --plane-offset 0.5: worst $pct % (median $mpct %) of the distance from the origin, RMS $rms mm, max $max mm; without the offset: worst $pct0 %"
+le "$pct" 0.3 || fail "--plane-offset 0.5: worst error $pct % of the distance > 0.3 %"
+le 3 "$pct0" || fail "without --plane-offset the 0.5 m should show as about 5 % (got $pct0 %): the check cannot fail"
 
 # --origin instead: the pose nearest the origin's pixel is the placed one.
 S="$TMP/s-0.05"

@@ -11,7 +11,9 @@ JSON: fx, fy, cx, cy, k1, k2, rotation, translation world->camera). numpy only.
   check_synth.py landmarks CALIB FRAMES_CSV [--width W --height H] [--xrange X0,X1]
       world error (mm) of the calibration at the truth landmarks of truth/frames.csv (their
       pixels <name>_u,_v and world positions _x,_y, visible ones inside the image): prints
-      "rms_mm R max_mm M n N x_min X0 x_max X1"; --xrange keeps landmarks with X0 <= x <= X1 (m)
+      "rms_mm R max_mm M n N x_min X0 x_max X1"; --xrange keeps landmarks with X0 <= x <= X1 (m);
+      --percent appends "max_pct P median_pct Q": the error in % of the distance from the origin
+      (landmarks 1 m or more from it); the calibration's camera maps its plane_offset when it has one
   check_synth.py lines CAMERA W H [--noise S]   a lines file (label,u,v) of lines straight in the world
       across the field (rails at Y -1.5 and 4.5 m, posts at X -7 and 6 m, a diagonal stay), as a user would
       pick them along such edges: truth pixels every 0.75 m inside the W x H image, Gaussian noise S px (0.3)
@@ -100,7 +102,7 @@ def main():
         w = int(sys.argv[sys.argv.index("--width") + 1]) if "--width" in sys.argv else 640
         h = int(sys.argv[sys.argv.index("--height") + 1]) if "--height" in sys.argv else 480
         xr = [float(a) for a in sys.argv[sys.argv.index("--xrange") + 1].split(",")] if "--xrange" in sys.argv else [-1e9, 1e9]
-        errors, xs = [], []
+        errors, xs, dist = [], [], []
         for row in csv.DictReader(open(sys.argv[3])):
             for name in [k[:-2] for k in row if k.endswith("_u")]:
                 u, v = float(row[name + "_u"]), float(row[name + "_v"])
@@ -109,10 +111,18 @@ def main():
                 x, y = float(row[name + "_x"]), float(row[name + "_y"])
                 if not xr[0] <= x <= xr[1]:
                     continue
-                errors.append(np.linalg.norm(plane_to_world(calib, u, v) - np.array([x, y])) * 1000)
+                # The calibration's camera maps the athlete's plane (plane_offset) exactly when it has one.
+                w_ = camera_to_world(calib["camera"], u, v, calib.get("plane_offset", 0)) if "camera" in calib else plane_to_world(calib, u, v)
+                errors.append(np.linalg.norm(w_ - np.array([x, y])) * 1000)
                 xs.append(x)
+                dist.append(math.hypot(x, y) * 1000)
         e = np.array(errors)
-        print(f"rms_mm {math.sqrt(np.mean(e * e)):.3f} max_mm {e.max():.3f} n {len(e)} x_min {min(xs):.2f} x_max {max(xs):.2f}")
+        text = f"rms_mm {math.sqrt(np.mean(e * e)):.3f} max_mm {e.max():.3f} n {len(e)} x_min {min(xs):.2f} x_max {max(xs):.2f}"
+        if "--percent" in sys.argv:  # the error as % of the distance from the origin, landmarks 1 m or more from it
+            far = np.array(dist) >= 1000
+            pct = e[far] / np.array(dist)[far] * 100
+            text += f" max_pct {pct.max():.4f} median_pct {np.median(pct):.4f}"
+        print(text)
     elif mode == "lines":
         cam, w, h = load(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
         sigma = float(sys.argv[sys.argv.index("--noise") + 1]) if "--noise" in sys.argv else 0.3
