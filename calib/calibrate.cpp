@@ -563,6 +563,20 @@ int PlacedPose(const std::vector<TagPose>& poses, int placed, const CalibrateOpt
   return best;
 }
 
+// The jump direction of the joint fit: given, or as the single-image calibration judges it from
+// the placed pose's frame points and the origin pixel.
+JumpDirection JointJumpDirection(const std::vector<TagPose>& poses, int placed, const CalibrateOptions& options, int width, int height) {
+  if (options.jump_direction && *options.jump_direction != JumpDirection::kAuto) return *options.jump_direction;
+  if (placed < 0 || !options.origin_px) return JumpDirection::kRight;
+  PlaneFitOptions fit_options;
+  fit_options.width = width;
+  fit_options.height = height;
+  Json unused;
+  const auto points = FrameTagControlPoints(poses[placed].tags, options.tag_size.value_or(0.5), options.frame_size.value_or(2.0),
+                                            options.rotation_deg.value_or(0));
+  return ResolveJumpDirection(points, options, fit_options, "the placed pose", unused);
+}
+
 FieldFitInput FieldInput(const std::vector<TagPose>& poses, int placed, const std::vector<ControlPoint>& extra_points,
                          const std::vector<PixelPolyline>& lines, int width, int height, const CalibrateOptions& options) {
   const double tag_size = options.tag_size.value_or(0.5), frame_size = options.frame_size.value_or(2.0);
@@ -573,6 +587,7 @@ FieldFitInput FieldInput(const std::vector<TagPose>& poses, int placed, const st
   input.lines = lines;
   input.rotation_deg = rotation;
   input.origin_px = options.origin_px;
+  input.jump_left = JointJumpDirection(poses, placed, options, width, height) == JumpDirection::kLeft;
   for (size_t i = 0; i < poses.size(); ++i) {
     FramePose pose;
     pose.corners = FrameTagControlPoints(poses[i].tags, tag_size, frame_size, rotation);
@@ -587,9 +602,10 @@ FieldFitInput FieldInput(const std::vector<TagPose>& poses, int placed, const st
     if (p.system == PointSystem::kWorld) input.world_points.push_back(p);
     else if (placed >= 0) input.poses[placed].corners.push_back(p);  // clicked frame corners belong to the placed pose
   }
-  // A frame position places the frame system directly: world = R frame + T.
+  // A frame position places the frame system directly: world = M R frame + T (M mirrors X when
+  // the jump goes to the image's left).
   if (options.frame_position && placed >= 0) {
-    const Eigen::Matrix2d rot = Rotation(rotation);
+    const Eigen::Matrix2d rot = Eigen::Vector2d(input.jump_left ? -1 : 1, 1).asDiagonal() * Rotation(rotation);
     const Eigen::Vector2d t = *options.frame_position - rot * FrameTagCentre(options.frame_position_tag, frame_size);
     for (auto& c : input.poses[placed].corners) c.position = rot * c.position + t, c.system = PointSystem::kWorld;
   }
@@ -700,6 +716,7 @@ CalibrationResult CalibrateField(const std::vector<TagPose>& input_poses, int pl
   const bool by_points = !options.frame_position && input.world_points.size() >= kMinWorldPointsForJointFit;
   Json placement = {{"placed_by", options.frame_position ? "frame position" : by_points || !options.origin_px ? "world points" : "origin"},
                     {"placed_pose", placed + 1}, {"rotation_deg", options.rotation_deg.value_or(0)},
+                    {"jump_direction", JumpDirectionName(ImageJumpDirection(fit.calibration))},
                     {"tag_size_m", options.tag_size.value_or(0.5)}, {"frame_size_m", options.frame_size.value_or(2.0)}};
   if (by_points && options.origin_px) {
     // The world points place the world; the origin pixel is only checked against them.

@@ -574,7 +574,8 @@ Selection SelectModel(const FieldFitInput& input, const std::vector<PoseKind>& k
 }
 
 // Moves the fit's world (the placed pose's frame system) to the world the origin pixel and the
-// frame's tilt define: world = R(rotation) frame + T with the origin pixel's point at 0.
+// frame's tilt define: world = [half turn when the jump goes left] R(rotation) frame + T with the
+// origin pixel's point at 0.
 void PlaceByOrigin(const FieldFitInput& input, const std::vector<PoseKind>& kinds, State& s) {
   size_t placed = kinds.size();
   for (size_t i = 0; i < kinds.size(); ++i)
@@ -583,7 +584,8 @@ void PlaceByOrigin(const FieldFitInput& input, const std::vector<PoseKind>& kind
   const CameraModel camera = CameraOf(s, input.width, input.height);
   const Eigen::Vector3d origin = camera.BackProjectToPlane(*input.origin_px, 0);
   const double angle = input.rotation_deg * M_PI / 180;
-  const Eigen::Matrix3d rz = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d turn = input.jump_left ? Eigen::Matrix3d(Eigen::Vector3d(-1, 1, -1).asDiagonal()) : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d rz = turn * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d t = -rz * Eigen::Vector3d(origin.x(), origin.y(), 0);
   const Eigen::Matrix3d rc = camera.R * rz.transpose();
   SetRotation(rc, s.camera);

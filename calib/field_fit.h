@@ -63,6 +63,9 @@ struct FieldFitInput {
   // origin) and the frame's tilt (deg, counter-clockwise, 0 = bottom edge horizontal).
   std::optional<Eigen::Vector2d> origin_px;
   double rotation_deg = 0;
+  // The jump goes to the image's left (a camera on the in-run's left side): world X is then the
+  // frame's -x, world Z its -z (a half turn about the vertical), so X stays the jump direction.
+  bool jump_left = false;
 };
 
 struct FieldFitOptions {

@@ -22,12 +22,13 @@ Eigen::Matrix3d Tilt(double yaw_deg, double pitch_deg) {
       .toRotationMatrix();
 }
 
-// A pose tilted about the frame's centre `centre` (world, m).
-CalibClipPose PoseAt(const Eigen::Vector3d& centre, double size, double yaw_deg, double pitch_deg) {
+// A pose tilted about the frame's centre `centre` (world, m) from facing the camera (`facing`).
+CalibClipPose PoseAt(const Eigen::Vector3d& centre, double size, double yaw_deg, double pitch_deg, const Eigen::Matrix3d& facing) {
   CalibClipPose pose;
   pose.yaw_deg = yaw_deg;
   pose.pitch_deg = pitch_deg;
-  pose.rotation = Tilt(yaw_deg, pitch_deg);
+  pose.facing = facing;
+  pose.rotation = facing * Tilt(yaw_deg, pitch_deg);
   pose.origin = centre - pose.rotation * Eigen::Vector3d(0.5 * size, 0.5 * size, 0);
   return pose;
 }
@@ -40,7 +41,7 @@ Eigen::Vector3d CentreOf(const CalibClipPose& pose, double size) {
 CalibClipPose Between(const CalibClipPose& a, const CalibClipPose& b, double f, double size) {
   const double s = f * f * (3 - 2 * f);
   return PoseAt(CentreOf(a, size) + s * (CentreOf(b, size) - CentreOf(a, size)), size,
-                a.yaw_deg + s * (b.yaw_deg - a.yaw_deg), a.pitch_deg + s * (b.pitch_deg - a.pitch_deg));
+                a.yaw_deg + s * (b.yaw_deg - a.yaw_deg), a.pitch_deg + s * (b.pitch_deg - a.pitch_deg), a.facing);
 }
 
 bool OutlineInside(const CameraModel& camera, const CalibClipPose& pose, const CalibrationTargetOptions& target, double margin) {
@@ -96,6 +97,7 @@ std::vector<CalibClipPose> DefaultCalibClipPoses(const CameraModel& camera, cons
     if (stop.x == 0 && stop.lift == 0) {
       CalibClipPose pose;
       pose.origin = Eigen::Vector3d(placed.corners_world[0].x(), placed.corners_world[0].y(), 0);
+      pose.facing = pose.rotation = FrameFacing(camera);  // as calib.png's frame
       pose.placed = true;
       poses.push_back(pose);
       continue;
@@ -113,7 +115,8 @@ std::vector<CalibClipPose> DefaultCalibClipPoses(const CameraModel& camera, cons
       floor = std::min(floor, ground + 0.5 * size + 0.5 + at.clearance);
     }
     for (double lift = stop.lift;; lift -= 0.1) {
-      pose = PoseAt({stop.x, std::max(floor, layout.corners_world[0].y() + 0.5 * size + lift), stop.z}, size, stop.yaw, stop.pitch);
+      pose = PoseAt({stop.x, std::max(floor, layout.corners_world[0].y() + 0.5 * size + lift), stop.z}, size, stop.yaw, stop.pitch,
+                    FrameFacing(camera));
       if (lift <= -10 || OutlineInside(camera, pose, target, 4)) break;
     }
     if (OutlineInside(camera, pose, target, 4)) poses.push_back(pose);

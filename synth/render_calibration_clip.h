@@ -5,6 +5,7 @@
 // "placed" pose is calib.png's (in the athlete's plane, bottom edge horizontal); its tag 0 centre
 // is the world position a user would measure (--frame-position). The truth (each pose's still
 // frames and frame -> world pose, the camera with its distortion) goes to truth/calib_clip.json.
+// Either camera side: the frame faces the camera (FrameFacing), tilts are about its own axes.
 #include <filesystem>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct CalibClipPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // m, world
   double yaw_deg = 0, pitch_deg = 0;                 // tilt about the frame's vertical / horizontal axis
+  Eigen::Matrix3d facing = Eigen::Matrix3d::Identity();  // untilted rotation: FrameFacing (the camera's side)
   bool placed = false;
   int first_frame = 0, last_frame = 0;               // still frames (inclusive)
 };

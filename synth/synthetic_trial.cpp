@@ -109,9 +109,6 @@ void ValidateSynthOptions(const SynthOptions& o) {
   if (o.trigger_photocell)
     Require(std::isfinite(*o.trigger_photocell) && *o.trigger_photocell > 0, "--trigger-photocell",
             "the s (m) of one of the hill's photocells before the edge");
-  // The clip's poses are placed for a right-side camera only (render_calibration_clip.h).
-  Require(!o.calib_clip || o.camera_side == CameraSide::kRight, "--calib-clip",
-          "off with --camera-side left (the calibration clip is drawn for a right-side camera only)");
 }
 
 SyntheticTrialData PrepareSyntheticTrial(const SynthOptions& options) {

@@ -3,6 +3,7 @@
 # frame carried through the field and held still at five places), checked against the truth
 # landmarks of truth/frames.csv within +-5 m of the edge (<= 10 mm RMS, <= 25 mm max) for k1 -0.05
 # and 0; the athlete 0.5 m off the frame's plane with --plane-offset (under 0.3 % of the distance);
+# a left-side camera's clip;
 # --frame-position with --pose and --origin (nearest pose); --error-map; a single image with
 # --lines (a file) and --lines auto; a clip where the frame never stops and one where it stops at
 # one place only (fallback and warning); bad lines files (exit 2 naming the file and line).
@@ -57,6 +58,20 @@ read -r _ _ _ _ _ _ _ _ _ _ _ pct0 _ _ < <($CHECK landmarks "$TMP/off0.json" "$T
 echo "athlete 0.5 m off the frame's plane, --plane-offset 0.5: worst $pct % (median $mpct %) of the distance from the origin, RMS $rms mm, max $max mm; without the offset: worst $pct0 %"
 le "$pct" 0.3 || fail "--plane-offset 0.5: worst error $pct % of the distance > 0.3 %"
 le 3 "$pct0" || fail "without --plane-offset the 0.5 m should show as about 5 % (got $pct0 %): the check cannot fail"
+
+# A camera on the in-run's left side: the clip's frame faces it (a half turn), the jump goes to
+# the image's left; --origin places the world with X along the jump (auto direction).
+"$SKJUMP" synth --out "$TMP/left" --width 640 --height 480 --k1 -0.05 --seed 3 --calib-clip on --camera-side left > /dev/null 2>&1 \
+  || fail "synth --calib-clip on --camera-side left"
+ORIGIN_L=$($PY -c "import json; print('%.4f,%.4f' % tuple(json.load(open('$TMP/left/trial.json'))['calibration']['origin_px']))")
+"$SKJUMP" calibrate "$TMP/left/calib_clip.mp4" --origin "$ORIGIN_L" --out "$TMP/left.json" > "$TMP/left.txt" 2>&1 \
+  || fail "calibrate the left-side CLIP: $(cat "$TMP/left.txt")"
+read -r _ rms _ max _ n _ _ _ _ < <($CHECK landmarks "$TMP/left.json" "$TMP/left/truth/frames.csv" --xrange -5,5)
+poses=$($PY -c "import json; print(len(json.load(open('$TMP/left.json'))['report']['still_poses']))")
+echo "left-side clip --origin: $poses poses; truth landmarks within +-5 m ($n): RMS $rms mm, max $max mm"
+[ "$poses" = 5 ] || fail "left-side clip: $poses still poses found, the clip has 5"
+le "$rms" 10 || fail "left-side clip: RMS $rms mm > 10 mm"
+le "$max" 25 || fail "left-side clip: max $max mm > 25 mm"
 
 # --origin instead: the pose nearest the origin's pixel is the placed one.
 S="$TMP/s-0.05"
