@@ -70,8 +70,9 @@ void AddCalibrateCommand(CLI::App& app) {
       "from the athlete's plane are fitted jointly; --pose N says which pose stands in the athlete's plane (default: nearest\n"
       "--origin; needed with --frame-position). A clip where the frame never stops, or stops at one place only, falls back to\n"
       "the single-image calibration of its best frame, with a warning. --lines FILE (CSV label,u,v: pixels along lines straight\n"
-      "in the world) or --lines auto adds straight edges to the fit, also for a still IMAGE. --error-map FILE draws the\n"
-      "predicted 1-sigma position error over the picture.");
+      "in the world) or --lines auto adds straight edges to the fit, also for a still IMAGE; --pick-lines FILE clicks them in\n"
+      "a window and saves them. World --points (4 or more: posts, the edge) join the tags in the same fit. --error-map FILE\n"
+      "draws the predicted 1-sigma position error over the picture.");
   struct Options {
     std::string input, trial, points, image_size, origin, frame_position, intrinsics, out, debug_image, distortion = "auto",
                 perspective = "auto", lines, error_map, jump_direction;
