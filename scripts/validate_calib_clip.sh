@@ -102,6 +102,6 @@ for fitted in (True, False):
     print(f"image alone, {label} ({len(sel)} trials): predicted / measured RMS at X -5, 0, +5 m: " + ", ".join(f"{r:.2f}" for r in ratio))
     if fitted:
         ok &= bool(((ratio >= 0.5) & (ratio <= 2)).all())
-ok &= float(sys.argv[4]) < 0.3
+ok &= float(sys.argv[4] or "nan") < 0.3  # NaN (the check did not run) fails
 sys.exit(0 if ok else 1)
 PY
