@@ -383,8 +383,11 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   // Report.
   FillResiduals(calibration, points, report);
   FillCoverage(calibration, fit, points, report);
+  // A world placed by the origin pixel moves with the fit's error there: the error relative to it.
+  const std::optional<Eigen::Vector2d> anchor =
+      placement.value("placed_by", "") == "origin" ? options.origin_px : std::optional<Eigen::Vector2d>();
   report.extra["error_field"] =
-      SampleErrorField(width, height, [&](const Eigen::Vector2d& p) { return PlaneFitWorldSigma(fit, p); }, "plane fit covariance")
+      SampleErrorField(width, height, [&](const Eigen::Vector2d& p) { return PlaneFitWorldSigma(fit, p, anchor); }, "plane fit covariance")
           .ToJson();
   report.distortion = DistortionModelName(fit_options.distortion);
   report.k1 = fit.distortion.k1;

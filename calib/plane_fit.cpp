@@ -412,7 +412,7 @@ DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, con
   return choice;
 }
 
-double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel) {
+double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel, const std::optional<Eigen::Vector2d>& anchor) {
   const int m = static_cast<int>(fit.covariance.rows());
   if (m == 0 || m != static_cast<int>(fit.fitted.size())) return NAN;
   Eigen::MatrixXd jacobian(2, m);
@@ -420,9 +420,12 @@ double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel) {
     const double step = std::max(1e-7, 1e-3 * std::sqrt(std::max(fit.covariance(i, i), 0.0)));
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(m);
     delta(i) = step;
-    const Eigen::Vector2d plus = PlaneFitToWorld(fit, delta, pixel);
+    auto world = [&](const Eigen::VectorXd& d) -> Eigen::Vector2d {
+      return anchor ? Eigen::Vector2d(PlaneFitToWorld(fit, d, pixel) - PlaneFitToWorld(fit, d, *anchor)) : PlaneFitToWorld(fit, d, pixel);
+    };
+    const Eigen::Vector2d plus = world(delta);
     delta(i) = -step;
-    const Eigen::Vector2d minus = PlaneFitToWorld(fit, delta, pixel);
+    const Eigen::Vector2d minus = world(delta);
     jacobian.col(i) = (plus - minus) / (2 * step);
   }
   const Eigen::Matrix2d world_covariance = jacobian * fit.covariance * jacobian.transpose();

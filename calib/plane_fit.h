@@ -3,6 +3,7 @@
 // then a Ceres refinement of the homography together with optional radial distortion
 // (PixelDistortion of plane_calibration.h) under a robust (Huber) loss on the pixel residuals.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,7 +108,10 @@ DistortionChoice ChooseDistortion(const std::vector<Eigen::Vector2d>& plane, con
                                   const PlaneFitOptions& options, const std::string& source);
 
 // 1-sigma world position uncertainty (m, major semi-axis) of a pixel's world point from the
-// fit's covariance; NaN when there is no covariance.
-double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel);
+// fit's covariance; NaN when there is no covariance. With `anchor` (the origin pixel that places
+// the world) the uncertainty of the point relative to the anchor's, which is what a world placed
+// by that pixel inherits (0 at the anchor).
+double PlaneFitWorldSigma(const PlaneFit& fit, const Eigen::Vector2d& pixel,
+                          const std::optional<Eigen::Vector2d>& anchor = std::nullopt);
 
 }  // namespace skjump
