@@ -3,7 +3,7 @@
 # frame carried through the field and held still at five places), checked against the truth
 # landmarks of truth/frames.csv within +-5 m of the edge (<= 10 mm RMS, <= 25 mm max) for k1 -0.05
 # and 0; the athlete 0.5 m off the frame's plane with --plane-offset (under 0.3 % of the distance);
-# a left-side camera's clip;
+# a left-side camera's clip; a single image with 6 world --points (the joint fit's table);
 # --frame-position with --pose and --origin (nearest pose); --error-map; a single image with
 # --lines (a file) and --lines auto; a clip where the frame never stops and one where it stops at
 # one place only (fallback and warning); bad lines files (exit 2 naming the file and line).
@@ -96,6 +96,23 @@ read -r _ i_rms _ i_max _ _ _ _ _ _ < <($CHECK landmarks "$TMP/li.json" "$S/trut
 echo "single image k1 -0.05, +-5 m: with $(($(wc -l < "$TMP/lines.csv") - 1)) line pixels RMS $l_rms mm (max $l_max); image alone RMS $i_rms mm (max $i_max)"
 le "$l_rms" 10 || fail "image + lines: RMS $l_rms mm > 10 mm"
 le "$l_max" 25 || fail "image + lines: max $l_max mm > 25 mm"
+# The single image plus 4+ world control points (posts, the edge, a landing marker: truth pixels)
+# in the joint fit: k1 determined, with the points' share and standard error in the table.
+$PY -c "
+import subprocess, sys
+w = [(-5.8995, 1.0934), (-5.8995, 2.5934), (-2.9498, 0.5467), (-2.9498, 2.0467), (0, 0), (4, -1.5)]
+px = subprocess.run([sys.executable, '$SRC/tests/data/calib/check_synth.py', 'pixels', '$S/truth/camera.json',
+                     ';'.join('%g,%g' % p for p in w)], capture_output=True, text=True, check=True).stdout.split()
+print('u,v,x,y')
+for i, (x, y) in enumerate(w): print(f'{px[2 * i]},{px[2 * i + 1]},{x},{y}')" > "$TMP/posts.csv"
+"$SKJUMP" calibrate "$S/calib.png" --points "$TMP/posts.csv" --out "$TMP/pt.json" > "$TMP/pt.txt" 2>&1 || fail "calibrate IMAGE --points: $(cat "$TMP/pt.txt")"
+read -r _ p_rms _ p_max _ _ _ _ _ _ < <($CHECK landmarks "$TMP/pt.json" "$S/truth/frames.csv" --xrange -5,5)
+share=$($PY -c "import json; k = [p for p in json.load(open('$TMP/pt.json'))['report']['parameters'] if p['name'] == 'k1'][0]; print('%.2f %.4f %.5f' % (k['sources'].get('points', 0) if k['determined'] else -1, k['value'], k['sigma']))")
+echo "single image + 6 world points (k1 -0.05): k1 share of the points, value, sigma: $share; +-5 m RMS $p_rms mm (max $p_max)"
+le 0.2 "${share%% *}" || fail "image + points: the points' share in k1 is ${share%% *}"
+grep -q "from points" "$TMP/pt.txt" || fail "image + points: the console table does not name the points as a source"
+le "$p_max" 25 || fail "image + points: max $p_max mm"
+
 # --lines auto: long straight edges of the picture, reported, kept in calib.json.
 "$SKJUMP" calibrate "$S/calib.png" --origin "$ORIGIN" --lines auto --out "$TMP/la.json" > "$TMP/la.txt" 2> "$TMP/la.err" \
   || fail "calibrate IMAGE --lines auto: $(cat "$TMP/la.txt" "$TMP/la.err")"

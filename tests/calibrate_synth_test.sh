@@ -64,17 +64,20 @@ read -r _ g_rms _ g_max < <($CHECK errors "$TMP/c2.json" "$TMP/s0/truth/camera.j
 echo "tags + posts + edge: field error RMS $g_rms mm, max $g_max mm"
 le "$g_max" 10 || fail "field error $g_max mm > 10 mm"
 # One tag set with world points goes through the joint fit: the parameter table gives each
-# parameter's standard error and the points' share in it.
+# parameter's F-test, standard error and the points' share in it (the calibrate_clip test
+# checks the share on a distorting lens).
 /usr/bin/python3 - "$TMP/c2.json" <<'PYEOF' || fail "tags + posts: not the joint fit's table with the points: $(cat "$TMP/c2.txt")"
 import json, sys
 r = json.load(open(sys.argv[1]))["report"]
 assert r["world_frame"]["placed_by"] == "world points", r["world_frame"]
 k1 = [p for p in r["parameters"] if p["name"] == "k1"][0]
 shares = {s["source"]: s["share"] for s in k1["sources"]} if isinstance(k1["sources"], list) else k1["sources"]
-print(f"  joint fit: k1 {k1['value']:.4f} +- {k1['sigma']:.4f}, sources {shares}")
-assert k1["determined"] and k1["sigma"] > 0 and shares.get("points", 0) > 0.2, k1
+print(f"  joint fit: k1 {k1['value']:.4f} ({k1['note']}), sources {shares}; {r['control_points']} control points")
+assert r["control_points"] == 22, r["control_points"]  # 16 tag corners and the 6 points
+assert "F-test" in k1["note"], k1
+# This lens has no distortion: k1 stays undetermined; when determined, the points share in it.
+assert not k1["determined"] or shares.get("points", 0) > 0.2, k1
 PYEOF
-grep -q "from points" "$TMP/c2.txt" || fail "tags + posts: the console table does not name the points as a source"
 
 # Intrinsics path: 0.25 m off the plane.
 $CHECK intrinsics "$TMP/s0/truth/camera.json" "$TMP/K.yml"
