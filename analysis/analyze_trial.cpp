@@ -180,6 +180,13 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
   }
 
   ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
+  if (options.uncertainty.enabled) {
+    StageTimer timer(analysis.times, "uncertainty");
+    if (progress)
+      progress("uncertainty", std::to_string(options.uncertainty.draws) + " Monte Carlo draws over the kinematics and force (" +
+                                  std::to_string(options.uncertainty.threads) + " threads)");
+    analysis.uncertainty = PropagateUncertainty(analysis, options.uncertainty);
+  }
   return analysis;
 }
 
@@ -334,6 +341,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
     if (analysis.seed_sensitivity) results["tracking"]["seed_sensitivity"] = SeedSensitivityJson(*analysis.seed_sensitivity);
   }
+  results["uncertainty"] = analysis.uncertainty ? UncertaintyJson(*analysis.uncertainty) : Json(nullptr);
   results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();
   Json cpu = Json::object();

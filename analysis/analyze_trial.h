@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/stage_timer.h"
+#include "analysis/uncertainty.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
 #include "core/trial.h"
@@ -44,6 +45,7 @@ struct AnalyzeOptions {
   bool report = true;         // write report.html
   int overlay_slow_motion = 1;  // overlay's container rate = fps / this
   std::optional<cv::Size> overlay_crop;  // crop around the athlete (px of the input video)
+  UncertaintyOptions uncertainty;  // the 95 % intervals (analysis/uncertainty.h); enabled = false: none
 };
 
 // One line of progress, e.g. "tracking 40 %".
@@ -71,6 +73,7 @@ struct TrialAnalysis {
   std::optional<SyncCheck> sync;
   std::string sync_problem;     // why there is no sync check though there is a force file
   double frame0_time = 0;       // s, trial time of video frame 0
+  std::optional<UncertaintyResult> uncertainty;  // the intervals (analyze --uncertainty N)
   std::vector<StageTime> times;
 };
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "analysis/quality.h"
+#include "analysis/uncertainty_output.h"
 #include "core/html_escape.h"
 #include "core/string_printf.h"
 
@@ -168,6 +169,7 @@ std::string RenderTrialReport(const TrialReportInput& input) {
     std::vector<std::string> keys = {"t"};
     for (const char* key : kPostureKeys) keys.push_back(key);
     html << KeyValueTable(posture, keys);
+    html << IntervalTableHtml(results);  // analysis/uncertainty_output.h
   } else {
     html << "<p class=\"flag\">" << EscapeHtml(results.value("takeoff_posture_error", std::string("The take-off posture could not be computed."))) << "</p>";
   }

@@ -3,6 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "analysis/uncertainty_output.h"
 #include "analysis/analyze_trial.h"
 #include "analysis/overlay_video.h"
 #include "analysis/report_html.h"
@@ -73,9 +74,12 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   const KinematicsResult& k = analysis.kinematics;
   auto write = [&dir](const std::string& name, const std::string& text) { WriteFileAtomically(dir / name, text, true); };
   write("kinematics.csv", KinematicsCsvText(k));
-  write("by_distance.csv", ByDistanceCsvText(k));
+  const UncertaintyResult* intervals = analysis.uncertainty ? &*analysis.uncertainty : nullptr;  // _lo, _hi, _se columns
+  write("by_distance.csv", WithIntervalColumns(ByDistanceCsvText(k), intervals, "by_distance"));
   write("kinematics.json", DumpJson(KinematicsJson(k)));
-  if (k.takeoff) write("takeoff_posture.csv", TakeoffPostureHeader() + "\n" + TakeoffPostureCsvRow(k, analysis.trial.athlete.name));
+  if (k.takeoff)
+    write("takeoff_posture.csv", WithIntervalColumns(TakeoffPostureHeader() + "\n" + TakeoffPostureCsvRow(k, analysis.trial.athlete.name),
+                                                     intervals, "takeoff_posture"));
   write("landmarks.csv", LandmarkFileText(analysis.pixels, &analysis.calibration.calibration));
   write("calib.json", DumpJson(analysis.calibration.ToJson()));
   if (analysis.force) {

@@ -1,6 +1,7 @@
 // skjump analyze: one command from a recorded trial to the take-off posture, the annotated video
 // and the report (SPEC 11). A thin wrapper over analysis/analyze_trial.h.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -27,6 +28,8 @@ struct AnalyzeCommandOptions {
   std::string trial, out, db;
   NewRecordingOptions recording;  // a new recording without a hand-written trial.json
   std::string cutoff = "auto";
+  std::string uncertainty = "200";  // Monte Carlo draws of the 95 % intervals, or "off"
+  uint64_t uncertainty_seed = 1;
   int slow_motion = 1;
   std::string crop, jump_direction;
   bool no_split = false, no_overlay = false, no_report = false, json = false, force = false, quiet = false;
@@ -65,6 +68,30 @@ Trial TrialFromFiles(const AnalyzeCommandOptions& o, const OutputDirectory& out,
   return load(seeds);
 }
 
+// --uncertainty N | off: N draws (checked by UncertaintyOptions::Check, its field named by the option).
+void ParseUncertaintyOption(const std::string& text, uint64_t seed, UncertaintyOptions& options) {
+  options.seed = seed;
+  if (text == "off") {
+    options.enabled = false;
+    return;
+  }
+  size_t used = 0;
+  int draws = 0;
+  try {
+    draws = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw UsageError("--uncertainty '" + text + "' is not a number of draws: give N (e.g. 200, the default) or off");
+  options.draws = draws;
+  try {
+    options.Check();
+  } catch (const UsageError& e) {
+    throw UsageError(std::string("--uncertainty ") + text + ": " + e.what());
+  }
+}
+
 // Every warning of every stage (analysis/quality.h), printed last so that it stays on the screen.
 void PrintQuality(const Json& quality) {
   std::printf("%s\n", QualityHeadline(quality).c_str());
@@ -73,12 +100,23 @@ void PrintQuality(const Json& quality) {
                 item.at("message").get<std::string>().c_str());
 }
 
+// "  95 % [lo, hi], se x; 62 % from the calibration, 31 % from tracking" after a printed value.
+void PrintInterval(const TrialAnalysis& analysis, const std::string& name) {
+  const QuantityInterval* q = analysis.uncertainty ? analysis.uncertainty->Find(name) : nullptr;
+  if (q && std::isfinite(q->se))
+    std::printf("   95 %% [%.2f, %.2f], se %.2f; %s", q->lo, q->hi, q->se, LargestSourcesText(*q).c_str());
+  std::printf("\n");
+}
+
 void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
   std::printf("\nTake-off posture at the edge (%s)\n", analysis.landmark_source.c_str());
   const Json& posture = results["takeoff_posture"];
   if (posture.is_object()) {
     for (const char* key : {"epsilon", "theta", "tau", "kappa", "gamma", "alpha", "knee", "hip", "Vx", "Vy", "beta"})
-      if (posture.contains(key) && posture[key].is_number()) std::printf("  %-8s %9.2f\n", key, posture[key].get<double>());
+      if (posture.contains(key) && posture[key].is_number()) {
+        std::printf("  %-8s %9.2f", key, posture[key].get<double>());
+        PrintInterval(analysis, std::string("takeoff_posture.") + key);
+      }
   } else {
     std::printf("  not computed: %s\n", results.value("takeoff_posture_error", std::string()).c_str());
   }
@@ -88,8 +126,10 @@ void PrintSummary(const Json& results, const TrialAnalysis& analysis) {
     const std::string dialect = results["force"].value("file_dialect", std::string("comma-separated"));
     if (dialect != "comma-separated") std::printf("  Force file: %s\n", dialect.c_str());
     for (const char* key : {"Fmax1", "Fmax2", "F2_F1", "Vmax", "DCG_min", "T1", "DCG_0m", "I_6_0"})
-      if (results["force"].contains(key) && results["force"][key].is_number())
-        std::printf("  %-8s %9.3f\n", key, results["force"][key].get<double>());
+      if (results["force"].contains(key) && results["force"][key].is_number()) {
+        std::printf("  %-8s %9.3f", key, results["force"][key].get<double>());
+        PrintInterval(analysis, std::string("force.") + key);
+      }
   }
   if (!results["force"].is_object()) std::printf("Force plate: %s\n", results.value("force_error", std::string("none")).c_str());
   if (!results["sync"].is_object()) std::printf("Sync check: not done: %s\n", results.value("sync_error", std::string()).c_str());
@@ -120,6 +160,7 @@ void Run(const AnalyzeCommandOptions& o) {
   if (o.slow_motion < 1) throw UsageError("--slow-motion must be 1 or more");
   AnalyzeOptions options;
   ParseCutoffOption(o.cutoff, options.kinematics);
+  ParseUncertaintyOption(o.uncertainty, o.uncertainty_seed, options.uncertainty);
   options.kinematics.split_at_takeoff = !o.no_split;
   options.overlay = !o.no_overlay;
   options.report = !o.no_report;
@@ -182,6 +223,10 @@ void AddAnalyzeCommand(CLI::App& app) {
   AddNewRecordingOptions(*cmd, o->recording);
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cutoff of the coordinates: 'auto' (Winter's residual analysis per coordinate), "
                   "'auto-pooled', a frequency in Hz (the study: 6) or 'none'")->capture_default_str();
+  cmd->add_option("--uncertainty", o->uncertainty,
+                  "95 % intervals on every take-off number: N Monte Carlo draws over the kinematics and force stages "
+                  "(docs/uncertainty.md), or off")->capture_default_str();
+  cmd->add_option("--uncertainty-seed", o->uncertainty_seed, "Seed of the draws (same seed, bit-identical intervals)")->capture_default_str();
   cmd->add_option("--jump-direction", o->jump_direction,
                   "Where the jump goes in the image (world X): auto (default: the take-off edge's side of the calibration frame, "
                   "or the trial's calibration.jump_direction), right or left (camera on the in-run's left side)");

@@ -444,6 +444,7 @@ CalibrationResult CalibrateWithModel(const std::vector<ControlPoint>& input_poin
   result.report = report;
   result.points = points;
   result.origin_px = origin_px;
+  result.plane_fit = fit;
   return result;
 }
 

@@ -93,6 +93,9 @@ struct CalibrationResult {
   // The joint field fit (CalibrateField): WorldSigmaAt / UndeterminedErrorAt for the error map;
   // empty for the single-image calibration.
   std::optional<FieldFit> field;
+  // The single-image plane fit (its parameters' covariance, for the uncertainty's draws of the
+  // mapping, analysis/uncertainty.h); empty for the joint field fit and a loaded calib.json.
+  std::optional<PlaneFit> plane_fit;
   // calib.json: PlaneCalibration::ToJson() plus "report".
   Json ToJson() const;
 };

@@ -904,6 +904,10 @@ double FieldFit::WorldSigmaAt(const Eigen::Vector2d& pixel) const {
   return std::sqrt(std::max(0.0, solver.eigenvalues()(1)));
 }
 
+Eigen::Vector2d FieldFit::WorldAtPerturbed(const Eigen::Vector2d& pixel, const Eigen::Matrix<double, 11, 1>& delta) const {
+  return CameraFromParameters(camera_parameters + delta, camera.width, camera.height).BackProjectToPlane(pixel, plane_offset).head<2>();
+}
+
 double FieldFit::UndeterminedErrorAt(const Eigen::Vector2d& pixel) const {
   double worst = 0;
   const Eigen::Vector2d fitted = camera.BackProjectToPlane(pixel, plane_offset).head<2>();

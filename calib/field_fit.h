@@ -134,6 +134,9 @@ struct FieldFit {
   // fits (k1_limit, either sign, the other parameters refitted). 0 when k1 was fitted. The map
   // should show sqrt(WorldSigmaAt^2 + UndeterminedErrorAt^2) as the bound beside the 1-sigma.
   double UndeterminedErrorAt(const Eigen::Vector2d& pixel) const;
+  // World point (m, athlete's plane) of `pixel` with the camera parameters moved by `delta`
+  // (layout of camera_parameters): one draw of the uncertainty's Monte Carlo.
+  Eigen::Vector2d WorldAtPerturbed(const Eigen::Vector2d& pixel, const Eigen::Matrix<double, 11, 1>& delta) const;
   Json ToJson() const;
 
   // The propagation's inputs: camera parameters [f, cx, cy, k1, k2, rx, ry, rz, tx, ty, tz]

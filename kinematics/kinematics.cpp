@@ -244,7 +244,9 @@ KinematicsResult ComputeKinematics(const LandmarkSeries& observed, double fps, c
       out = c.values;
     } else {
       double cutoff = options.cutoff_hz;
-      if (options.cutoff_mode == CutoffMode::kAuto) {
+      if (const auto over = options.cutoff_override.find(c.name); over != options.cutoff_override.end()) {
+        cutoff = over->second;
+      } else if (options.cutoff_mode == CutoffMode::kAuto) {
         std::vector<std::vector<double>> pieces;
         pieces_of(c, pieces);
         report.residual = residual_analysis(pieces, "landmark '" + c.landmark + "'");

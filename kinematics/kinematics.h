@@ -61,6 +61,10 @@ struct KinematicsOptions {
   std::optional<double> photocell_time;  // s on the same clock as t: the 0 m photocell cut
   std::vector<double> distances = {0, 1, 2, 3, 4, 5};  // ankle X of the by-distance rows, m
   ResidualAnalysisOptions residual;   // for kAuto (order and correction are taken from above)
+  // Coordinate ("hip_x") -> overall cutoff (Hz) used instead of what cutoff_mode would choose:
+  // the uncertainty's draws re-filter with the analysis's cutoffs moved within their plausible
+  // range (analysis/uncertainty.h). Ignored with kNone.
+  std::map<std::string, double> cutoff_override;
   std::string source = "landmarks";   // named in messages (the landmark file)
   // Hidden ankle and ski tail placed from rigid-body geometry before gap filling
   // (landmark_completion.h); only when all seven SPEC landmarks are in the series.

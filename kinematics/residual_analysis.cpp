@@ -64,4 +64,21 @@ ResidualAnalysis WinterResidualAnalysis(const std::vector<std::vector<double>>& 
   return result;
 }
 
+std::pair<double, double> PlausibleCutoffRange(const ResidualAnalysis& analysis, double tolerance) {
+  const std::vector<double>& f = analysis.frequencies;
+  const std::vector<double>& r = analysis.residuals;
+  if (f.empty()) return {analysis.cutoff_hz, analysis.cutoff_hz};
+  const double upper = (1 + tolerance) * analysis.noise_rms, lower = (1 - tolerance) * analysis.noise_rms;
+  double low = f.front(), high = f.back();
+  // The curve falls with the cutoff: the last point still above (1 + tol) a, the first below (1 - tol) a.
+  for (size_t i = 0; i < f.size(); ++i)
+    if (r[i] > upper && f[i] < analysis.cutoff_hz) low = f[i];
+  for (size_t i = 0; i < f.size(); ++i)
+    if (r[i] < lower && f[i] > analysis.cutoff_hz) {
+      high = f[i];
+      break;
+    }
+  return {std::min(low, analysis.cutoff_hz), std::max(high, analysis.cutoff_hz)};
+}
+
 }  // namespace skjump

@@ -6,6 +6,7 @@
 // only noise is removed and R falls linearly with fc; the straight line fitted there,
 // extrapolated to fc = 0, estimates the noise RMS `a`. The chosen cutoff is where R(fc) comes
 // down to `a` (interpolated between grid points): below it the filter starts taking signal.
+#include <utility>
 #include <vector>
 
 #include "kinematics/zero_lag_filter.h"
@@ -33,6 +34,11 @@ struct ResidualAnalysis {
 // Residual analysis over one or more runs of one coordinate (each run filtered on its own, the
 // squared residuals pooled). Runs too short to filter are ignored; throws std::invalid_argument
 // when none is long enough or the options are out of range.
+// The cutoffs the residual analysis cannot tell from its choice: where the residual curve lies
+// within `tolerance` (relative) of the noise level a, i.e. R(fc) between (1 + tolerance) a and
+// (1 - tolerance) a. Returns {low, high} in Hz (the grid's ends where the curve stays inside).
+std::pair<double, double> PlausibleCutoffRange(const ResidualAnalysis& analysis, double tolerance = 0.1);
+
 ResidualAnalysis WinterResidualAnalysis(const std::vector<std::vector<double>>& runs, double sample_rate_hz,
                                         const ResidualAnalysisOptions& options = {});
 

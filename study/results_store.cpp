@@ -1,5 +1,6 @@
 #include "study/results_store.h"
 
+#include <tuple>
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -104,6 +105,8 @@ struct Parsed {
   std::optional<int64_t> points;
   double rms_px = kNaN, max_px = kNaN, rms_mm = kNaN, max_mm = kNaN;
   std::vector<std::pair<std::string, double>> scale_errors;
+  // results.json "uncertainty": quantity, value, se, lo, hi, largest source
+  std::vector<std::tuple<std::string, double, double, double, double, std::string>> intervals;
 };
 
 Parsed Parse(const Json& doc, const std::string& source) {
@@ -217,6 +220,20 @@ Parsed Parse(const Json& doc, const std::string& source) {
     }
   }
 
+  const Json& uncertainty = Object(doc, "uncertainty", source, "");
+  if (uncertainty.is_object() && uncertainty.contains("quantities") && uncertainty.at("quantities").is_object())
+    for (const auto& [name, q] : uncertainty.at("quantities").items()) {
+      if (!q.is_object()) throw InputError(source, "uncertainty.quantities." + name, "must be an object with value, se, lo, hi");
+      const std::string where = "uncertainty.quantities." + name;
+      std::string largest;
+      double best = -1;
+      if (q.contains("shares") && q.at("shares").is_object())
+        for (const auto& [share_source, share] : q.at("shares").items())
+          if (share.is_number() && share.get<double>() > best) best = share.get<double>(), largest = share_source;
+      p.intervals.emplace_back(name, Number(q, "value", source, where), Number(q, "se", source, where), Number(q, "lo", source, where),
+                               Number(q, "hi", source, where), largest);
+    }
+
   const Json& sync = Object(doc, "sync", source, "");
   if (!sync.is_null()) {
     p.has_sync = true;
@@ -304,14 +321,15 @@ struct ResultsStore::Statements {
         calibration(db.Prepare(
             "INSERT INTO calibration_quality(trial_id, points, rms_px, max_px, rms_mm, max_mm) VALUES(?, ?, ?, ?, ?, ?)")),
         scale_error(db.Prepare("INSERT INTO calibration_scale_error(trial_id, name, value_mm) VALUES(?, ?, ?)")),
-        document(db.Prepare("INSERT INTO results_documents(trial_id, document) VALUES(?, ?)")) {
+        document(db.Prepare("INSERT INTO results_documents(trial_id, document) VALUES(?, ?)")),
+        interval(db.Prepare("INSERT INTO intervals(trial_id, quantity, value, se, lo, hi, largest_source) VALUES(?, ?, ?, ?, ?, ?, ?)")) {
     for (const char* table : {"takeoff_posture", "by_distance", "force_metrics", "force_speeds", "force_curves",
                               "sync_quality", "calibration_quality", "calibration_scale_error", "results_documents",
-                              "trial_files"})
+                              "trial_files", "intervals"})
       clear.push_back(db.Prepare(std::string("DELETE FROM ") + table + " WHERE trial_id = ?"));
   }
   Statement athlete, session, trial, file, takeoff, by_distance, force, speed, curve, sync, calibration, scale_error,
-      document;
+      document, interval;
   std::vector<Statement> clear;
 };
 
@@ -404,6 +422,12 @@ int64_t ResultsStore::Store(const Json& results, const std::string& source) {
       s.scale_error.Reset();
       s.scale_error.Bind(1, trial_id).Bind(2, name).Bind(3, value).Run();
     }
+  }
+  for (const auto& [name, value, se, lo, hi, largest] : p.intervals) {
+    s.interval.Reset();
+    s.interval.Bind(1, trial_id).Bind(2, name).Bind(3, value).Bind(4, se).Bind(5, lo).Bind(6, hi);
+    largest.empty() ? s.interval.BindNull(7) : s.interval.Bind(7, largest);
+    s.interval.Run();
   }
   s.document.Reset();
   s.document.Bind(1, trial_id).Bind(2, results.dump()).Run();

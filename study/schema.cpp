@@ -107,10 +107,24 @@ CREATE TABLE results_documents(
 )";
 }
 
+// Version 3: the 95 % interval and standard error of every quantity the analysis propagated
+// (results.json "uncertainty", docs/uncertainty.md), named as there ("takeoff_posture.hip",
+// "by_distance.2.tau", "force.Fmax1"), with the source of the largest share of its variance.
+std::string Migration3() {
+  return R"(
+CREATE TABLE intervals(
+  trial_id INTEGER NOT NULL REFERENCES trials(trial_id) ON DELETE CASCADE,
+  quantity TEXT NOT NULL,
+  value REAL, se REAL, lo REAL, hi REAL,
+  largest_source TEXT,
+  PRIMARY KEY(trial_id, quantity));
+)";
+}
+
 }  // namespace
 
 const std::vector<std::string>& SchemaMigrations() {
-  static const std::vector<std::string> migrations = {Migration1(), Migration2()};
+  static const std::vector<std::string> migrations = {Migration1(), Migration2(), Migration3()};
   return migrations;
 }
 

@@ -219,6 +219,23 @@ StudyData LoadStudyData(const Database& db) {
     for (size_t q = 0; q < c.by_distance_quantities; ++q) values[base + q] = rows.Double(static_cast<int>(q + 2));
   }
 
+  // The measurement's standard errors, by the metric each propagated quantity is.
+  for (auto& trial : data.trials) trial.se.assign(trial.values.size(), kNaN);
+  auto intervals = db.Prepare("SELECT trial_id, quantity, se FROM intervals");
+  while (intervals.Step()) {
+    const auto it = row_of.find(intervals.Int(0));
+    if (it == row_of.end()) continue;
+    const std::string quantity = intervals.Text(1);
+    const size_t dot = quantity.find('.'), second = quantity.find('.', dot + 1);
+    std::string metric;
+    if (quantity.rfind("takeoff_posture.", 0) == 0) metric = quantity.substr(dot + 1);
+    else if (quantity.rfind("force.", 0) == 0) metric = quantity;
+    else if (quantity.rfind("by_distance.", 0) == 0 && second != std::string::npos)
+      metric = "by_distance." + quantity.substr(second + 1) + "_" + quantity.substr(dot + 1, second - dot - 1) + "m";
+    const auto m = c.index.find(metric);
+    if (m != c.index.end()) data.trials[it->second].se[m->second] = intervals.Double(2);
+  }
+
   auto curves = db.Prepare("SELECT trial_id, normalised_time_pct, relative_force FROM force_curves ORDER BY trial_id, idx");
   while (curves.Step()) {
     const auto it = row_of.find(curves.Int(0));
@@ -236,15 +253,23 @@ std::vector<StudyTrial> AthleteMeans(const StudyData& data) {
   for (const auto& name : data.Athletes()) {
     StudyTrial mean;
     mean.key = mean.athlete = name;
-    std::vector<double> sum(n, 0.0);
+    std::vector<double> sum(n, 0.0), variance(n, 0.0);
     std::vector<size_t> count(n, 0);
     for (const auto& t : data.trials) {
       if (t.athlete != name) continue;
       for (size_t m = 0; m < n; ++m)
-        if (std::isfinite(t.values[m])) sum[m] += t.values[m], ++count[m];
+        if (std::isfinite(t.values[m])) {
+          sum[m] += t.values[m], ++count[m];
+          // A trial without a propagated error leaves the mean's error unknown (NaN).
+          variance[m] += m < t.se.size() ? t.se[m] * t.se[m] : kNaN;
+        }
     }
     mean.values.resize(n);
-    for (size_t m = 0; m < n; ++m) mean.values[m] = count[m] ? sum[m] / static_cast<double>(count[m]) : kNaN;
+    mean.se.resize(n);
+    for (size_t m = 0; m < n; ++m) {
+      mean.values[m] = count[m] ? sum[m] / static_cast<double>(count[m]) : kNaN;
+      mean.se[m] = count[m] ? std::sqrt(variance[m]) / static_cast<double>(count[m]) : kNaN;
+    }
     out.push_back(std::move(mean));
   }
   return out;

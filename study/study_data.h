@@ -39,6 +39,9 @@ struct StudyTrial {
   std::string key, athlete, date, hill;
   int round = 0;                 // 0 when not known
   std::vector<double> values;    // one per Metrics(), NaN where not known
+  // The measurement's standard error of each value (the analysis's uncertainty propagation,
+  // table intervals), NaN where not propagated; for an athlete's mean, sqrt(sum se^2) / n.
+  std::vector<double> se;
   std::vector<double> curve_t;   // force curve on the normalised take-off time (%)
   std::vector<double> curve_f;   // relative force (N/kgBw or as stored)
 };
@@ -54,7 +57,8 @@ struct StudyData {
 StudyData LoadStudyData(const Database& db);
 
 // Per-athlete means: one StudyTrial per athlete whose values are the means of the athlete's
-// trials (NaN ignored); `round` = 0, `key` = athlete name, curve empty.
+// trials (NaN ignored), with the mean's measurement standard error; `round` = 0, `key` =
+// athlete name, curve empty.
 std::vector<StudyTrial> AthleteMeans(const StudyData& data);
 
 }  // namespace skjump::study

@@ -47,12 +47,32 @@ std::pair<size_t, size_t> ParseRegression(const std::string& spec) {
   return {MetricIndex(spec.substr(0, colon)), MetricIndex(spec.substr(colon + 1))};
 }
 
+// "yes" when the difference of two means lies within the 95 % interval of the measurement's own
+// error (1.96 x the error of the difference, docs/uncertainty.md), "no" when outside, "" unknown.
+std::string WithinMeasurementError(double difference, double se_a, double se_b) {
+  const double se = std::sqrt(se_a * se_a + se_b * se_b);
+  if (!std::isfinite(se) || !std::isfinite(difference)) return "";
+  return std::abs(difference) <= 1.96 * se ? "yes" : "no";
+}
+
 // The header and cells of a two-group comparison, by the study's rule.
 const std::vector<std::string> kCompareHeader = {
     "n_a",  "mean_a",   "sd_a",     "n_b",     "mean_b", "sd_b",     "t",    "df",   "p_t",
-    "F",    "p_F",      "welch_t",  "welch_df", "p_welch", "U",     "p_U",  "U_method", "test", "p", "mark"};
+    "F",    "p_F",      "welch_t",  "welch_df", "p_welch", "U",     "p_U",  "U_method", "test", "p", "mark",
+    "meas_se_a", "meas_se_b", "within_measurement_error"};
 
-std::vector<Cell> Compare(const std::vector<double>& a, const std::vector<double>& b, const StudyOptions& options) {
+// The measurement's standard error of a group's mean: sqrt(sum se^2) / n over the trials (or
+// athlete means) with a value; NaN when one of them has no propagated error.
+double MeasurementSe(const std::vector<const StudyTrial*>& trials, size_t m) {
+  double variance = 0;
+  size_t n = 0;
+  for (const auto* t : trials)
+    if (std::isfinite(t->values[m])) variance += m < t->se.size() ? t->se[m] * t->se[m] : kNaN, ++n;
+  return n ? std::sqrt(variance) / static_cast<double>(n) : kNaN;
+}
+
+std::vector<Cell> Compare(const std::vector<double>& a, const std::vector<double>& b, const StudyOptions& options,
+                          double measurement_se_a = kNaN, double measurement_se_b = kNaN) {
   const auto student = StudentT(a, b, true);
   const auto welch = StudentT(a, b, false);
   const auto f = VarianceFTest(a, b);
@@ -66,7 +86,8 @@ std::vector<Cell> Compare(const std::vector<double>& a, const std::vector<double
   if (std::isnan(p)) test = "";
   return {static_cast<double>(a.size()), Mean(a), StandardDeviation(a), static_cast<double>(b.size()), Mean(b),
           StandardDeviation(b), student.t, student.df, student.p, f.F, f.p, welch.t, welch.df, welch.p, u.U, u.p,
-          std::string(std::isnan(u.p) ? "" : (u.exact ? "exact" : "normal")), test, p, SignificanceMark(p)};
+          std::string(std::isnan(u.p) ? "" : (u.exact ? "exact" : "normal")), test, p, SignificanceMark(p),
+          measurement_se_a, measurement_se_b, WithinMeasurementError(Mean(a) - Mean(b), measurement_se_a, measurement_se_b)};
 }
 
 std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -201,7 +222,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
         const auto va = ValuesOf(a, m), vb = ValuesOf(b, m);
         if (va.size() < 2 || vb.size() < 2) continue;
         auto row = std::vector<Cell>{RoundName(round), name_a, name_b, metrics[m].name, metrics[m].unit};
-        const auto cells = Compare(va, vb, options);
+        const auto cells = Compare(va, vb, options, MeasurementSe(a, m), MeasurementSe(b, m));
         row.insert(row.end(), cells.begin(), cells.end());
         table.rows.push_back(std::move(row));
       }
@@ -217,9 +238,12 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
     Table table;
     table.name = "athlete_means";
     table.title = "Per-athlete means of repeated trials (Table 5)";
-    table.note = "mean and SD (n - 1) over each athlete's trials; Total = all trials";
+    table.note = "mean and SD (n - 1) over each athlete's trials, and the mean's measurement standard error (meas_se: "
+                 "sqrt(sum se^2) / n of the trials' propagated errors, docs/uncertainty.md); Total = all trials";
     table.header = {"athlete", "n"};
-    for (size_t m : t5) table.header.push_back(metrics[m].name + "_mean"), table.header.push_back(metrics[m].name + "_sd");
+    for (size_t m : t5)
+      table.header.push_back(metrics[m].name + "_mean"), table.header.push_back(metrics[m].name + "_sd"),
+          table.header.push_back(metrics[m].name + "_meas_se");
     std::vector<const StudyTrial*> all;
     for (const auto& t : data.trials) all.push_back(&t);
     auto add_row = [&](const std::string& name, const std::vector<const StudyTrial*>& trials) {
@@ -228,6 +252,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
         const auto v = ValuesOf(trials, m);
         row.emplace_back(Mean(v));
         row.emplace_back(StandardDeviation(v));
+        row.emplace_back(MeasurementSe(trials, m));  // the mean's measurement error (propagated)
       }
       table.rows.push_back(std::move(row));
     };
@@ -336,7 +361,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
           const auto va = ValuesOf(group_large, m), vb = ValuesOf(group_small, m);
           if (va.size() < 2 || vb.size() < 2) continue;
           auto row = std::vector<Cell>{q, static_cast<double>(d), metrics[m].name, metrics[m].unit};
-          const auto cells = Compare(va, vb, options);
+          const auto cells = Compare(va, vb, options, MeasurementSe(group_large, m), MeasurementSe(group_small, m));
           row.insert(row.end(), cells.begin(), cells.end());
           table.rows.push_back(std::move(row));
         }
@@ -345,7 +370,7 @@ StudyReport BuildStudyReport(const StudyData& data, const StudyOptions& options)
         const auto va = ValuesOf(group_large, m), vb = ValuesOf(group_small, m);
         if (va.size() < 2 || vb.size() < 2) continue;
         auto row = std::vector<Cell>{std::string(extra), kNaN, metrics[m].name, metrics[m].unit};
-        const auto cells = Compare(va, vb, options);
+        const auto cells = Compare(va, vb, options, MeasurementSe(group_large, m), MeasurementSe(group_small, m));
         row.insert(row.end(), cells.begin(), cells.end());
         table.rows.push_back(std::move(row));
       }
