@@ -185,7 +185,16 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
     if (progress)
       progress("uncertainty", std::to_string(options.uncertainty.draws) + " Monte Carlo draws over the kinematics and force (" +
                                   std::to_string(options.uncertainty.threads) + " threads)");
-    analysis.uncertainty = PropagateUncertainty(analysis, options.uncertainty);
+    UncertaintyOptions uncertainty = options.uncertainty;
+    // How carefully the seeds were placed (px RMS), when the trial says: scales the seed source.
+    if (trial.raw.contains("seed_error_px")) {
+      const Json& value = trial.raw.at("seed_error_px");
+      if (!value.is_number() || !(value.get<double>() >= 0))
+        throw InputError(trial_file, "field 'seed_error_px'", "must be a number of pixels, 0 or more",
+                         "the RMS error of the seed points as placed (2 px by default)");
+      uncertainty.seed_error_px = value.get<double>();
+    }
+    analysis.uncertainty = PropagateUncertainty(analysis, uncertainty);
   }
   return analysis;
 }

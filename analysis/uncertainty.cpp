@@ -70,6 +70,7 @@ struct Prepared {
   LandmarkSeries world;                   // the base mapping of the pixels
   std::vector<double> seed_sigma_px;      // per landmark (per axis)
   std::vector<double> noise_m;            // per coordinate (2 per landmark)
+  std::vector<double> slow_m;             // per landmark: the slow (frame-to-frame correlated) error, m
   std::vector<std::vector<double>> quality_weight;  // [landmark][row]
   Eigen::MatrixXd calib_factor;           // plane fit or field fit parameters
   bool field = false;
@@ -98,6 +99,33 @@ double Median(std::vector<double> v) {
   if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+// The tracking's slow error, which the residual analysis cannot see (it passes the filter): the
+// rigid segments' lengths should not change, so the spread of a segment's filtered length over the
+// clip is the error of its two ends along it (sd / sqrt 2 each). Per landmark the smallest of its
+// segments' (the trunk bends; a knee seen on one side only tells nothing of the other end).
+std::vector<double> SlowTrackingError(const std::vector<std::string>& names, const KinematicsResult& k) {
+  const std::pair<const char*, const char*> rigid[] = {{"hip", "knee"}, {"knee", "ankle"}, {"ankle", "toe"},
+                                                       {"ski_tip", "ski_tail"}, {"shoulder", "hip"}};
+  std::vector<double> out(names.size(), kNaN);
+  for (const auto& [a, b] : rigid) {
+    const std::string ax = std::string(a) + "_x", ay = std::string(a) + "_y", bx = std::string(b) + "_x", by = std::string(b) + "_y";
+    if (!k.frames.Has(ax) || !k.frames.Has(bx)) continue;
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (size_t r = 0; r < k.frames.rows(); ++r) {
+      const double len = std::hypot(k.frames.Column(ax)[r] - k.frames.Column(bx)[r], k.frames.Column(ay)[r] - k.frames.Column(by)[r]);
+      if (std::isfinite(len)) sum += len, sum2 += len * len, ++n;
+    }
+    if (n < 10) continue;
+    const double sd = std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) / std::sqrt(2.0);
+    for (size_t l = 0; l < names.size(); ++l)
+      if (names[l] == a || names[l] == b) out[l] = std::isfinite(out[l]) ? std::min(out[l], sd) : sd;
+  }
+  for (double& v : out)
+    if (!std::isfinite(v)) v = 0;
+  return out;
 }
 
 void PrepareLandmarks(Prepared& p, const UncertaintyOptions& options) {
@@ -136,7 +164,10 @@ void PrepareLandmarks(Prepared& p, const UncertaintyOptions& options) {
       }
       p.noise_m[2 * l + axis] = std::isfinite(sigma) ? std::max(0.0, sigma) : 0.0;
     }
-  p.sources.push_back({UncertaintySource::kTracking, true, "median landmark noise " + Fixed(Median(p.noise_m) * 1000, 2) + " mm"});
+  p.slow_m = SlowTrackingError(px.names, k);
+  p.sources.push_back({UncertaintySource::kTracking, true,
+                       "median landmark noise " + Fixed(Median(p.noise_m) * 1000, 2) + " mm, slow error " +
+                           Fixed(Median(p.slow_m) * 1000, 2) + " mm (segment lengths)"});
   // Weight 1 / max(q, 0.5): a sample the tracker trusts less is noisier; normalised to RMS 1 so the
   // measured noise level is kept.
   p.quality_weight.assign(landmarks, std::vector<double>(px.rows(), 1.0));
@@ -304,11 +335,18 @@ LandmarkSeries DrawWorld(const Prepared& p, SourceMask mask, uint64_t seed, int 
   }
   if (On(mask, UncertaintySource::kTracking)) {
     std::mt19937_64 rng = SourceRng(seed, draw, UncertaintySource::kTracking);
-    for (size_t l = 0; l < world.names.size(); ++l)
+    const double fps = p.analysis->trial.fps > 0 ? p.analysis->trial.fps : 1;
+    for (size_t l = 0; l < world.names.size(); ++l) {
+      // The slow error: per axis a sinusoid of random phase and a period of 0.2-1 s, variance slow_m^2.
+      const double omega = 2 * M_PI / Uniform(rng, 0.2, 1.0);
+      const Eigen::Vector4d z(Normal(rng), Normal(rng), Normal(rng), Normal(rng));
       for (size_t r = 0; r < world.rows(); ++r) {
         const double w = p.quality_weight[l][r], x = Normal(rng), y = Normal(rng);
-        world.points[l][r] += w * Eigen::Vector2d(p.noise_m[2 * l] * x, p.noise_m[2 * l + 1] * y);
+        const double phase = omega * world.frames[r] / fps;
+        const Eigen::Vector2d slow(z(0) * std::cos(phase) + z(1) * std::sin(phase), z(2) * std::cos(phase) + z(3) * std::sin(phase));
+        world.points[l][r] += w * Eigen::Vector2d(p.noise_m[2 * l] * x, p.noise_m[2 * l + 1] * y) + p.slow_m[l] * slow;
       }
+    }
   }
   return world;
 }

@@ -83,13 +83,13 @@ TEST(DatabaseTest, NewDatabaseHasTheCurrentSchemaInWalMode) {
   TempDir dir;
   Database db(dir.path() / "s.db", Database::Mode::kReadWrite);
   EXPECT_EQ(db.SchemaVersion(), CurrentSchemaVersion());
-  EXPECT_EQ(CurrentSchemaVersion(), 2);
+  EXPECT_EQ(CurrentSchemaVersion(), 3);
   auto mode = db.Prepare("PRAGMA journal_mode");
   mode.Step();
   EXPECT_EQ(mode.Text(0), "wal");
   const auto tables = db.Tables();
   for (const char* t : {"athletes", "sessions", "trials", "trial_files", "takeoff_posture", "by_distance",
-                        "force_metrics", "force_curves", "sync_quality", "calibration_quality", "results_documents"})
+                        "force_metrics", "force_curves", "sync_quality", "calibration_quality", "results_documents", "intervals"})
     EXPECT_NE(std::find(tables.begin(), tables.end(), t), tables.end()) << t;
   EXPECT_EQ(db.IntegrityCheck(), "ok");
 }
@@ -116,10 +116,11 @@ TEST(DatabaseTest, OlderDatabaseIsMigratedKeepingItsRows) {
     EXPECT_NE(std::string(e.what()).find("db migrate"), std::string::npos);
   }
   Database db(path, Database::Mode::kReadWrite);
-  EXPECT_EQ(db.SchemaVersion(), 2);
+  EXPECT_EQ(db.SchemaVersion(), 3);
   EXPECT_EQ(Count(db, "trials"), 1);
   EXPECT_DOUBLE_EQ(Value(db, "SELECT distance FROM trials"), 95.0);
   EXPECT_EQ(Count(db, "force_curves"), 0);  // the table of version 2 exists
+  EXPECT_EQ(Count(db, "intervals"), 0);     // and of version 3
   // and results can now be stored over the registered trial
   StoreResults(db, Results("t1", "K.F.", 74.0));
   EXPECT_EQ(Count(db, "trials"), 1);
@@ -184,6 +185,43 @@ TEST(ResultsStoreTest, StoresEveryPartOfTheDocument) {
   EXPECT_DOUBLE_EQ(data.trials[0].values[MetricIndex("distance")], 90.5);
   EXPECT_DOUBLE_EQ(data.trials[0].values[MetricIndex("dVy_5m")], -0.5);
   EXPECT_EQ(data.trials[0].curve_t.size(), 3u);
+}
+
+// results.json's "uncertainty" (docs/uncertainty.md) -> table intervals -> the trials' and the
+// athlete means' measurement standard errors.
+Json WithIntervals(Json results, double tau_se) {
+  auto interval = [](double value, double se, const char* largest) {
+    return Json{{"value", value}, {"se", se}, {"lo", value - 2 * se}, {"hi", value + 2 * se}, {"valid_draws", 200},
+                {"shares", {{largest, 0.7}, {"tracking", 0.3}}}};
+  };
+  results["uncertainty"] = {{"draws", 200}, {"share_draws", 50}, {"seed", 1}, {"confidence", 0.95}, {"sources", Json::array()},
+                            {"quantities", {{"takeoff_posture.tau", interval(results["takeoff_posture"]["tau"], tau_se, "seeds")},
+                                            {"by_distance.2.tau", interval(60, 2 * tau_se, "calibration")},
+                                            {"force.Fmax1", interval(16.4, 0.05, "equipment")}}}};
+  return results;
+}
+
+TEST(ResultsStoreTest, IntervalsAreStoredAndCarriedIntoTheAthleteMeans) {
+  TempDir dir;
+  Database db(dir.path() / "s.db", Database::Mode::kReadWrite);
+  StoreResults(db, WithIntervals(Results("t1", "K.F.", 74.0), 1.0));
+  StoreResults(db, WithIntervals(Results("t2", "K.F.", 70.0, 2), 1.0));
+  StoreResults(db, WithIntervals(Results("t1", "K.F.", 74.0), 1.0));  // again: replaced, not duplicated
+  EXPECT_EQ(Count(db, "intervals"), 6);
+  auto largest = db.Prepare("SELECT largest_source, lo, hi FROM intervals WHERE quantity = 'takeoff_posture.tau' ORDER BY trial_id");
+  ASSERT_TRUE(largest.Step());
+  EXPECT_EQ(largest.Text(0), "seeds");
+  EXPECT_DOUBLE_EQ(largest.Double(1), 72.0);
+  EXPECT_DOUBLE_EQ(largest.Double(2), 76.0);
+  const StudyData data = LoadStudyData(db);
+  ASSERT_EQ(data.trials.size(), 2u);
+  EXPECT_DOUBLE_EQ(data.trials[0].se[MetricIndex("tau")], 1.0);
+  EXPECT_DOUBLE_EQ(data.trials[0].se[MetricIndex("tau_2m")], 2.0);
+  EXPECT_DOUBLE_EQ(data.trials[0].se[MetricIndex("Fmax1")], 0.05);
+  EXPECT_TRUE(std::isnan(data.trials[0].se[MetricIndex("epsilon")]));  // not propagated
+  const auto means = AthleteMeans(data);
+  ASSERT_EQ(means.size(), 1u);
+  EXPECT_NEAR(means[0].se[MetricIndex("tau")], std::sqrt(2.0) / 2, 1e-12);  // sqrt(1 + 1) / 2
 }
 
 TEST(ResultsStoreTest, RestoringATrialReplacesItsResults) {

@@ -110,6 +110,35 @@ TEST(StudyReportTest, GroupsAreRankedByTheTargetPerRound) {
   EXPECT_EQ(Text(top, 0, "group_a"), "top3");
 }
 
+TEST(StudyReportTest, GroupComparisonsSayWhenADifferenceIsWithinTheMeasurementError) {
+  StudyOptions options;
+  options.metrics = {"F_mean_6_0"};
+  for (const double se : {0.001, 2.0}) {
+    StudyData data = Season();
+    for (auto& t : data.trials) {
+      t.se.assign(t.values.size(), NAN);
+      t.se[MetricIndex("F_mean_6_0")] = se;
+    }
+    const auto report = BuildStudyReport(data, options);
+    const auto& table = Find(report, "groups_longest_shortest");
+    ASSERT_FALSE(table.rows.empty());
+    const double se_a = Num(table, 0, "meas_se_a"), se_b = Num(table, 0, "meas_se_b");
+    EXPECT_NEAR(se_a, std::sqrt(3.0) * se / 3, 1e-12);  // sqrt(sum se^2) / n over the 3 trials
+    const double difference = std::abs(Num(table, 0, "mean_a") - Num(table, 0, "mean_b"));
+    EXPECT_EQ(Text(table, 0, "within_measurement_error"), difference <= 1.96 * std::hypot(se_a, se_b) ? "yes" : "no");
+    EXPECT_EQ(Text(table, 0, "within_measurement_error"), se > 1 ? "yes" : "no");
+    // Table 5 carries the athletes' means' measurement error.
+    options.table5_metrics = {"F_mean_6_0"};
+    const auto with_means = BuildStudyReport(data, options);
+    const auto& means = Find(with_means, "athlete_means");
+    EXPECT_NEAR(Num(means, 0, "F_mean_6_0_meas_se"), std::sqrt(2.0) * se / 2, 1e-12);
+  }
+  // Without propagated errors the column is empty, not a guess.
+  const auto plain_report = BuildStudyReport(Season(), options);
+  const auto& plain = Find(plain_report, "groups_longest_shortest");
+  EXPECT_EQ(Text(plain, 0, "within_measurement_error"), "");
+}
+
 TEST(StudyReportTest, AnovaRegressionAndCurves) {
   StudyOptions options;
   options.anova_athletes = {"A0,A5,A2"};

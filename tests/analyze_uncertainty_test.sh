@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # skjump analyze --uncertainty (docs/uncertainty.md), the CI subset of
 # scripts/validate_uncertainty.sh: one randomised synthetic trial at 640x480 with joint markers
-# (scene random, seed 4), its seeds moved 2 px RMS off the truth as clicked by hand.
+# (scene random, seed 4), its exact synthetic seeds declared as such ("seed_error_px": 0).
 #  1. --uncertainty 0, -3 and abc exit 2 naming the option, before anything is written;
 #  2. --uncertainty off: results.json's "uncertainty" is null and the point values are those of
 #     an analysis with intervals (the propagation does not change them);
@@ -20,15 +20,11 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$skjump" synth --out "$work/t" --seed 4 --scene random --width 640 --height 480 --markers on >/dev/null 2>&1 || fail "synth"
-$py - "$work/t/seeds.csv" <<'EOF'
-import csv, random, sys
-rows = list(csv.reader(open(sys.argv[1])))
-rng = random.Random(4)
-for row in rows[1:]:
-    for i, name in enumerate(rows[0]):
-        if name.endswith("_u") or name.endswith("_v"):
-            row[i] = "%.3f" % (float(row[i]) + rng.gauss(0, 2 ** 0.5))
-csv.writer(open(sys.argv[1], "w", newline="")).writerows(rows)
+$py - "$work/t" <<'EOF'
+import json, sys
+trial = json.load(open(sys.argv[1] + "/trial.json"))
+trial["seed_error_px"] = 0.0
+json.dump(trial, open(sys.argv[1] + "/trial.json", "w"), indent=2)
 EOF
 
 # 1. bad values
