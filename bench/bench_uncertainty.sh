@@ -22,7 +22,7 @@ done
 export SKJUMP_DATA=${SKJUMP_DATA:-$SOURCE_DIR/data}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-"$SKJUMP" synth --out "$TMP/t" --seed 4 --scene random --width "${SIZE%x*}" --height "${SIZE#*x}" > /dev/null 2>&1
+"$SKJUMP" synth --out "$TMP/t" --seed 4 --scene random --markers on --width "${SIZE%x*}" --height "${SIZE#*x}" > /dev/null 2>&1
 for ((i = 0; i < REPEAT; i++)); do
   for mode in off "$DRAWS"; do
     "$SKJUMP" analyze "$TMP/t/trial.json" --out "$TMP/r_${mode}_$i" --no-overlay --no-report --quiet --force --uncertainty "$mode" > /dev/null

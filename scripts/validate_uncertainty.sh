@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Coverage of the 95 % intervals (issue 17, docs/uncertainty.md): randomised synthetic trials
-# (skjump synth --scene random: scenes and postures varied, joint markers on and off alternately,
-# lens distortion k1 and the athlete's plane offset drawn per trial, sensor noise drawn by the
-# scene) analysed with --uncertainty DRAWS; for every take-off quantity, by-distance value and
+# (the scenes cycle through --scenes, by default the named ones and random; postures cycled, joint
+# markers on and off alternately, lens distortion k1, sensor noise (1-5 grey levels) and the
+# athlete's plane offset drawn per trial) analysed with --uncertainty DRAWS; for every take-off quantity, by-distance value and
 # force metric, the share of trials whose interval holds the synthetic truth, the median
 # half-width and the number of trials. The athlete's true plane offset is drawn from N(0, 5 cm)
 # and the trial declares 0 (as a user who does not know it). The seeds are the synthetic exact
 # ones and declared so (seed_error_px 0): the seed source is not part of this validation.
 #
 # Usage: scripts/validate_uncertainty.sh [--skjump PATH] [--trials N] [--first-seed S] [--size WxH]
-#          [--draws D] [--fps F] [--barrier on|off] [--out DIR] [--summarize-only] [--assert-coverage LO,HI]
+#          [--draws D] [--fps F] [--barrier on|off] [--scenes a,b,...] [--out DIR] [--summarize-only] [--assert-coverage LO,HI]
 # --fps: the frame rate of every trial (default 240: the random scenes' 1000 fps clips take
 # minutes each to track without markers); the postures cycle hip_large, hip_small, mh.
 # --barrier on|off: the side barrier that hides the feet (default off: with it most random scenes
@@ -21,7 +21,7 @@
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 SKJUMP=$SOURCE_DIR/build/apps/skjump
-TRIALS=100 FIRST_SEED=1 SIZE=640x480 DRAWS=200 FPS=240 BARRIER="--barrier off" OUT="" SUMMARIZE_ONLY=0 ASSERT=""
+TRIALS=100 FIRST_SEED=1 SIZE=640x480 DRAWS=200 FPS=240 BARRIER="--barrier off" SCENES=(plain cluttered dark_suit light_suit flicker cloud shake h264 far left random) OUT="" SUMMARIZE_ONLY=0 ASSERT=""
 while [ $# -gt 0 ]; do
   case $1 in
     --skjump) SKJUMP=$2; shift 2 ;;
@@ -31,6 +31,7 @@ while [ $# -gt 0 ]; do
     --draws) DRAWS=$2; shift 2 ;;
     --fps) FPS=$2; shift 2 ;;
     --barrier) BARRIER="--barrier $2"; shift 2 ;;
+    --scenes) read -r -a SCENES <<<"${2//,/ }"; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --summarize-only) SUMMARIZE_ONLY=1; shift ;;
     --assert-coverage) ASSERT=$2; shift 2 ;;
@@ -54,10 +55,11 @@ if [ "$SUMMARIZE_ONLY" = 0 ]; then
     [ -f "$trial/results/results.json" ] && continue
     markers=$([ $((i % 2)) = 0 ] && echo on || echo off)
     # Per trial: k1 in [-0.08, 0.08] on every second pair, the true plane offset ~ N(0, 0.05) m.
-    read -r k1 offset < <($PY -c "import random; r = random.Random($seed); k = r.uniform(-0.08, 0.08) if ($seed // 2) % 2 else 0.0; print(f'{k:.4f} {r.gauss(0, 0.05):.4f}')")
+    read -r k1 offset noise < <($PY -c "import random; r = random.Random($seed); k = r.uniform(-0.08, 0.08) if ($seed // 2) % 2 else 0.0; print(f'{k:.4f} {r.gauss(0, 0.05):.4f} {r.uniform(1, 5):.2f}')")
     postures=(hip_large hip_small mh)
-    "$SKJUMP" synth --out "$trial" --force --seed "$seed" --scene random --width "$W" --height "$H" --markers "$markers" \
-      --k1 "$k1" --plane-offset "$offset" --posture "${postures[$((seed % 3))]}" --fps "$FPS" $BARRIER > /dev/null 2> "$trial.synth.txt" || { echo "synth --seed $seed failed" >> "$OUT/failures.txt"; continue; }
+    scene=${SCENES[$((i % ${#SCENES[@]}))]}
+    "$SKJUMP" synth --out "$trial" --force --seed "$seed" --scene "$scene" --width "$W" --height "$H" --markers "$markers" \
+      --k1 "$k1" --noise "$noise" --plane-offset "$offset" --posture "${postures[$((seed % 3))]}" --fps "$FPS" $BARRIER > /dev/null 2> "$trial.synth.txt" || { echo "synth --seed $seed failed" >> "$OUT/failures.txt"; continue; }
     $PY - "$trial/trial.json" <<'EOF'
 import json, sys
 path = sys.argv[1]
