@@ -192,6 +192,22 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
   }
 
   ForceKinematicsAndSync(analysis, options, trial.landmarks ? trial.landmarks->string() : trial.video->string(), progress);
+  if (options.uncertainty.enabled) {
+    StageTimer timer(analysis.times, "uncertainty");
+    if (progress)
+      progress("uncertainty", std::to_string(options.uncertainty.draws) + " Monte Carlo draws over the kinematics and force (" +
+                                  std::to_string(options.uncertainty.threads) + " threads)");
+    UncertaintyOptions uncertainty = options.uncertainty;
+    // How carefully the seeds were placed (px RMS), when the trial says: scales the seed source.
+    if (trial.raw.contains("seed_error_px")) {
+      const Json& value = trial.raw.at("seed_error_px");
+      if (!value.is_number() || !(value.get<double>() >= 0))
+        throw InputError(trial_file, "field 'seed_error_px'", "must be a number of pixels, 0 or more",
+                         "the RMS error of the seed points as placed (2 px by default)");
+      uncertainty.seed_error_px = value.get<double>();
+    }
+    analysis.uncertainty = PropagateUncertainty(analysis, uncertainty);
+  }
   return analysis;
 }
 
@@ -347,6 +363,7 @@ Json ResultsDocument(const TrialAnalysis& analysis) {
     results["tracking"] = {{"marked", analysis.tracking->marked}, {"points", points}, {"warnings", analysis.tracking->warnings}};
     if (analysis.seed_sensitivity) results["tracking"]["seed_sensitivity"] = SeedSensitivityJson(*analysis.seed_sensitivity);
   }
+  results["uncertainty"] = analysis.uncertainty ? UncertaintyJson(*analysis.uncertainty) : Json(nullptr);
   results["quality"] = QualityJson(QualityOf(analysis));
   Json times = Json::object();
   Json cpu = Json::object();

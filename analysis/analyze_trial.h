@@ -14,6 +14,7 @@
 #include "core/export_table.h"
 #include "analysis/camera_header.h"
 #include "analysis/stage_timer.h"
+#include "analysis/uncertainty.h"
 #include "calib/calibrate.h"
 #include "core/json_file.h"
 #include "core/trial.h"
@@ -49,6 +50,7 @@ struct AnalyzeOptions {
   CsvStyle csv_style = CsvStyle::kPlain;   // every CSV written (--csv-dialect)
   std::string label;                       // the trial's name in the export rows (TrialLabel's default when empty)
   CameraFileOptions video;      // --allow-gaps: bridge a gap in an image sequence (reported)
+  UncertaintyOptions uncertainty;  // the 95 % intervals (analysis/uncertainty.h); enabled = false: none
 };
 
 // One line of progress, e.g. "tracking 40 %".
@@ -78,6 +80,7 @@ struct TrialAnalysis {
   double frame0_time = 0;       // s, trial time of video frame 0
   // What the camera file's header gave the trial (fps, trigger latency), for MRAW/CINE/image sequences.
   std::optional<CameraHeaderUse> camera_header;
+  std::optional<UncertaintyResult> uncertainty;  // the intervals (analyze --uncertainty N)
   std::vector<StageTime> times;
 };
 

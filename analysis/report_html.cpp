@@ -6,6 +6,7 @@
 
 #include "analysis/quality.h"
 #include "analysis/report_parts.h"
+#include "analysis/uncertainty_output.h"
 #include "core/html_escape.h"
 #include "core/quantities.h"
 #include "core/string_printf.h"
@@ -228,6 +229,7 @@ std::string RenderTrialReport(const TrialReportInput& input) {
     html << "<p>At the take-off: " << EscapeHtml(FormatQuantityWithUnit("t", posture.value("t", NAN))) << " on the trial clock (video frame "
          << EscapeHtml(FormatQuantity("frame", posture.value("frame", NAN))) << ").</p>\n"
          << QuantityTable(kPostureKeys, PostureColumns(posture), "posture", &used);
+    html << IntervalTableHtml(results);  // the 95 % intervals (analysis/uncertainty_output.h)
   } else {
     html << "<p class=\"flag\">" << EscapeHtml(results.value("takeoff_posture_error", std::string("The take-off posture could not be computed."))) << "</p>";
   }

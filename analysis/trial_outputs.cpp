@@ -4,6 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "analysis/uncertainty_output.h"
 #include "analysis/analyze_trial.h"
 #include "analysis/overlay_video.h"
 #include "analysis/report_html.h"
@@ -79,8 +80,13 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
   const std::string label = TrialLabel(analysis.trial, options.label);
   write("kinematics.csv", KinematicsCsvText(k, style));
   std::vector<ExportTable> sheets;
-  if (k.takeoff) sheets.push_back(TakeoffPostureTable(k, label));
+  const UncertaintyResult* intervals = analysis.uncertainty ? &*analysis.uncertainty : nullptr;  // _lo, _hi, _se columns
+  if (k.takeoff) {
+    sheets.push_back(TakeoffPostureTable(k, label));
+    AddIntervalColumns(sheets.back(), intervals, "takeoff_posture");
+  }
   sheets.push_back(ByDistanceTable(k, label));
+  AddIntervalColumns(sheets.back(), intervals, "by_distance");
   write("by_distance.csv", ExportCsvText(sheets.back(), style));
   write("kinematics.json", DumpJson(KinematicsJson(k)));
   if (k.takeoff) write("takeoff_posture.csv", ExportCsvText(sheets.front(), style));
@@ -103,8 +109,11 @@ Json WriteTrialOutputs(TrialAnalysis& analysis, const AnalyzeOptions& options, c
     OverlayVideoOptions overlay;
     overlay.slow_motion = options.overlay_slow_motion;
     overlay.crop = options.overlay_crop;
-// WriteTrialOutputs: every file of docs/file_formats.md for one analysed trial.
-#include <algorithm>
+    overlay.title = analysis.trial.athlete.name + "   " + label;
+    overlay.layout_file = dir / "overlay_layout.json";
+    overlay.source = options.video;
+    overlay_frames = WriteOverlayVideo(*analysis.trial.video, analysis.trial.fps, analysis.pixels, k, analysis.calibration.calibration,
+                                       analysis.force, overlay, dir / "overlay.mp4");
   }
   if (options.overlay && options.report) overlay_base64 = Base64OfFile(dir / "overlay.mp4");
   // The calibration image with the origin and axes drawn, so that a wrong origin shows.
