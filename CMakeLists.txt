@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Warnings are errors in skjump's own code (every target here is ours; no third-party sources are
+# built). OFF only to try a compiler the code has not been checked with.
+option(SKJUMP_WERROR "Treat compiler warnings as errors" ON)
+if(SKJUMP_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 option(SKJUMP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(SKJUMP_BUILD_BENCH "Build the benchmarks" ON)

@@ -183,7 +183,7 @@ void Run(const KinematicsCommandOptions& o) {
   const CsvDialect dialect = ReadCsvDialect(o.landmarks);
   json["landmarks_file_dialect"] = dialect.Describe();
   OutputFiles outputs(o.force);
-  outputs.Add(out, KinematicsCsvText(result));
+  outputs.Add(out, [&result](std::ostream& s) { WriteKinematicsCsv(s, result); });
   if (result.ski_trial) outputs.Add(by_distance, ByDistanceCsvText(result));
   if (result.takeoff) outputs.Add(posture, TakeoffPostureHeader() + "\n" + posture_row);
   outputs.Add(summary, DumpJson(json));

@@ -190,7 +190,9 @@ TEST(FieldFit, OnePosePlusLinesCalibrateTheWholeField) {
         EXPECT_EQ(k1_estimate.share.front().first, "lines");
         EXPECT_GT(k1_estimate.share.front().second, 0.5);
       }
-      if (k1 != 0) EXPECT_TRUE(k1_estimate.determined) << "k1 " << k1 << " draw " << draw;
+      if (k1 != 0) {
+        EXPECT_TRUE(k1_estimate.determined) << "k1 " << k1 << " draw " << draw;
+      }
     }
     PrintFieldStats("1 pose + lines", k1, k2, rms, worst);
   }
@@ -321,7 +323,9 @@ TEST(FieldFit, LinesThroughTheCentreAreWarnedAndDoNotDetermineK1) {
   EXPECT_TRUE(HasWarning(fit, "line 'radial 0' (test) does not show the distortion")) << ::testing::PrintToString(fit.warnings);
   if (fit.parameters[3].determined)
     for (const auto& [source, share] : fit.parameters[3].share)
-      if (source == "lines") EXPECT_LT(share, 0.1);
+      if (source == "lines") {
+        EXPECT_LT(share, 0.1);
+      }
 }
 
 TEST(FieldFit, InputsThatCannotPlaceTheWorldAreRefused) {

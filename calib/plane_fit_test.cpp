@@ -123,7 +123,9 @@ TEST(ChooseDistortion, RealDistortionIsChosen) {
     }
     std::printf("k1 %.2f with%s field points: k1 chosen in %d of 10 noise draws (largest p %.2g)\n", c.k1, c.field ? "" : "out", chosen,
                 worst_p);
-    if (c.required) EXPECT_EQ(chosen, 10) << "k1 " << c.k1 << (c.field ? " with field points" : " tags only");
+    if (c.required) {
+      EXPECT_EQ(chosen, 10) << "k1 " << c.k1 << (c.field ? " with field points" : " tags only");
+    }
   }
 }
 

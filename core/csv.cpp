@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,7 +21,7 @@ const char* DelimiterName(char delimiter) {
   return delimiter == ';' ? "semicolon" : delimiter == '\t' ? "tab" : "comma";
 }
 
-std::string DelimiterText(char delimiter) { return delimiter == '\t' ? "tab" : "'" + std::string(1, delimiter) + "'"; }
+std::string DelimiterText(char delimiter) { return delimiter == '\t' ? "tab" : std::string{'\'', delimiter, '\''}; }
 
 // The decimal separator of a cell that is a number with a fraction ("1.5", "-0,25e3"); 0 for
 // anything else (integers, text, empty cells).
@@ -44,10 +45,10 @@ char DecimalSeparatorOf(std::string_view cell) {
   return i == cell.size() ? separator : 0;
 }
 
-bool IsContentLine(const std::string& line) { return !line.empty() && line[0] != '#'; }
+bool IsContentLine(std::string_view line) { return !line.empty() && line[0] != '#'; }
 
 // BOM, line ends and the delimiter (from the header line, the first content line).
-CsvDialect DetectLayout(std::string_view text, const std::vector<std::string>& lines, const std::string& name) {
+CsvDialect DetectLayout(std::string_view text, const std::vector<std::string_view>& lines, const std::string& name) {
   CsvDialect dialect;
   dialect.bom = text.substr(0, kBom.size()) == kBom;
   const size_t newline = text.find('\n');
@@ -75,24 +76,50 @@ CsvDialect DetectLayout(std::string_view text, const std::vector<std::string>& l
 
 // Decimal commas: only a ';' or tab file can hold them; every fractional number must then use
 // the same separator. `rows` are the split data rows, `lines` their file lines.
-bool DetectDecimalComma(const CsvDialect& dialect, const std::vector<std::vector<std::string>>& rows,
+// `cells(r)` gives the cells of row r.
+template <typename RowCells>
+bool DetectDecimalComma(const CsvDialect& dialect, size_t rows, const RowCells& cells,
                         const std::vector<size_t>& lines, const std::string& name) {
   if (dialect.delimiter == ',') return false;
-  size_t point_row = rows.size(), comma_row = rows.size();
+  size_t point_row = rows, comma_row = rows;
   std::string point_cell, comma_cell;
-  for (size_t r = 0; r < rows.size() && (point_row == rows.size() || comma_row == rows.size()); ++r) {
-    for (const auto& cell : rows[r]) {
+  for (size_t r = 0; r < rows && (point_row == rows || comma_row == rows); ++r) {
+    for (const std::string_view cell : cells(r)) {
       const char separator = DecimalSeparatorOf(cell);
-      if (separator == '.' && point_row == rows.size()) point_row = r, point_cell = cell;
-      if (separator == ',' && comma_row == rows.size()) comma_row = r, comma_cell = cell;
+      if (separator == '.' && point_row == rows) point_row = r, point_cell = cell;
+      if (separator == ',' && comma_row == rows) comma_row = r, comma_cell = cell;
     }
   }
-  if (point_row < rows.size() && comma_row < rows.size())
+  if (point_row < rows && comma_row < rows)
     throw InputError(name, "line " + std::to_string(lines[std::max(point_row, comma_row)]),
                      "mixes decimal commas (line " + std::to_string(lines[comma_row]) + ": '" + VisibleText(comma_cell) +
                          "') and decimal points (line " + std::to_string(lines[point_row]) + ": '" + VisibleText(point_cell) + "')",
                      "export every number with the same decimal separator");
-  return comma_row < rows.size();
+  return comma_row < rows;
+}
+
+// The text's lines as views into it (SplitCsvText without a copy of each line: large files).
+std::vector<std::string_view> LineViews(std::string_view text) {
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  std::vector<std::string_view> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
+// A plain decimal number (the common case, without building a message); false for anything
+// ParseCsvNumber must look at (empty, nan, '+', decimal comma, text, out of range).
+bool PlainNumber(std::string_view cell, double& value) {
+  if (cell.empty() || cell.front() == '+') return false;
+  const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  return ec == std::errc() && ptr == cell.data() + cell.size() && std::isfinite(value);
 }
 
 }  // namespace
@@ -106,32 +133,23 @@ std::string CsvDialect::Describe() const {
 }
 
 std::vector<std::string> SplitCsvText(std::string_view text) {
-  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
-  std::vector<std::string> lines;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.emplace_back(line);
-    start = end + 1;
-  }
-  return lines;
+  const std::vector<std::string_view> views = LineViews(text);
+  return std::vector<std::string>(views.begin(), views.end());
 }
 
 CsvDialect DetectCsvDialect(std::string_view text, const std::string& name) {
-  const std::vector<std::string> lines = SplitCsvText(text);
+  const std::vector<std::string_view> lines = LineViews(text);
   CsvDialect dialect = DetectLayout(text, lines, name);
   std::vector<std::vector<std::string>> rows;
   std::vector<size_t> numbers;
   bool header = true;
   for (size_t k = 0; k < lines.size(); ++k) {
     if (!IsContentLine(lines[k])) continue;
-    if (!header) rows.push_back(SplitCsvLine(lines[k], dialect.delimiter)), numbers.push_back(k + 1);
+    if (!header) rows.push_back(SplitCsvLine(std::string(lines[k]), dialect.delimiter)), numbers.push_back(k + 1);
     header = false;
   }
-  dialect.decimal_comma = DetectDecimalComma(dialect, rows, numbers, name);
+  dialect.decimal_comma =
+      DetectDecimalComma(dialect, rows.size(), [&](size_t r) -> const std::vector<std::string>& { return rows[r]; }, numbers, name);
   return dialect;
 }
 
@@ -207,9 +225,22 @@ double ParseCsvNumber(const std::string& text, const std::string& file, const st
 std::string ReadCsvText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the file", "check the path");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a file", "give the CSV file in it");
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0) {  // one read of the known size: no second copy of a large file
+    text.resize(static_cast<size_t>(size));
+    in.read(text.data(), size);
+    text.resize(static_cast<size_t>(in.gcount()));
+  } else {  // not seekable (a pipe)
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  return text;
 }
 
 CsvDialect ReadCsvDialect(const std::string& path) { return DetectCsvDialect(ReadCsvText(path), path); }
@@ -219,13 +250,14 @@ CsvTable CsvTable::Read(const std::string& path) { return Parse(ReadCsvText(path
 CsvTable CsvTable::Parse(const std::string& text, const std::string& name) {
   CsvTable table;
   table.name_ = name;
-  const std::vector<std::string> lines = SplitCsvText(text);
+  const std::vector<std::string_view> lines = LineViews(text);
   table.dialect_ = DetectLayout(text, lines, name);
+  table.text_.reserve(text.size());  // the cells are a part of the text
   bool have_header = false;
   for (size_t k = 0; k < lines.size(); ++k) {
     const size_t line_number = k + 1;
     if (!IsContentLine(lines[k])) continue;
-    auto cells = SplitCsvLine(lines[k], table.dialect_.delimiter);
+    auto cells = SplitCsvLine(std::string(lines[k]), table.dialect_.delimiter);
     if (!have_header) {
       table.header_ = cells;
       for (size_t i = 0; i < cells.size(); ++i) {
@@ -235,7 +267,8 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& name) {
                            "every column needs a name in the first row");
         if (!table.index_.emplace(cells[i], i).second)
           throw InputError(name, "line " + std::to_string(line_number),
-                           "column '" + VisibleText(cells[i]) + "' appears twice in the header");
+                           "column '" + VisibleText(cells[i]) + "' appears twice in the header",
+                           "rename or remove one of them");
       }
       have_header = true;
       continue;
@@ -245,17 +278,25 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& name) {
                        "has " + std::to_string(cells.size()) + " cells but the header has " +
                            std::to_string(table.header_.size()) + " (" + table.dialect_.Describe() + ")",
                        "the file may be truncated or a value contains the delimiter");
-    table.cells_.push_back(std::move(cells));
+    for (const std::string& cell : cells) {
+      table.text_ += cell;
+      table.ends_.push_back(table.text_.size());
+    }
     table.lines_.push_back(line_number);
   }
   if (!have_header) throw InputError(name, "", "the file is empty", "expected a header row");
-  table.dialect_.decimal_comma = DetectDecimalComma(table.dialect_, table.cells_, table.lines_, name);
+  const auto row_cells = [&table](size_t r) {
+    std::vector<std::string_view> cells(table.header_.size());
+    for (size_t c = 0; c < cells.size(); ++c) cells[c] = table.CellView(r, c);
+    return cells;
+  };
+  table.dialect_.decimal_comma = DetectDecimalComma(table.dialect_, table.rows(), row_cells, table.lines_, name);
   return table;
 }
 
 std::string CsvTable::HeaderList() const {
   std::string columns;
-  for (const auto& h : header_) columns += (columns.empty() ? "" : ",") + VisibleText(h);
+  for (const auto& h : header_) columns.append(columns.empty() ? "" : ",").append(VisibleText(h));
   return columns;
 }
 
@@ -268,8 +309,16 @@ size_t CsvTable::Column(const std::string& column) const {
   return it->second;
 }
 
+std::string_view CsvTable::CellView(size_t row, size_t column) const {
+  const size_t k = row * header_.size() + column;
+  const size_t begin = k == 0 ? 0 : ends_[k - 1];
+  return std::string_view(text_).substr(begin, ends_[k] - begin);
+}
+
 double CsvTable::Number(size_t row, size_t column) const {
-  return ParseCsvNumber(cells_[row][column], name_, "line " + std::to_string(lines_[row]) + ", column '" + VisibleText(header_[column]) + "'",
+  double value = 0;
+  if (!dialect_.decimal_comma && PlainNumber(CellView(row, column), value)) return value;
+  return ParseCsvNumber(Cell(row, column), name_, "line " + std::to_string(lines_[row]) + ", column '" + VisibleText(header_[column]) + "'",
                         dialect_.decimal_comma);
 }
 

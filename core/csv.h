@@ -58,11 +58,12 @@ class CsvTable {
   const std::vector<std::string>& header() const { return header_; }
   // The header for messages: "a,b,c" with invisible characters made visible (VisibleText).
   std::string HeaderList() const;
-  size_t rows() const { return cells_.size(); }
+  size_t rows() const { return lines_.size(); }
   bool HasColumn(const std::string& column) const { return index_.count(column) > 0; }
   // Index of a column; throws InputError naming the file and the missing column.
   size_t Column(const std::string& column) const;
-  const std::string& Cell(size_t row, size_t column) const { return cells_[row][column]; }
+  std::string Cell(size_t row, size_t column) const { return std::string(CellView(row, column)); }
+  std::string_view CellView(size_t row, size_t column) const;
   // The file line a data row came from (1-based), for messages.
   size_t LineOf(size_t row) const { return lines_[row]; }
   // Numeric value; NaN for an empty cell or "nan"; throws InputError for anything else.
@@ -75,7 +76,10 @@ class CsvTable {
   CsvDialect dialect_;
   std::vector<std::string> header_;
   std::map<std::string, size_t> index_;
-  std::vector<std::vector<std::string>> cells_;
+  // The cells row by row, end to end in one text (compact for files of 10^6 rows): cell k
+  // (row * columns + column) ends at ends_[k].
+  std::string text_;
+  std::vector<size_t> ends_;
   std::vector<size_t> lines_;
 };
 
@@ -88,6 +92,8 @@ class CsvWriter {
   // A row whose cells are already text (e.g. names).
   void AddTextRow(const std::vector<std::string>& cells);
   std::string ToString() const;
+  // The rows without the header.
+  const std::string& Body() const { return body_; }
   const std::vector<std::string>& header() const { return header_; }
 
  private:

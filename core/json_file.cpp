@@ -11,10 +11,14 @@ namespace skjump {
 Json ReadJsonFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "", "cannot open the file", "check the path");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "", "is a folder, not a file", "give the JSON file in it");
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(path.string(), "", "the file is empty", "expected a JSON document; was the file written completely?");
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {

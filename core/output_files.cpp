@@ -227,11 +227,15 @@ void AppendCsvAtomically(const fs::path& path, const std::string& header_line, c
 }
 
 void OutputFiles::Add(const fs::path& path, const std::string& contents, bool replace) {
+  Add(path, [&contents](std::ostream& out) { out << contents; }, replace);
+}
+
+void OutputFiles::Add(const fs::path& path, const std::function<void(std::ostream&)>& write, bool replace) {
   const bool force = force_ || replace;
   CheckWritable(path, force);
   auto staged = std::make_unique<StagedFile>(path, force);
   std::ofstream out(staged->temporary(), std::ios::binary);
-  out << contents;
+  write(out);
   out.flush();
   if (!out) throw InputError(path.string(), "", "could not be written (disk full?)");
   entries_.push_back({std::move(staged), replace});

@@ -9,6 +9,8 @@
 //   target removes (with a note) those a kill -9 left behind;
 // - a command checks all its outputs (CheckOutputs) before it writes any.
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +66,8 @@ class OutputFiles {
   explicit OutputFiles(bool force) : force_(force) {}
   // `replace`: the target is meant to be replaced (a CSV appended to), whatever --force says.
   void Add(const std::filesystem::path& path, const std::string& contents, bool replace = false);
+  // The contents streamed by `write` (a large table without its whole text in memory).
+  void Add(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write, bool replace = false);
   void Commit();
 
  private:

@@ -154,8 +154,9 @@ TEST(Butterworth, DualPassCorrectionPutsTheTwoPassMinus3dBPointAtTheCutoff) {
                                       std::tuple{50.0, 2000.0, 2}, std::tuple{6.0, 240.0, 4}}) {
     const double pass = DualPassCorrectedCutoff(fc, fs, order);
     EXPECT_GT(pass, fc);
-    if (order == 2)
+    if (order == 2) {
       EXPECT_NEAR(pass, fs / std::numbers::pi * std::atan(std::tan(std::numbers::pi * fc / fs) / c2), 1e-12);
+    }
     const auto c = ButterworthLowPass(order, pass, fs);
     // Two passes square the gain: the overall gain at fc is 1/sqrt(2).
     EXPECT_NEAR(std::pow(Gain(c, fc, fs), 2), 1 / std::sqrt(2.0), 1e-9) << fc << " Hz at " << fs;

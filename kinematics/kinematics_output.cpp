@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/csv.h"
 
@@ -23,23 +24,34 @@ Json SampleJson(const EventSample& s, const std::vector<std::string>& extra = {}
   return out;
 }
 
+constexpr size_t kStreamRows = 4096;
+
 }  // namespace
 
-std::string KinematicsCsvText(const KinematicsResult& result) {
+void WriteKinematicsCsv(std::ostream& out, const KinematicsResult& result) {
   const KinematicsTable& table = result.frames;
   std::vector<std::string> header = {"frame", "t"};
   header.insert(header.end(), table.columns.begin(), table.columns.end());
-  CsvWriter writer(header);
   std::vector<const std::vector<double>*> columns;
   for (const std::string& c : table.columns) columns.push_back(&table.Column(c));
   std::vector<double> row(header.size());
-  for (size_t i = 0; i < table.rows(); ++i) {
-    row[0] = table.frames[i];
-    row[1] = table.t[i];
-    for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[i];
-    writer.AddRow(row);
+  for (size_t i = 0; i < table.rows(); i += kStreamRows) {  // a block of rows at a time: memory flat
+    CsvWriter writer(i == 0 ? header : std::vector<std::string>{});
+    for (size_t k = i; k < std::min(table.rows(), i + kStreamRows); ++k) {
+      row[0] = table.frames[k];
+      row[1] = table.t[k];
+      for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[k];
+      writer.AddRow(row);
+    }
+    out << (i == 0 ? writer.ToString() : writer.Body());
   }
-  return writer.ToString();
+  if (table.rows() == 0) out << CsvWriter(header).ToString();
+}
+
+std::string KinematicsCsvText(const KinematicsResult& result) {
+  std::ostringstream out;
+  WriteKinematicsCsv(out, result);
+  return out.str();
 }
 
 std::string ByDistanceCsvText(const KinematicsResult& result) {
@@ -77,7 +89,7 @@ std::string TakeoffPostureCsvRow(const KinematicsResult& result, const std::stri
   for (char& ch : name)
     if (ch == ',' || ch == '"' || ch == '\n' || ch == '\r') ch = '_';
   std::string line = name;
-  for (const double v : TakeoffPostureRow(result)) line += "," + (std::isfinite(v) ? FormatNumber(v) : std::string());
+  for (const double v : TakeoffPostureRow(result)) line.append(",").append(std::isfinite(v) ? FormatNumber(v) : std::string());
   return line + "\n";
 }
 

@@ -3,6 +3,7 @@
 // kinematics.csv (per frame), by_distance.csv (rows at 0..5 m), takeoff_posture.csv (one row per
 // trial; many trials can be appended to one file) and kinematics.json (everything else: filter,
 // gaps, events, problems).
+#include <ostream>
 #include <string>
 
 #include "core/json_file.h"
@@ -12,6 +13,8 @@ namespace skjump {
 
 // frame,t,<landmark>_x,<landmark>_y...,CGx,...,tau_dot (the quantities present).
 std::string KinematicsCsvText(const KinematicsResult& result);
+// The same, streamed (kinematics of 10^6 frames without the whole text in memory).
+void WriteKinematicsCsv(std::ostream& out, const KinematicsResult& result);
 
 // distance,frame,t,CGx,...,tau_dot,dVx,dVy,DCGy; one row per distance, empty cells where the
 // distance is not reached.

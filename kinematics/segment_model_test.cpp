@@ -26,7 +26,8 @@ TEST(SegmentModel, ReproducesThesisTable6) {
     if (row.segment != "HAT") total += row.mass;
   EXPECT_NEAR(total, 72.1, 0.1);
   for (const Json& want : expected) {
-    const auto it = std::find_if(rows.begin(), rows.end(), [&](const SegmentRow& r) { return r.segment == want["segment"]; });
+    const std::string name = want["segment"].get<std::string>();
+    const auto it = std::find_if(rows.begin(), rows.end(), [&](const SegmentRow& r) { return r.segment == name; });
     ASSERT_NE(it, rows.end()) << want["segment"];
     EXPECT_NEAR(it->mass, want["mass"].get<double>(), 0.1) << it->segment;
     EXPECT_NEAR(it->length, want["length"].get<double>(), 0.01) << it->segment;

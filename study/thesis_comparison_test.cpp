@@ -57,7 +57,9 @@ TEST(ThesisComparison, TableMarksAndAgreement) {
     if (std::get<std::string>(row[0]) != "epsilon" || std::get<double>(row[1]) != 0) continue;
     const std::string group = std::get<std::string>(row[2]);
     // 126.0 +- 4.8 vs 113.7 +- 6.0, n = 6 + 6: t = 3.92, p = 0.003
-    if (group != "all12") EXPECT_EQ(std::get<std::string>(row[5]), "**");
+    if (group != "all12") {
+      EXPECT_EQ(std::get<std::string>(row[5]), "**");
+    }
     if (group == "Hip_Large") {
       EXPECT_EQ(std::get<std::string>(row[12]), "yes");  // 127 within 4.8 of 126
       ++checked;

@@ -201,7 +201,7 @@ ForceAnalysis AnalyzeForce(const AnalogRecording& recording, const Athlete& athl
                            const ForceOptions& options) {
   const std::string& source = recording.source;
   const size_t n = recording.size();
-  if (n < 10 || recording.Fa.size() != n) throw InputError(source, "", "has too few samples for a force analysis");
+  if (n < 10 || recording.Fa.size() != n) throw InputError(source, "", "has too few samples for a force analysis", "expected the whole run over the plate (at least 10 samples)");
   if (!(athlete.total_mass > 0)) throw InputError("athlete", "field 'total_mass'", "must be positive");
   ForceAnalysis analysis;
   analysis.protocol = options.protocol;

@@ -62,9 +62,13 @@ TEST(SynthForce, ForceIsZeroOffThePlateAndRampsOn) {
   const double ramp = m.settings().load_ramp;
   for (size_t i = 0; i < rec.t.size(); ++i) {
     const double t = rec.t[i];
-    if (t <= m.LoadArrival() || t >= 0) EXPECT_EQ(rec.Fa_clean[i], 0) << "t=" << t;
+    if (t <= m.LoadArrival() || t >= 0) {
+      EXPECT_EQ(rec.Fa_clean[i], 0) << "t=" << t;
+    }
     // At least the weight's normal part less what a sinking jumper lets go on the table.
-    if (t > m.LoadArrival() + ramp && t < -0.01) EXPECT_GT(rec.Fa_clean[i], 8.5 * m.mass()) << "t=" << t;
+    if (t > m.LoadArrival() + ramp && t < -0.01) {
+      EXPECT_GT(rec.Fa_clean[i], 8.5 * m.mass()) << "t=" << t;
+    }
   }
   // The plate starts at s = 10: the load arrives after the 10 m photocell.
   EXPECT_GT(m.LoadArrival(), rec.photocells[1].cut);

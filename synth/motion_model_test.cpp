@@ -84,7 +84,9 @@ TEST(SynthMotion, SkisLieOnTheInrunUntilTheyLiftAtTheEdge) {
       EXPECT_NEAR(RunningSurfaceGap(m.Pose(t), kSkiTail), 0, 1e-9) << name << " t=" << t;
     for (double t = 0.002; t < 0.08; t += 0.002) {
       const BodyPose pose = m.Pose(t);
-      if (pose.landmarks[kSkiTail].x() < 0) EXPECT_GT(RunningSurfaceGap(pose, kSkiTail), 0) << name << " t=" << t;
+      if (pose.landmarks[kSkiTail].x() < 0) {
+        EXPECT_GT(RunningSurfaceGap(pose, kSkiTail), 0) << name << " t=" << t;
+      }
     }
   }
 }

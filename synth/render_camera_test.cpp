@@ -54,7 +54,7 @@ TEST(RenderCamera, TheLeftSideCameraSeesTheMirrorOfTheRightSideView) {
     EXPECT_EQ(SideOf(left), CameraSide::kLeft);
     EXPECT_NEAR(left.Centre().z(), -10.0, 1e-12);
     EXPECT_NEAR(left.R.determinant(), 1.0, 1e-12);  // a real camera, not a mirror
-    for (const Eigen::Vector2d world : {Eigen::Vector2d(2.0, -0.5), Eigen::Vector2d(-6.0, 2.5), Eigen::Vector2d(0, 0)}) {
+    for (const Eigen::Vector2d& world : {Eigen::Vector2d(2.0, -0.5), Eigen::Vector2d(-6.0, 2.5), Eigen::Vector2d(0, 0)}) {
       // The jump direction (+X) goes to the image's left; rows are unchanged; nearer the camera is -Z.
       const Eigen::Vector2d r = ProjectAthletePoint(right, world, offset), l = ProjectAthletePoint(left, world, offset);
       EXPECT_NEAR(l.x(), 639 - r.x(), 1e-9);

@@ -246,7 +246,7 @@ VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int
   if (!(fps > 0)) throw std::invalid_argument("RenderVideo: fps must be positive");
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path tmp =
-      out.parent_path() / ("." + out.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".mp4");
+      out.parent_path() / (std::string(".").append(out.stem().string()) + ".tmp-" + std::to_string(::getpid()) + ".mp4");
   VideoReport report;
   cv::VideoWriter writer;
   std::unique_ptr<H264Encoder> h264;

@@ -67,7 +67,9 @@ TEST(SceneGain, LightOfTheFrameAgainstTheEmptyScene) {
     EXPECT_NEAR(SceneGain(frame, scene), gain, 0.01) << gain;
     const Eigen::Vector2d p(120, 60);
     EXPECT_LT(DifferenceFromBackground(frame, scene, p, 3, SceneGain(frame, scene)), 1.0) << gain;
-    if (gain != 1.0) EXPECT_GT(DifferenceFromBackground(frame, scene, p, 3), 5.0) << gain;
+    if (gain != 1.0) {
+      EXPECT_GT(DifferenceFromBackground(frame, scene, p, 3), 5.0) << gain;
+    }
   }
   EXPECT_THROW(SceneGain(scene, cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
 }
