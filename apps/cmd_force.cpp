@@ -34,7 +34,7 @@ struct ForceCommandOptions {
   std::string edge = "cut";
   double min_pulse = 0.002, hysteresis = 0.2;
   std::vector<std::string> columns, units, factors, crossings;
-  double sample_rate = -1;  // not given
+  std::optional<double> sample_rate;
   bool fill_gaps = false;
   std::optional<double> takeoff_frame, fps, latency;
   bool estimate_latency = false;
@@ -127,12 +127,12 @@ void Run(const ForceCommandOptions& o) {
     const auto [name, value] = SplitAssignment(text, "--factor");
     import.factors[name] = ParseNumber(value, "--factor");
   }
-  if (o.sample_rate != -1 && !(o.sample_rate > 0)) throw UsageError("--sample-rate must be positive");
+  if (o.sample_rate && !(*o.sample_rate > 0)) throw UsageError("--sample-rate must be positive");
   if (o.fps && !(*o.fps > 0)) throw UsageError("--fps must be positive");
   if (!o.takeoff_frame && (!o.trigger.empty() || !o.crossings.empty()))
     throw UsageError("--trigger and --video-crossing need --video-takeoff-frame (the video clock they check)");
-  if (o.sample_rate > 0) import.declared_rate = o.sample_rate;
-  if (!o.columns.empty() || !o.units.empty() || !o.factors.empty() || o.sample_rate > 0)
+  if (o.sample_rate) import.declared_rate = *o.sample_rate;
+  if (!o.columns.empty() || !o.units.empty() || !o.factors.empty() || o.sample_rate)
     import.settings_source = trial ? import.settings_source + " and the command line" : "command line";
   import.fill_gaps = o.fill_gaps;
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "apps/commands.h"
 #include "apps/option_parsing.h"
@@ -23,6 +24,9 @@ void QuietVideoDecoders() {
   ::setenv("OPENCV_LOG_LEVEL", "SILENT", 0);
   ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
   ::setenv("OPENCV_VIDEOIO_PRIORITY_GSTREAMER", "0", 0);  // FFmpeg reads every video skjump takes
+  // OpenCV has read its environment when the library was loaded, before main.
+  if (!std::getenv("OPENCV_LOG_LEVEL") || std::string(std::getenv("OPENCV_LOG_LEVEL")) == "SILENT")
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
 }
 
 }  // namespace

@@ -140,16 +140,16 @@ std::vector<std::string> SplitCsvText(std::string_view text) {
 CsvDialect DetectCsvDialect(std::string_view text, const std::string& name) {
   const std::vector<std::string_view> lines = LineViews(text);
   CsvDialect dialect = DetectLayout(text, lines, name);
-  std::vector<std::vector<std::string>> rows;
-  std::vector<size_t> numbers;
+  if (dialect.delimiter == ',') return dialect;  // no decimal commas: no need to split the rows
+  std::vector<size_t> numbers;  // the data rows' file lines; each row split only when looked at
   bool header = true;
   for (size_t k = 0; k < lines.size(); ++k) {
     if (!IsContentLine(lines[k])) continue;
-    if (!header) rows.push_back(SplitCsvLine(std::string(lines[k]), dialect.delimiter)), numbers.push_back(k + 1);
+    if (!header) numbers.push_back(k + 1);
     header = false;
   }
-  dialect.decimal_comma =
-      DetectDecimalComma(dialect, rows.size(), [&](size_t r) -> const std::vector<std::string>& { return rows[r]; }, numbers, name);
+  const auto row_cells = [&](size_t r) { return SplitCsvLine(std::string(lines[numbers[r] - 1]), dialect.delimiter); };
+  dialect.decimal_comma = DetectDecimalComma(dialect, numbers.size(), row_cells, numbers, name);
   return dialect;
 }
 

@@ -20,12 +20,17 @@ unset DISPLAY WAYLAND_DISPLAY  # digitize and --pick-origin must refuse, never o
 mkdir -p db o && "$skjump" db add r/results.json --db db/study.db >/dev/null 2>&1 || { echo "FAIL: db add"; exit 1; }
 /usr/bin/python3 "$here/make_fixtures.py" "$src" || exit 1
 
-snapshot() {  # every path and the checksum of every file of the scratch folder
+checksums() {  # every path and the checksum of every file of the scratch folder
   { find . -printf '%y %p\n' | sort; find . -type f -print0 | sort -z | xargs -0 sha256sum; } | sha256sum
+}
+snapshot() {  # per case, cheaper: every path, and every file's size and change times (any write
+  # shows; a folder's own times do not count: a staging folder made and removed again leaves nothing)
+  find . \( -type f -printf '%p %s %T@ %C@\n' \) -o -printf '%y %p\n' | sort | sha256sum
 }
 # A message says what to do: a parenthesised fix, an option to use, or the usage hint.
 fix_pattern='at least |\(.+\)|--[a-z]|Run with --help|(use|give|write|check|remove|choose|rename|add|set|pass|delete|move|expected|must|should|needs?) '
 failures=0 cases=0 index=0
+start_sums=$(checksums)
 while IFS= read -r line; do
   [[ -z "${line// }" || "$line" == \#* ]] && continue
   index=$((index + 1))
@@ -64,6 +69,8 @@ while IFS= read -r line; do
   rm -rf o && mkdir o
   echo "${args[0]} $result" >>"$logs/tally"
 done <"$here/cases.txt"
+rm -rf o && mkdir o
+if [[ "$(checksums)" != "$start_sums" ]]; then failures=$((failures + 1)); echo "FAIL: the scratch folder's checksums changed"; fi
 tally=$(sort "$logs/tally" | uniq -c | tr -s ' ' | tr '\n' ';')
 echo "hostile cases (shard $shard of $nshards): $cases passed, $failures failed; per command: $tally"
 [[ $failures == 0 ]]
