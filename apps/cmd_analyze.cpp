@@ -132,6 +132,8 @@ void Run(const AnalyzeCommandOptions& o) {
   }
 
   if (!o.trial.empty() && o.recording.given()) throw UsageError("give either TRIAL.json or --video/--calib-image/--athlete, not both");
+  if (!o.trial.empty() && (!o.recording.seeds.empty() || !o.recording.landmarks.empty()))  // not silently ignored
+    throw UsageError("--seeds and --landmarks belong to a new recording (--video ...); with TRIAL.json set its \"seeds\" or \"landmarks\" field");
   if (o.trial.empty()) CheckNewRecording(o.recording);  // before anything is written
   const auto start = std::chrono::steady_clock::now();
   OutputDirectory out(o.out, o.force);  // refuses an existing folder before any work

@@ -178,7 +178,7 @@ Database::Database(const fs::path& path, Mode mode) : path_(path) {
     }
   }
   try {
-    sqlite3_busy_timeout(db_, 10000);
+    sqlite3_busy_timeout(db_, 60000);  // a loaded machine: the other run may hold the lock for long
     sqlite3_extended_result_codes(db_, 0);
     // Read the version before anything can change the file: a newer database stays untouched.
     const int version = ReadUserVersion(db_, name);
@@ -232,7 +232,7 @@ void Database::RetryWhileBusy(const std::function<void()>& step) {
       step();
       return;
     } catch (const DatabaseBusy&) {
-      if (attempt >= 200) throw;
+      if (attempt >= 1500) throw;  // about 50 s
       std::this_thread::sleep_for(std::chrono::milliseconds(20 + (attempt * 7) % 31));
     }
   }

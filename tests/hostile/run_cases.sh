@@ -4,7 +4,8 @@
 # promise: the exit code (2 for bad input), a message naming the file/field/option (the case's
 # pattern) that says what to do, no raw library text, and no output appeared or changed (the
 # checksums of the whole scratch folder before and after each case).
-# Usage: run_cases.sh SKJUMP [SHARD NSHARDS]  (runs the cases i with i % NSHARDS == SHARD)
+# Usage: run_cases.sh SKJUMP [SHARD NSHARDS]  (runs the cases i with i % NSHARDS == SHARD;
+# HOSTILE_ONLY=REGEX: only the lines matching it)
 set -uo pipefail
 skjump="$1" shard="${2:-0}" nshards="${3:-1}"
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -35,6 +36,7 @@ while IFS= read -r line; do
   [[ -z "${line// }" || "$line" == \#* ]] && continue
   index=$((index + 1))
   (( (index - 1) % nshards == shard )) || continue
+  [[ -n "${HOSTILE_ONLY:-}" && ! "$line" =~ $HOSTILE_ONLY ]] && continue  # by hand: the cases matching a regex
   # Fields end at " | " (a pattern's own alternatives are written without spaces: a|b).
   code="${line%% | *}" rest="${line#* | }"
   pattern="${rest%% | *}" command="${rest#* | }"
