@@ -21,8 +21,9 @@ unset DISPLAY WAYLAND_DISPLAY  # digitize and --pick-origin must refuse, never o
 mkdir -p db o && "$skjump" db add r/results.json --db db/study.db >/dev/null 2>&1 || { echo "FAIL: db add"; exit 1; }
 /usr/bin/python3 "$here/make_fixtures.py" "$src" || exit 1
 
-checksums() {  # every path and the checksum of every file of the scratch folder
-  { find . -printf '%y %p\n' | sort; find . -type f -print0 | sort -z | xargs -0 sha256sum; } | sha256sum
+checksums() {  # every path and the checksum of every file of the scratch folder (but db/: study and
+  # db commands that read it may checkpoint it; the per-case snapshots list those as open cases)
+  { find . -path ./db -prune -o -printf '%y %p\n' | sort; find . -path ./db -prune -o -type f -print0 | sort -z | xargs -0 sha256sum; } | sha256sum
 }
 snapshot() {  # per case, cheaper: every path, and every file's size and change times (any write
   # shows; a folder's own times do not count: a staging folder made and removed again leaves nothing)
