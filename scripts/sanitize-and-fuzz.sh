@@ -24,9 +24,11 @@ fuzz_targets=$(ls tests/fuzz/fuzz_*.cpp | xargs -n1 basename | sed 's/\.cpp$//' 
 sanitized_e2e='^e2e\.(cli_help|flight_aero|force_cli|kinematics_cli|study_db_errors|track_bad_input)_test$'
 
 # -O1 -g1: sanitizer reports with line numbers at a fraction of a debug build's size.
+# -DSKJUMP_WERROR=OFF: the Release build (gcc) has warnings as errors; clang 14's warnings in the
+# test code have not all been checked yet (the libraries and apps/ have none).
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DSKJUMP_SANITIZE=address,undefined -DSKJUMP_FUZZ=ON -DSKJUMP_BUILD_BENCH=OFF >/dev/null
+  -DSKJUMP_SANITIZE=address,undefined -DSKJUMP_FUZZ=ON -DSKJUMP_BUILD_BENCH=OFF -DSKJUMP_WERROR=OFF >/dev/null
 
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
