@@ -188,7 +188,10 @@ void Run(const KinematicsCommandOptions& o) {
   const CsvDialect dialect = ReadCsvDialect(o.landmarks);
   json["landmarks_file_dialect"] = dialect.Describe();
   OutputFiles outputs(o.force);
-  outputs.Add(out, KinematicsCsvText(result, style));
+  if (style == CsvStyle::kPlain)
+    outputs.Add(out, [&result](std::ostream& s) { WriteKinematicsCsv(s, result); });  // streamed: 10^6 frames stay lean
+  else
+    outputs.Add(out, KinematicsCsvText(result, style));
   if (result.ski_trial) outputs.Add(by_distance, ByDistanceCsvText(result, label, style));
   if (result.takeoff) outputs.Add(posture, ExportCsvText(TakeoffPostureTable(result, label), style));
   outputs.Add(summary, DumpJson(json));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/csv.h"
 #include "core/quantity_columns.h"
@@ -26,23 +27,34 @@ Json SampleJson(const EventSample& s, const std::vector<std::string>& extra = {}
   return out;
 }
 
+constexpr size_t kStreamRows = 4096;
+
 }  // namespace
 
-std::string KinematicsCsvText(const KinematicsResult& result, CsvStyle style) {
+void WriteKinematicsCsv(std::ostream& out, const KinematicsResult& result) {
   const KinematicsTable& table = result.frames;
   std::vector<std::string> header = {"frame", "t"};
   header.insert(header.end(), table.columns.begin(), table.columns.end());
-  CsvWriter writer(header);
   std::vector<const std::vector<double>*> columns;
   for (const std::string& c : table.columns) columns.push_back(&table.Column(c));
   std::vector<double> row(header.size());
-  for (size_t i = 0; i < table.rows(); ++i) {
-    row[0] = table.frames[i];
-    row[1] = table.t[i];
-    for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[i];
-    writer.AddRow(row);
+  for (size_t i = 0; i < table.rows(); i += kStreamRows) {  // a block of rows at a time: memory flat
+    CsvWriter writer(i == 0 ? header : std::vector<std::string>{});
+    for (size_t k = i; k < std::min(table.rows(), i + kStreamRows); ++k) {
+      row[0] = table.frames[k];
+      row[1] = table.t[k];
+      for (size_t c = 0; c < columns.size(); ++c) row[c + 2] = (*columns[c])[k];
+      writer.AddRow(row);
+    }
+    out << (i == 0 ? writer.ToString() : writer.Body());
   }
-  return ConvertCsvText(writer.ToString(), style);
+  if (table.rows() == 0) out << CsvWriter(header).ToString();
+}
+
+std::string KinematicsCsvText(const KinematicsResult& result, CsvStyle style) {
+  std::ostringstream out;
+  WriteKinematicsCsv(out, result);
+  return ConvertCsvText(out.str(), style);
 }
 
 ExportTable ByDistanceTable(const KinematicsResult& result, const std::string& label) {

@@ -3,6 +3,7 @@
 // kinematics.csv (per frame), by_distance.csv (rows at 0..5 m), takeoff_posture.csv (one row per
 // trial; many trials can be appended to one file), both with a trial label and a units row, and
 // kinematics.json (everything else: filter, gaps, events, problems).
+#include <ostream>
 #include <string>
 
 #include "core/export_table.h"
@@ -14,6 +15,8 @@ namespace skjump {
 // frame,t,<landmark>_x,<landmark>_y...,CGx,...,tau_dot (the quantities present), full precision
 // (the per-frame table other programs read), in `style`.
 std::string KinematicsCsvText(const KinematicsResult& result, CsvStyle style = CsvStyle::kPlain);
+// The plain text streamed (kinematics of 10^6 frames without the whole text in memory).
+void WriteKinematicsCsv(std::ostream& out, const KinematicsResult& result);
 
 // by_distance.csv: trial,distance,frame,t,CGx,...,tau_dot,dVx,dVy,DCGy with a units row; one row
 // per distance, empty cells where the distance is not reached; rounded (core/quantity_columns.h).
