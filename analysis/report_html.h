@@ -53,7 +53,8 @@ double ReportTimeZero(const Json& results);
 // nullopt without a usable "video" entry.
 std::optional<VideoTimeline> ReportVideoTimeline(const Json& series, double t_zero);
 
-// The posture keys the reports show, in order (SPEC's chapter 4 angles first).
+// The posture keys the reports show, in order (the study's chapter-4 angles first,
+// docs/kinematic_quantities.md).
 const std::vector<std::string>& ReportPostureKeys();
 
 }  // namespace skjump

@@ -2,8 +2,8 @@
 // Tables written for people as well as programs (takeoff_posture.csv, by_distance.csv,
 // force_metrics.csv, trial.xlsx): every column has a unit and a rounding, a units row follows
 // the header, and the CSV can be written in the dialect a German-locale spreadsheet opens
-// directly (semicolons, decimal commas, CRLF, UTF-8 byte-order mark). Column names are the
-// SPEC's; the units row starts with '#' so that skjump's own CSV reader skips it as a comment.
+// directly (semicolons, decimal commas, CRLF, UTF-8 byte-order mark). Column names are those of
+// docs/file_formats.md; the units row starts with '#' so that skjump's own CSV reader skips it as a comment.
 #include <filesystem>
 #include <string>
 #include <variant>

@@ -24,7 +24,7 @@ Json SyncCheckToJson(const SyncCheck& check, bool latency_estimated);
 
 std::string ForceCurveCsv(const ForceAnalysis& analysis);
 
-// force_metrics.csv / the workbook's force sheet: one row, the trial's `label` and the SPEC's
+// force_metrics.csv / the workbook's force sheet: one row, the trial's `label` and the study's
 // metrics (empty where the protocol does not give them), units and rounding of
 // core/quantity_columns.h.
 ExportTable ForceMetricsTable(const ForceAnalysis& analysis, const std::string& label);

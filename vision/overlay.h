@@ -21,7 +21,7 @@
 
 namespace skjump {
 
-// The posture quantities of the value panel, in its order (SPEC names).
+// The posture quantities of the value panel, in its order (names of docs/kinematic_quantities.md).
 inline constexpr std::array<const char*, 10> kOverlayPostureQuantities = {"epsilon", "hip",   "knee",  "tau",  "kappa",
                                                                           "theta",   "gamma", "alpha", "beta", "sigma"};
 
