@@ -5,6 +5,7 @@
 
 #include "analysis/quality.h"
 #include "analysis/trial_force_options.h"
+#include "vision/clip_frames.h"
 #include "vision/image_sequence_source.h"
 #include "core/csv.h"
 #include "core/data_path.h"
@@ -157,8 +158,11 @@ TrialAnalysis AnalyzeTrial(const Trial& trial, const AnalyzeOptions& options, co
       analysis.calibration = LoadCalibrationFile(*trial.calibration.file);
     } else {
       // A clip of the frame carried through the field: the joint field calibration (calib/field_calibration.h).
-      analysis.calibration = trial.calibration.image && IsCalibrationClip(*trial.calibration.image)
-                                 ? CalibrateClipOfTrial(trial, options.calibrate)
+      // A camera file (vision/clip_frames.h) is read through its VideoReader.
+      const std::optional<CameraClip> camera_clip =
+          trial.calibration.image ? OpenCameraClip(*trial.calibration.image, options.video) : std::nullopt;
+      analysis.calibration = camera_clip || (trial.calibration.image && IsCalibrationClip(*trial.calibration.image))
+                                 ? CalibrateClipOfTrial(trial, options.calibrate, camera_clip ? camera_clip->frames : ClipFrames{})
                                  : CalibrateFromTrial(trial, options.calibrate);
     }
   }

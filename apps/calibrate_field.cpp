@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/output_files.h"
 #include "core/string_printf.h"
+#include "vision/clip_frames.h"
 
 namespace skjump::apps {
 namespace {
@@ -21,7 +22,8 @@ std::string Png(const cv::Mat& image) {
   return std::string(buffer.begin(), buffer.end());
 }
 
-Eigen::Vector2i InputSize(const std::filesystem::path& input) {
+Eigen::Vector2i InputSize(const std::filesystem::path& input, const std::optional<CameraClip>& camera_clip) {
+  if (camera_clip) return {camera_clip->reader->info().width, camera_clip->reader->info().height};
   if (!std::filesystem::is_regular_file(input)) throw InputError(input.string(), "", "does not exist", "give the calibration image or clip");
   if (!IsCalibrationClip(input)) {
     const cv::Mat image = cv::imread(input.string(), cv::IMREAD_GRAYSCALE);
@@ -35,13 +37,15 @@ Eigen::Vector2i InputSize(const std::filesystem::path& input) {
 }  // namespace
 
 bool UsesFieldCalibration(const std::string& input, const std::string& lines) {
-  return !input.empty() && (!lines.empty() || (std::filesystem::is_regular_file(input) && IsCalibrationClip(input)));
+  return !input.empty() && (!lines.empty() || IsCalibrationClipInput(input));
 }
 
 void RunFieldCalibration(const FieldCalibrateCli& cli, const CalibrateOptions& options) {
-  const Eigen::Vector2i size = InputSize(cli.input);
+  const std::optional<CameraClip> camera_clip = OpenCameraClip(cli.input);
+  const Eigen::Vector2i size = InputSize(cli.input, camera_clip);
   FieldCalibrateInputs inputs;
   inputs.input = cli.input;
+  if (camera_clip) inputs.frames = camera_clip->frames;
   if (!cli.lines.empty() && cli.lines != "auto") inputs.lines = ReadPixelLines(cli.lines, size.x(), size.y());
   if (!cli.points.empty()) inputs.points = ReadControlPoints(cli.points);
   for (const auto& p : inputs.points)
@@ -55,7 +59,9 @@ void RunFieldCalibration(const FieldCalibrateCli& cli, const CalibrateOptions& o
   auto progress = [](const std::string& message) { std::cerr << "calibrate: " << message << "\n"; };
   if (cli.lines == "auto") {
     // The empty scene: the clip's first frame or the image, the frame's tags masked out.
-    const cv::Mat scene = IsCalibrationClip(cli.input) ? FirstVideoFrameGrey(cli.input) : cv::imread(cli.input.string(), cv::IMREAD_GRAYSCALE);
+    const cv::Mat scene = camera_clip                   ? camera_clip->reader->Frame(0).clone()
+                          : IsCalibrationClip(cli.input) ? FirstVideoFrameGrey(cli.input)
+                                                         : cv::imread(cli.input.string(), cv::IMREAD_GRAYSCALE);
     inputs.lines = FindStraightEdges(scene, {}, TagRegions(scene, options.detector));
     std::cerr << "calibrate: --lines auto found " << inputs.lines.size() << " long straight edge(s)\n";
     for (const auto& line : inputs.lines)

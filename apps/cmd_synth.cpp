@@ -102,7 +102,7 @@ void AddSynthCommand(CLI::App& app) {
                   "on), white (white disc), rings (black-white rings), tape (bright band across the limb)")
       ->capture_default_str();
   cmd->add_option("--calib-clip", o->calib_clip,
-                  "calib_clip.mp4 (+ truth/calib_clip.json): the calibration frame carried through the field and held still at 5 places, for calibrate CLIP: on|off (off: it adds about 40 % to the run)")
+                  "calib_clip.mp4 (+ truth/calib_clip.json): the calibration frame carried through the field and held still at 5 places, for calibrate CLIP: on|off (off: it adds about 40 % to the run); with a camera-file --format written in that format (calib_clip.mraw + .cih, calib_clip.cine, calib_clip/img_%05d.png)")
       ->capture_default_str();
   cmd->add_option("--plane-offset", s.plane_offset,
                   "Metres the athlete's landmarks are nearer the camera than the calibration frame")
@@ -184,7 +184,8 @@ void AddSynthCommand(CLI::App& app) {
                 report.frames, report.codec.c_str(), report.seconds, report.render_seconds);
     std::printf("  trial.json, %s, calib.png,%s force.csv, seeds.csv, truth/frames.csv, truth/takeoff.json, "
                 "truth/camera.json%s%s\n",
-                ReadJsonFile(report.out / "trial.json").at("video").get<std::string>().c_str(), options.calib_clip ? " calib_clip.mp4," : "", options.calib_clip ? ", truth/calib_clip.json" : "",
+                ReadJsonFile(report.out / "trial.json").at("video").get<std::string>().c_str(), options.calib_clip ? (" " + ReadJsonFile(report.out / "truth/calib_clip.json").at("video").get<std::string>() + ",").c_str() : "",
+                options.calib_clip ? ", truth/calib_clip.json" : "",
                 options.scene.name == "plain" ? "" : ", truth/scene.json");
     if (options.scene.name != "plain")
       std::printf("  scene %s: %s\n", options.scene.name.c_str(), SceneStyleJson(options.scene)["family"].dump().c_str());

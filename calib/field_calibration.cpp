@@ -131,12 +131,14 @@ bool IsCalibrationClip(const fs::path& path) { return !cv::haveImageReader(path.
 FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
                                 const std::function<void(const std::string&)>& progress) {
   const std::string source = inputs.input.string();
-  const bool clip = IsCalibrationClip(inputs.input);
+  const bool clip = inputs.frames.next || IsCalibrationClip(inputs.input);
   if (progress) progress(clip ? "finding the frame's still poses in " + source : "detecting the frame's tags in " + source);
-  const StillPoseScan scan = clip ? FindStillPoses(inputs.input, options.still, [&](int done, int total) {
-                                      if (progress) progress(StringPrintf("  %d/%d frames", done, total));
-                                    })
-                                  : ScanImage(inputs.input, options.still);
+  const auto frames_done = [&](int done, int total) {
+    if (progress) progress(StringPrintf("  %d/%d frames", done, total));
+  };
+  const StillPoseScan scan = !clip                    ? ScanImage(inputs.input, options.still)
+                             : inputs.frames.next ? FindStillPoses(inputs.frames, source, options.still, frames_done)
+                                                  : FindStillPoses(inputs.input, options.still, frames_done);
   FieldCalibration result;
   result.poses = scan.poses;
   result.frames = scan.frames;
@@ -251,7 +253,7 @@ CalibrationResult ToCalibrationResult(const FieldCalibration& field) {
   return result;
 }
 
-CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides) {
+CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides, const ClipFrames& frames) {
   const CalibrationSource& c = trial.calibration;
   const Json calibration = trial.raw.is_object() ? trial.raw.value("calibration", Json::object()) : Json::object();
   FieldCalibrateOptions options;
@@ -273,6 +275,7 @@ CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOption
   options.still.detector = b.detector;
   FieldCalibrateInputs inputs;
   inputs.input = *c.image;
+  inputs.frames = frames;
   if (c.points) inputs.points = ReadControlPoints(*c.points);
   return ToCalibrationResult(CalibrateField(inputs, options));
 }

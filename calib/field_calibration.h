@@ -35,6 +35,8 @@ struct FieldCalibrateInputs {
   std::filesystem::path input;              // clip or still image of the frame
   std::vector<PixelPolyline> lines;         // lines file and/or automatic lines
   std::vector<ControlPoint> points;         // world control points (--points)
+  // The clip's frames when `input` is a camera file (vision/clip_frames.h); empty: FFmpeg reads it.
+  ClipFrames frames;
 };
 
 struct FieldCalibration {
@@ -57,7 +59,8 @@ struct FieldCalibration {
   std::string ToText() const;  // the console summary
 };
 
-// True when `path` is a video (not a still image OpenCV reads).
+// True when `path` is a video (not a still image OpenCV reads). Camera files (MRAW, CINE, image
+// folders and patterns) are clips too; vision/clip_frames.h's IsCalibrationClipInput names them.
 bool IsCalibrationClip(const std::filesystem::path& path);
 
 FieldCalibration CalibrateField(const FieldCalibrateInputs& inputs, const FieldCalibrateOptions& options,
@@ -69,7 +72,7 @@ CalibrationResult ToCalibrationResult(const FieldCalibration& field);
 
 // analyze's path for a trial whose calibration.image is a clip: its origin_px (or frame_position
 // with calibration.clip_pose), rotation_deg, tag_size, frame_size, plane_offset, distortion and
-// points, `overrides` (the options) first.
-CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides);
+// points, `overrides` (the options) first. `frames`: the clip's frames when it is a camera file.
+CalibrationResult CalibrateClipOfTrial(const Trial& trial, const CalibrateOptions& overrides, const ClipFrames& frames = {});
 
 }  // namespace skjump

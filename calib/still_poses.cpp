@@ -115,6 +115,12 @@ StillPoseScan FindStillPoses(const std::filesystem::path& clip, const StillPoseO
   cv::VideoCapture capture(clip.string(), cv::CAP_FFMPEG);
   if (!capture.isOpened()) throw InputError(clip.string(), "", "cannot be opened as a video", "give the calibration clip (mp4, avi)");
   const int total = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_COUNT));
+  return FindStillPoses({[&capture](cv::Mat& frame) { return capture.read(frame); }, total}, clip.string(), options, progress);
+}
+
+StillPoseScan FindStillPoses(const ClipFrames& frames, const std::string& name, const StillPoseOptions& options,
+                             const std::function<void(int, int)>& progress) {
+  const int total = frames.count;
   const TagDetector detector(options.detector);
   StillPoseScan scan;
   Run run;
@@ -122,7 +128,7 @@ StillPoseScan FindStillPoses(const std::filesystem::path& clip, const StillPoseO
   std::vector<std::pair<double, std::pair<int, cv::Mat>>> quiet;  // the quietest frames (motion, frame)
   for (int i = 0;; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    if (!capture.read(frame) || frame.empty()) break;
+    if (!frames.next(frame) || frame.empty()) break;
     if (frame.channels() == 1) grey = frame.clone();
     else cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
     scan.decode_seconds += Seconds(start);
@@ -153,7 +159,7 @@ StillPoseScan FindStillPoses(const std::filesystem::path& clip, const StillPoseO
     ++scan.frames;
     if (progress && scan.frames % 30 == 0) progress(scan.frames, total);
   }
-  if (scan.frames == 0) throw InputError(clip.string(), "", "has no frames that decode", "give the calibration clip");
+  if (scan.frames == 0) throw InputError(name, "", "has no frames that decode", "give the calibration clip");
   if (run.first >= 0) FinishRun(run, scan.frames - 1, options, detector, scan);
   if (scan.poses.empty()) {
     if (quiet.empty()) quiet.push_back({0.0, {0, scan.first_frame}});

@@ -49,9 +49,22 @@ struct StillPoseScan {
   double decode_seconds = 0, detect_seconds = 0;
 };
 
-// Scans a video file. Throws InputError when it cannot be opened or has no frames.
+// The clip's frames in order: the next one into `frame` (grey CV_8UC1 or BGR CV_8UC3), false at
+// the end. A camera file (MRAW, CINE, image sequence) comes through vision/clip_frames.h, which
+// calib cannot include.
+using ClipFrameSource = std::function<bool(cv::Mat& frame)>;
+struct ClipFrames {
+  ClipFrameSource next;  // empty: none given
+  int count = 0;         // frames the source holds (for the progress; <= 0 when unknown)
+};
+
+// Scans a video file (FFmpeg). Throws InputError when it cannot be opened or has no frames.
 // `progress(done, total)` is called every 30 frames.
 StillPoseScan FindStillPoses(const std::filesystem::path& clip, const StillPoseOptions& options,
+                             const std::function<void(int, int)>& progress = {});
+
+// Scans the frames of `frames`; `name` names the clip in errors.
+StillPoseScan FindStillPoses(const ClipFrames& frames, const std::string& name, const StillPoseOptions& options,
                              const std::function<void(int, int)>& progress = {});
 
 }  // namespace skjump

@@ -167,8 +167,14 @@ CalibClipTruth RenderCalibrationClip(const CameraModel& camera, const InrunProfi
     CompositeOver(image, layers.barrier_colour, layers.barrier_alpha);
     return noisy(image, i);
   };
-  const VideoReport video = WriteVideoFrames(frame_of, n, clip.fps, cv::Size(camera.width, camera.height), render.fourcc, render.crf, out);
+  CameraFileSpec spec;
+  spec.format = clip.format;
+  spec.fps = clip.fps;
+  const VideoReport video = clip.format == "mp4"
+                                ? WriteVideoFrames(frame_of, n, clip.fps, cv::Size(camera.width, camera.height), render.fourcc, render.crf, out)
+                                : WriteGreyCameraFile(frame_of, n, spec, out);
   CalibClipTruth truth;
+  if (clip.format != "mp4") truth.video = CameraFileVideoPath(out.filename(), clip.format).string();
   truth.poses = poses;
   truth.frames = video.frames;
   truth.fps = clip.fps;
@@ -190,7 +196,7 @@ Json CalibClipTruth::ToJson(const CameraModel& camera, const CalibrationTargetOp
                     {"yaw_deg", p.yaw_deg}, {"pitch_deg", p.pitch_deg}, {"rotation", Matrix(p.rotation)},
                     {"origin_m", {p.origin.x(), p.origin.y(), p.origin.z()}}, {"tag_centres_m", centres}});
   }
-  return {{"video", "calib_clip.mp4"}, {"fps", fps},          {"frames", frames},
+  return {{"video", video}, {"fps", fps},          {"frames", frames},
           {"codec", codec},             {"camera", camera.ToJson()}, {"frame_size", target.frame_size},
           {"tag_size", target.tag_size}, {"poses", list}};
 }

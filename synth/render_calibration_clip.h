@@ -33,6 +33,9 @@ struct CalibClipOptions {
   double hold_s = 0.4;       // s, held still at each pose
   double move_s = 0.4;       // s, carried from one pose to the next
   double exposure_s = 1.0 / 250;  // s, shutter (motion blur while carried)
+  // "mp4", or a camera file format (vision/camera_file_writer.h: mraw12, cine, png, ...) written in
+  // grey at the clip's fps; `out` is then the stem (DIR/calib_clip -> calib_clip.mraw + .cih, ...).
+  std::string format = "mp4";
 };
 
 struct CalibClipTruth {
@@ -40,6 +43,7 @@ struct CalibClipTruth {
   int frames = 0;
   double fps = 0;
   std::string codec;
+  std::string video = "calib_clip.mp4";  // the file or pattern, relative to the trial folder
   // truth/calib_clip.json: video, fps, frames, camera, poses (frames, rotation, origin, tag centres).
   Json ToJson(const CameraModel& camera, const CalibrationTargetOptions& target) const;
 };
@@ -51,7 +55,7 @@ std::vector<CalibClipPose> DefaultCalibClipPoses(const CameraModel& camera, cons
                                                  const CalibrationTargetLayout& placed);
 
 // Renders the clip (frames assigned to the poses in order: hold, move, hold, ...) and writes
-// `out` (atomically). `render` gives size, noise, seed and barrier; its fps and exposure are
+// `out` (atomically; a camera file from the stem `out`). `render` gives size, noise, seed and barrier; its fps and exposure are
 // replaced by the clip's.
 CalibClipTruth RenderCalibrationClip(const CameraModel& camera, const InrunProfile& hill, const CalibrationTargetOptions& target,
                                      const RenderOptions& render, std::vector<CalibClipPose> poses,

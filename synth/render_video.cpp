@@ -293,4 +293,23 @@ VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int
   return report;
 }
 
+VideoReport WriteGreyCameraFile(const std::function<cv::Mat(int index)>& frame, int count, const CameraFileSpec& spec,
+                                const std::filesystem::path& stem, const RenderProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const int bits = CameraFileBits(spec.format);
+  WriteCameraFile(
+      [&](int n) {
+        cv::Mat grey;
+        cv::cvtColor(frame(n), grey, cv::COLOR_BGR2GRAY);
+        if (progress) progress(n + 1, count);
+        return Widen8Bit(grey, bits);
+      },
+      count, spec, stem);
+  VideoReport report;
+  report.codec = spec.format;
+  report.frames = count;
+  report.total_seconds = report.render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
 }  // namespace skjump

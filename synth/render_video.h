@@ -22,6 +22,7 @@
 #include "core/inrun_profile.h"
 #include "synth/body_pose.h"
 #include "synth/scene_style.h"
+#include "vision/camera_file_writer.h"
 
 namespace skjump {
 
@@ -122,5 +123,10 @@ VideoReport RenderVideo(const FrameRenderer& renderer, const PoseFunction& pose,
 VideoReport WriteVideoFrames(const std::function<cv::Mat(int index)>& frame, int count, double fps, cv::Size size,
                              const std::string& fourcc, int crf, const std::filesystem::path& out,
                              const RenderProgress& progress = {});
+
+// Writes the `count` BGR frames as the camera file of `stem` (vision/camera_file_writer.h): in grey
+// (a monochrome high-speed camera), widened to the format's bits (docs/camera_files.md).
+VideoReport WriteGreyCameraFile(const std::function<cv::Mat(int index)>& frame, int count, const CameraFileSpec& spec,
+                                const std::filesystem::path& stem, const RenderProgress& progress = {});
 
 }  // namespace skjump

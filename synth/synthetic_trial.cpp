@@ -55,30 +55,15 @@ Json OptionsJson(const SynthOptions& o) {
   return j;
 }
 
-// The trial's video as a camera file: the rendered frames in grey (a monochrome high-speed
-// camera), widened to the format's bits (docs/camera_files.md).
+// The trial's video as a camera file (docs/camera_files.md).
 VideoReport RenderCameraFile(const FrameRenderer& renderer, const PoseFunction& pose, const std::vector<double>& times,
                              const SynthOptions& options, const fs::path& stem, const RenderProgress& progress) {
-  const auto start = std::chrono::steady_clock::now();
   CameraFileSpec spec;
   spec.format = options.format;
   spec.fps = options.fps;
   spec.start_frame = static_cast<int>(std::lround(options.trigger_latency * options.fps));
-  const int bits = CameraFileBits(options.format);
-  const int count = static_cast<int>(times.size());
-  WriteCameraFile(
-      [&](int n) {
-        cv::Mat grey;
-        cv::cvtColor(renderer.RenderFrame(pose, times[n], n), grey, cv::COLOR_BGR2GRAY);
-        if (progress) progress(n + 1, count);
-        return Widen8Bit(grey, bits);
-      },
-      count, spec, stem);
-  VideoReport report;
-  report.codec = options.format;
-  report.frames = count;
-  report.total_seconds = report.render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  return WriteGreyCameraFile([&](int n) { return renderer.RenderFrame(pose, times[n], n); }, static_cast<int>(times.size()), spec,
+                             stem, progress);
 }
 
 }  // namespace
@@ -247,9 +232,12 @@ SynthReport WriteSyntheticTrial(const SynthOptions& options, const std::filesyst
   std::optional<CalibClipTruth> clip;
   if (options.calib_clip) {
     say("calibration clip");
+    // Filmed by the trial's camera: a camera file of the same format (calib_clip.mraw, ...) with --format.
+    CalibClipOptions clip_options;
+    clip_options.format = options.format;
     clip = RenderCalibrationClip(data.camera, *data.hill, target, render,
-                                 DefaultCalibClipPoses(data.camera, *data.hill, target, render, layout), CalibClipOptions{},
-                                 dir.File("calib_clip.mp4"));
+                                 DefaultCalibClipPoses(data.camera, *data.hill, target, render, layout), clip_options,
+                                 dir.File(options.format == "mp4" ? "calib_clip.mp4" : "calib_clip"));
     dir.Write("truth/calib_clip.json", DumpJson(clip->ToJson(data.camera, target)));
   }
 

@@ -10,7 +10,12 @@
 # and its take-off posture angles are the MP4's within 0.1 deg. Truncated and mis-described files
 # and a gap in a sequence exit 2 naming the file and the fix; --allow-gaps bridges the gap (track,
 # analyze: reported in the quality section), and overlay --results with --contrast/--brightness
-# shows the frames through that display window.
+# shows the frames through that display window. The calibration clip (synth --calib-clip on)
+# written as a 12-bit MRAW gives `calibrate CLIP` the MP4 clip's still poses and calibration
+# (reprojection RMS within 0.01 px, the mapping at 63 pixels over the picture within 5 mm; measured
+# 0.001 px and 1.9 mm worst: the MJPEG error), so does a folder of the MP4 clip's frames as PNG
+# (identical), analyze takes the same from a trial whose calibration.image is the .cih, and a
+# truncated clip exits 2 naming it.
 set -euo pipefail
 SKJUMP=${1:?usage: camera_files_test.sh path/to/skjump}
 tmp=$(mktemp -d)
@@ -19,7 +24,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 cd "$tmp"
 
 for f in mp4 mraw12 cine png; do
-  "$SKJUMP" synth --out "$f" --format "$f" --width 640 --height 480 --fps 300 --trigger-latency -0.02 >/dev/null 2>"synth_$f.log" ||
+  clip=off; case $f in mp4 | mraw12) clip=on ;; esac
+  "$SKJUMP" synth --out "$f" --format "$f" --width 640 --height 480 --fps 300 --trigger-latency -0.02 --calib-clip $clip \
+    >/dev/null 2>"synth_$f.log" ||
     { cat "synth_$f.log"; fail "synth --format $f"; }
 done
 [ -f mraw12/video.mraw ] && [ -f mraw12/video.cih ] && [ -f cine/video.cine ] && [ -f png/video/img_00000.png ] || fail "camera files not written"
@@ -80,6 +87,53 @@ print(f"take-off posture, MRAW vs MP4: worst angle difference {worst:.4f} deg (b
 sys.exit(0 if worst <= 0.1 else 1)
 PY
 
+# The calibration clip as a camera file: calibrate CLIP (MRAW, a PNG folder), --lines auto, analyze.
+[ -f mraw12/calib_clip.mraw ] && grep -q "Record Rate(fps) : 30" mraw12/calib_clip.cih || fail "calib_clip.mraw/.cih not written"
+origin=$(/usr/bin/python3 -c "import json; print('%.3f,%.3f' % tuple(json.load(open('mp4/trial.json'))['calibration']['origin_px']))")
+mkdir clipseq
+/usr/bin/python3 -c "
+import cv2
+video, n = cv2.VideoCapture('mp4/calib_clip.mp4'), 0
+while True:
+    ok, frame = video.read()
+    if not ok: break
+    cv2.imwrite('clipseq/frame_%03d.png' % n, cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)); n += 1
+"
+for c in mp4/calib_clip.mp4 mraw12/calib_clip.cih clipseq; do
+  b=$(basename "$c")
+  "$SKJUMP" calibrate "$c" --origin "$origin" --out "cal_$b.json" >"cal_$b.txt" 2>&1 || { cat "cal_$b.txt"; fail "calibrate $c"; }
+done
+"$SKJUMP" calibrate mraw12/calib_clip.mraw --origin "$origin" --lines auto --out cal_lines.json >cal_lines.txt 2>&1 ||
+  { cat cal_lines.txt; fail "calibrate calib_clip.mraw --lines auto"; }
+grep -q "lines auto found" cal_lines.txt || { cat cal_lines.txt; fail "--lines auto on the MRAW clip"; }
+/usr/bin/python3 -c "import json; t = json.load(open('mraw12/trial.json')); t['calibration']['image'] = 'calib_clip.cih'; json.dump(t, open('mraw12/trial_clip.json', 'w'))"
+"$SKJUMP" analyze mraw12/trial_clip.json --out res_clip --no-overlay --no-report --quiet >sum_clip.txt 2>an_clip.log ||
+  { cat an_clip.log; fail "analyze with calibration.image calib_clip.cih"; }
+/usr/bin/python3 - <<'PY'
+import json, sys
+import numpy as np
+def load(p):
+    j = json.load(open(p))
+    return np.array(j["homography_world_to_pixel"]), j["report"]
+def world(h, u, v):
+    x = np.linalg.solve(h, [u, v, 1.0])
+    return x[:2] / x[2]
+def poses(r):
+    return [(p["first_frame"], p["last_frame"], sorted(p["tags"])) for p in r["still_poses"]]
+ref, rr = load("cal_calib_clip.mp4.json")
+ok = True
+for name, bound in [("cal_calib_clip.cih.json", 5.0), ("cal_clipseq.json", 1e-6), ("res_clip/calib.json", 5.0)]:
+    h, r = load(name)
+    d = np.sort([1000 * np.hypot(*(world(h, u, v) - world(ref, u, v))) for u in np.linspace(0, 639, 9) for v in np.linspace(0, 479, 7)])
+    rms = r["field_fit"]["rms_px"]
+    print(f"{name} vs the MP4 clip: {len(r['still_poses'])} still poses, RMS {rms:.4f} vs {rr['field_fit']['rms_px']:.4f} px; "
+          f"mapping median {d[len(d)//2]:.3f} mm, 95th {d[int(0.95*len(d))]:.3f} mm, worst {d[-1]:.3f} mm (bound {bound} mm)")
+    ok &= r["method"] == "joint field fit" and len(poses(r)) == 5 and poses(r) == poses(rr)
+    ok &= abs(rms - rr["field_fit"]["rms_px"]) <= 0.01 and d[-1] <= bound
+sys.exit(0 if ok else 1)
+PY
+head -c 20000000 mraw12/calib_clip.mraw >cutclip.mraw && cp mraw12/calib_clip.cih cutclip.cih
+
 # Bad input: exit 2 naming the file and the fix.
 expect2() {
   local log=$1 want=$2; shift 2
@@ -93,6 +147,8 @@ sed 's/Color Bit : 12/Color Bit : 14/' mraw12/video.cih >deep.cih && ln -s "$tmp
 expect2 deep.log "deep.cih.*bit depth 14" "$SKJUMP" track deep.mraw --seeds mraw12/seeds.csv --out deep.csv
 sed 's/Image Width : 640/Image Width : 320/' mraw12/video.cih >wide.cih && ln -s "$tmp/mraw12/video.mraw" wide.mraw
 expect2 wide.log "wide.mraw.*the header disagrees with the data" "$SKJUMP" track wide.mraw --seeds mraw12/seeds.csv --out wide.csv
+expect2 cutclip.log "cutclip.mraw.*truncated" "$SKJUMP" calibrate cutclip.mraw --origin "$origin" --out cutclip.json
+[ ! -e cutclip.json ] || fail "calibrate wrote a calibration from a truncated clip"
 head -c 2000000 cine/video.cine >cut.cine
 expect2 cutcine.log "cut.cine.*truncated" "$SKJUMP" track cut.cine --seeds cine/seeds.csv --out cutcine.csv
 rm png/video/img_00040.png
