@@ -70,7 +70,7 @@ void AddCalibrateCommand(CLI::App& app) {
     bool json = false, force = false, pick_origin = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("input", o->input, "Still image or clip of the calibration frame");
+  cmd->add_option("input", o->input, "Still image or clip of the calibration frame (a container, or a camera file: NAME.mraw/.cih/.cihx, .cine, a folder or pattern of numbered images)");
   cmd->add_option("--trial", o->trial, "trial.json: take everything from its 'calibration'");
   cmd->add_option("--points", o->points, "Control points CSV u,v,x,y[,label][,system] (clicked corners, posts, the edge)");
   cmd->add_option("--image-size", o->image_size, "WxH in pixels, for --points without an image");
