@@ -13,6 +13,11 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(SKJUMP_WERROR "Treat compiler warnings as errors" ON)
 if(SKJUMP_WERROR)
   add_compile_options(-Werror)
+  # GCC 12's -Wrestrict and -Wmaybe-uninitialized fire inside libstdc++'s own inlined string and
+  # variant code (GCC bugs 105329, 105651), not in ours: they stay visible warnings, not errors.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=restrict -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 option(SKJUMP_BUILD_TESTS "Build the unit and end-to-end tests" ON)

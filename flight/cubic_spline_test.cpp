@@ -23,8 +23,9 @@ TEST(CubicSpline, NotAKnotMatchesScipyAndMatlab) {
     const CubicSpline s(t, y);
     const double q = ref.Number(r, 1);
     EXPECT_NEAR(s.Value(q), ref.Number(r, 2), 1e-10 * (1 + std::abs(ref.Number(r, 2)))) << ref.Cell(r, 0) << " t " << q;
-    if (q > t.front() && q < t.back())
+    if (q > t.front() && q < t.back()) {
       EXPECT_NEAR(s.Derivative(q), ref.Number(r, 3), 1e-8 * (1 + std::abs(ref.Number(r, 3)))) << ref.Cell(r, 0) << " t " << q;
+    }
   }
 }
 

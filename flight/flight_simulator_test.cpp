@@ -66,7 +66,7 @@ TEST(FlightSimulator, TheHillNeverMetIsAnInputError) {
   const FlightState start{0.4, 0.7, 25.0, -2.0};
   EXPECT_THROW(SimulateFlight(start, NoAir(), Line(-0.6, 0.0, -3.0, 20.0)), InputError);  // profile ends at 20 m
   // Lift above the weight: never comes down within max_time.
-  AeroAtTime lift = [](double) { return AeroSample{5.0, 0.0, 0.0}; };
+  AeroAtTime lift = [](double) { return AeroSample{5.0, 0.0, 0.0, false, {}}; };
   SimulationOptions o;
   o.max_time = 3.0;
   EXPECT_THROW(SimulateFlight({0.4, 0.7, 25.0, 0.0}, lift, Line(-0.6), o), InputError);

@@ -48,7 +48,9 @@ TEST(PosturePolynomial, EvaluationEqualsExactSumOfTheCsvTerms) {
       // The absolute-term sum itself is computed right too.
       EXPECT_NEAR(polys[o]->AbsoluteTermSum(x), scale, 1e-12 * scale);
       // Where the sum is well conditioned (|value| >= 1e-4 of the term scale), relative to the value.
-      if (std::abs(exact) >= 1e-4 * scale) EXPECT_LE(std::abs(value - exact), 1e-12 * std::abs(exact) + 1e-300) << names[o] << " row " << r;
+      if (std::abs(exact) >= 1e-4 * scale) {
+        EXPECT_LE(std::abs(value - exact), 1e-12 * std::abs(exact) + 1e-300) << names[o] << " row " << r;
+      }
     }
   }
   RecordProperty("worst_error_relative_to_abs_term_sum", FormatNumber(worst_scaled));
