@@ -31,7 +31,13 @@ void AddSegmentsCommand(CLI::App& app) {
       Json json = {{"name", "model"}, {"height", options->height}, {"body_mass", options->body_mass}};
       // Without --equipment the table is the body's alone (Winter 1990), on purpose.
       json["equipment"] = options->equipment.empty() ? Json::array() : ReadJsonFile(options->equipment);
-      athlete = ParseAthlete(json, ".", "command line");
+      try {
+        athlete = ParseAthlete(json, ".", "command line");
+      } catch (const InputError& e) {  // the athlete's fields are this command's options
+        const std::string option = e.where() == "field 'height'" ? "--height" : e.where() == "field 'body_mass'" ? "--body-mass" : "";
+        if (option.empty()) throw;
+        throw UsageError(option + " " + e.problem() + (e.fix().empty() ? "" : " (" + e.fix() + ")"));
+      }
     }
     const auto rows = SegmentTable(AnthropometricTable::Winter1990(), athlete);
     double total = 0;

@@ -15,6 +15,7 @@
 #include "vision/point_picker.h"
 #include "vision/seed_digitizer.h"
 #include "vision/seed_frame_search.h"
+#include "vision/camera_file_source.h"
 #include "vision/video_reader.h"
 
 namespace fs = std::filesystem;
@@ -183,8 +184,8 @@ void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o) {
       ->group(group);
   add("--frame-position", o.frame_position, "X,Y (m): the frame tag's centre relative to the take-off edge, instead of --origin");
   add("--frame-position-tag", o.frame_position_tag, "The tag --frame-position places: 0 bottom-left (default), 1, 2, 3");
-  add("--fps", o.fps, "Camera frame rate (frames/s)")->capture_default_str();
-  add("--latency", o.latency, "Trigger latency: video frame 0 = trigger photocell time + this (s)")->capture_default_str();
+  add("--fps", o.fps, "Camera frame rate (frames/s; default: a camera file's header, else 240)");
+  add("--latency", o.latency, "Trigger latency: video frame 0 = trigger photocell time + this (s; default: a camera file's trigger frame, else 0)");
   add("--seeds", o.seeds, "Seed points to track from: frame,<name>_u,<name>_v on one frame (default: found on the joint markers)");
   cmd.add_flag("--digitize", o.digitize, "Click the seven seed points in a window, on a frame chosen automatically (needs a display)")
       ->group(group);
@@ -220,10 +221,10 @@ void CheckNewRecording(const NewRecordingOptions& o) {
   if (!missing.empty())
     throw UsageError("a new recording needs " + missing +
                      ": skjump analyze --video V --calib-image C --athlete A [--force-csv F] --out DIR (or give TRIAL.json)");
-  RequireFile(o.video, "--video", "the recording");
+  if (!IsCameraFilePath(o.video)) RequireFile(o.video, "--video", "the recording");  // a folder or pattern is checked when opened
   RequireFile(o.athlete, "--athlete", "name, height, body_mass, total_mass, equipment");
-  if (!(o.fps >= 1 && o.fps <= 100000)) throw UsageError("--fps must be between 1 and 100000 frames/s");
-  if (!(std::abs(o.latency) < 1)) throw UsageError("--latency must be in seconds, |latency| < 1");
+  if (o.fps && !(*o.fps >= 1 && *o.fps <= 100000)) throw UsageError("--fps must be between 1 and 100000 frames/s");
+  if (o.latency && !(std::abs(*o.latency) < 1)) throw UsageError("--latency must be in seconds, |latency| < 1");
   if (!o.hill.empty() && !fs::is_regular_file(o.hill)) {
     try {
       ResolveDataFile(o.hill, "hills");
@@ -231,7 +232,13 @@ void CheckNewRecording(const NewRecordingOptions& o) {
       throw UsageError("--hill " + o.hill + ": " + e.problem() + " (see data/hills)");
     }
   }
-  const std::optional<Eigen::Vector2i> size = VideoFrameSize(o.video);
+  std::optional<Eigen::Vector2i> size;
+  if (IsCameraFilePath(o.video)) {  // MRAW, CINE, an image sequence: the header says (InputError when broken)
+    const CameraFileInfo info = OpenCameraFile(o.video)->info();
+    size = Eigen::Vector2i(info.width, info.height);
+  } else {
+    size = VideoFrameSize(o.video);
+  }
   if (!size) throw UsageError("--video " + o.video + ": cannot be read as a video; give the camera's recording (e.g. .mp4, .avi)");
   CheckCalibrationOptions(o, *size);
   CheckLandmarkOptions(o);
@@ -250,13 +257,18 @@ void PickOriginIfAsked(NewRecordingOptions& o) {
   o.origin = StringPrintf("%.3f,%.3f", origin.x(), origin.y());
 }
 
+double NewRecordingFps(const NewRecordingOptions& o) {
+  if (o.fps) return *o.fps;
+  return IsCameraFilePath(o.video) ? 0 : 240;
+}
+
 std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedProgress& progress) {
   if (!o.landmarks.empty()) return std::nullopt;  // every frame is given: nothing to track
   if (!o.seeds.empty()) return ChosenSeeds{Absolute(o.seeds), std::nullopt, {{"method", "file"}, {"file", Absolute(o.seeds)}}};
   if (o.digitize) {
     SeedDigitizerOptions window;
     window.video = o.video;
-    window.fps = o.fps;
+    window.fps = NewRecordingFps(o);
     const SeedPoints clicked = DigitizeSeeds(window);
     return ChosenSeeds{std::nullopt, clicked, {{"method", "digitized"}, {"frame", clicked.frame}}};
   }
@@ -264,7 +276,7 @@ std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedP
       "give the seed points on one frame with --seeds FILE (e.g. clicked with skjump digitize), film with joint markers on "
       "the suit for automatic seeds, or click them in a window with --digitize";
   if (o.markers == "off") throw UsageError("no seed points to track from: with --markers off, " + three_ways);
-  VideoReader video(o.video, o.fps, VideoReader::Pixels::kGray, size_t(1) << 30);
+  VideoReader video(o.video, NewRecordingFps(o), VideoReader::Pixels::kGray, size_t(1) << 30);
   if (progress) progress("looking for the frame where the seven joint markers are seen");
   const int frames = video.CountFrames();
   const FrameSource source = [&video](int n) -> const cv::Mat& { return video.Frame(n); };
@@ -282,10 +294,13 @@ std::optional<ChosenSeeds> ChooseSeeds(const NewRecordingOptions& o, const SeedP
 
 Json NewRecordingTrial(const NewRecordingOptions& o, const std::optional<ChosenSeeds>& seeds, const fs::path& trial_file) {
   Json trial = {{"id", o.label.empty() ? fs::absolute(trial_file).lexically_normal().string() : o.label},
-                {"video", Absolute(o.video)}, {"fps", o.fps}, {"trigger_latency", o.latency},
+                {"video", Absolute(o.video)},
                 {"calibration", CalibrationJson(o)}, {"athlete", Absolute(o.athlete)},
                 {"hill", o.hill.empty() ? "hakuba_k90_takeoff" : fs::is_regular_file(o.hill) ? Absolute(o.hill) : o.hill},
                 {"markers", o.markers}};
+  // Left out for a camera file unless given, so that its header states them (analysis/camera_header.h).
+  if (const double fps = NewRecordingFps(o); fps > 0) trial["fps"] = fps;
+  if (o.latency || !IsCameraFilePath(o.video)) trial["trigger_latency"] = o.latency.value_or(0.0);
   if (!o.force_csv.empty()) trial["force"] = ForceJson(o);
   if (!o.landmarks.empty()) trial["landmarks"] = Absolute(o.landmarks);
   for (const auto& text : o.landmark_names) {

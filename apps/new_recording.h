@@ -25,7 +25,8 @@ struct NewRecordingOptions {
   std::string origin, frame_position;
   std::optional<int> frame_position_tag;
   bool pick_origin = false;
-  double fps = 240, latency = 0;
+  // Unset: a camera file's header gives them (docs/camera_files.md); any other video 240 fps, 0 s.
+  std::optional<double> fps, latency;
   // Landmarks: a landmark file (digitised or DeepLabCut), or seeds to track from.
   std::string landmarks, seeds, markers = "auto";
   bool digitize = false;  // the seeds clicked in a window (vision/seed_digitizer.h)
@@ -46,6 +47,9 @@ void AddNewRecordingOptions(CLI::App& cmd, NewRecordingOptions& o);
 
 // Every option's file and value, before any work or output: UsageError naming the option.
 void CheckNewRecording(const NewRecordingOptions& o);
+
+// The frame rate to read --video at: --fps, else 0 for a camera file (its header's rate), else 240.
+double NewRecordingFps(const NewRecordingOptions& o);
 
 // --pick-origin: the take-off edge clicked on the calibration image, stored in `o.origin`
 // (nothing without --pick-origin). Call after CheckNewRecording, before NewRecordingTrial.

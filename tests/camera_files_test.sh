@@ -87,6 +87,20 @@ print(f"take-off posture, MRAW vs MP4: worst angle difference {worst:.4f} deg (b
 sys.exit(0 if worst <= 0.1 else 1)
 PY
 
+# A new recording without a trial.json (analyze --video V.cih ...): without --fps/--latency the
+# header's 300 fps and trigger frame are used, not the 240 fps default of other videos.
+origin=$(/usr/bin/python3 -c 'import json; o=json.load(open("mraw12/trial.json"))["calibration"]["origin_px"]; print(f"{o[0]},{o[1]}")')
+"$SKJUMP" athlete init athlete.json --name A --height 1.75 --body-mass 61.6 >/dev/null || fail "athlete init"
+"$SKJUMP" analyze --video mraw12/video.cih --calib-image mraw12/calib.png --athlete athlete.json --origin "$origin" \
+  --seeds mraw12/seeds.csv --out res_new --no-overlay --no-report --quiet >sum_new.txt 2>an_new.log ||
+  { cat an_new.log; fail "analyze --video video.cih (a new recording)"; }
+/usr/bin/python3 - <<'PY' || fail "a new recording from an MRAW did not take the header's rate and trigger"
+import json
+r = json.load(open("res_new/results.json"))
+assert r["fps"] == 300 and set(r["video_header"]["taken_from_header"]) == {"fps", "trigger_latency"}, (r["fps"], r["video_header"])
+print("new recording from video.cih: 300 fps and the trigger frame from the header")
+PY
+
 # The calibration clip as a camera file: calibrate CLIP (MRAW, a PNG folder), --lines auto, analyze.
 [ -f mraw12/calib_clip.mraw ] && grep -q "Record Rate(fps) : 30" mraw12/calib_clip.cih || fail "calib_clip.mraw/.cih not written"
 origin=$(/usr/bin/python3 -c "import json; print('%.3f,%.3f' % tuple(json.load(open('mp4/trial.json'))['calibration']['origin_px']))")
