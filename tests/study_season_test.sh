@@ -20,7 +20,7 @@ $PY - "$TMP/info.json" <<'PYEOF'
 import json, sys
 info = json.load(open(sys.argv[1]))
 rows = info["rows"]
-assert info["schema_version"] == 2 and info["journal_mode"] == "wal" and info["integrity_check"] == "ok", info
+assert info["schema_version"] == 3 and info["journal_mode"] == "wal" and info["integrity_check"] == "ok", info
 assert rows["trials"] == 36 and rows["athletes"] == 12 and rows["takeoff_posture"] == 36, rows
 assert rows["by_distance"] == 216 and rows["force_curves"] == 36 * 101 and rows["sessions"] == 3, rows
 PYEOF
