@@ -154,7 +154,7 @@ for name in plain eu; do
 done
 echo -n "analyze results.json: "
 $PY "$TMP/same.py" "$TMP/r_plain/results.json" "$TMP/r_eu/results.json" \
-  inputs id file source file_dialect stage_seconds stage_cpu_seconds || fail "analyze results differ"
+  inputs id file source file_dialect stage_seconds stage_cpu_seconds label seconds cpu_seconds || fail "analyze results differ"
 [ "$(jq -r .force.file_dialect "$TMP/r_eu/results.json")" = "$EU" ] || fail "results.json force.file_dialect"
 [ "$(jq -r .force.file_dialect "$TMP/r_plain/results.json")" = "comma-separated" ] || fail "results.json plain force.file_dialect"
 grep -qx "  Force file: $EU" "$TMP/r_eu.txt" || fail "analyze's summary does not state the force file's dialect"
