@@ -180,7 +180,7 @@ TEST(Kinematics, TakeoffByDistanceAndPhotocellAreInterpolatedBetweenFrames) {
   EXPECT_EQ(std::count(by.begin(), by.end(), '\n'), 8);  // header, units row, 0..5 m
   EXPECT_EQ(by.substr(0, by.find(',', by.find('\n'))), "trial,distance,frame,t,CGx,CGy,Vx,Vy,V,beta,gamma,alpha,tau,kappa,theta,"
             "epsilon,sigma,knee,hip,thigh,shank,foot,kappa_dot,tau_dot,dVx,dVy,DCGy\n# units");
-  EXPECT_NE(by.find("\njump 1,0.000,"), std::string::npos);
+  EXPECT_NE(by.find("\njump 1,0,"), std::string::npos);  // distances in whole metres
   const Json json = KinematicsJson(r);
   EXPECT_NEAR(json.at("takeoff").at("epsilon").get<double>(), r.takeoff->values.at("epsilon"), 0);
   EXPECT_EQ(json.at("by_distance").size(), 6u);

@@ -70,7 +70,7 @@ assert half < 1.0, f"epsilon half-width {half:.2f} deg with markers"
 # angles with markers, docs/uncertainty.md); zero-width or misplaced intervals would hold none.
 assert inside >= 4, f"the truth inside only {inside} of {len(angles)} take-off angle intervals"
 for name, key in (("takeoff_posture.csv", "hip"), ("by_distance.csv", "tau")):
-    rows = list(csv.DictReader(open(f"{w}/on/{name}")))
+    rows = [r for r in csv.DictReader(open(f"{w}/on/{name}")) if not r["trial"].startswith("#")]  # the units row
     assert all(k in rows[0] for k in (key + "_lo", key + "_hi", key + "_se")), (name, list(rows[0]))
     assert float(rows[0][key + "_lo"]) <= float(rows[0][key]) <= float(rows[0][key + "_hi"]), (name, rows[0])
 print(f"truth inside {inside}/{len(angles)} take-off angle intervals; epsilon half-width {half:.2f} deg")
