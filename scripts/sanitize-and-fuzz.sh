@@ -4,7 +4,7 @@
 # libFuzzer targets (-DSKJUMP_FUZZ=ON); then
 #  1. every unit test (the *_tests executables) and the fast end-to-end scripts (the skjump
 #     binary built with the sanitizers; $sanitized_e2e below) under the sanitizers;
-#  2. each parser's fuzzer for FUZZ_SECONDS (default 60) on a copy of its committed corpus
+#  2. each parser's fuzzer for FUZZ_SECONDS (default 40; the CI time budget, scripts/test.sh) on a copy of its committed corpus
 #     tests/fuzz/corpus/<target>/, two targets at a time (the 2 cores of CI). A sanitizer report,
 #     a crash or a non-InputError exception fails the step; the input that did it is kept in
 #     build-sanitize/fuzz-artifacts/.
@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what="${1:-all}"
-fuzz_seconds="${FUZZ_SECONDS:-60}"
+fuzz_seconds="${FUZZ_SECONDS:-40}"
 fuzz_jobs="${FUZZ_JOBS:-2}"
 build=build-sanitize
 jobs="$(nproc)"
