@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "core/csv.h"
@@ -24,7 +23,7 @@ std::string DistanceKey(double d) {
 }
 
 // The quantity prefix of a row: "takeoff_posture." or "by_distance.<d>.".
-std::string RowPrefix(const ExportTable& table, const std::vector<ExportCell>& row, const std::string& name, int distance_column) {
+std::string RowPrefix(const std::vector<ExportCell>& row, const std::string& name, int distance_column) {
   if (name != "by_distance") return name + ".";
   if (distance_column < 0 || !std::holds_alternative<double>(row[distance_column])) return "";
   return "by_distance." + DistanceKey(std::get<double>(row[distance_column])) + ".";
@@ -38,7 +37,7 @@ void AddIntervalColumns(ExportTable& table, const UncertaintyResult* uncertainty
   for (size_t c = 0; c < table.columns.size(); ++c)
     if (table.columns[c].name == "distance") distance_column = static_cast<int>(c);
   auto interval = [&](const std::vector<ExportCell>& row, const std::string& column) -> const QuantityInterval* {
-    const QuantityInterval* q = uncertainty->Find(RowPrefix(table, row, name, distance_column) + column);
+    const QuantityInterval* q = uncertainty->Find(RowPrefix(row, name, distance_column) + column);
     return q && std::isfinite(q->se) ? q : nullptr;
   };
   // The columns that have an interval in any row (not the instant itself: t, frame).
